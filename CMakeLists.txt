@@ -1,0 +1,42 @@
+## Suture: large-deformation soft-tissue mechanics of wound suturing, on deal.II.
+##
+## Layout: one library built from source/ (headers in include/suture/), a thin
+## executable from source/main.cc, and the test suite in tests/ picked up with
+## deal.II's testing macros.  Configure one build directory per build type:
+##   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release   (main runs)
+##   cmake -S . -B build/debug   -DCMAKE_BUILD_TYPE=Debug     (tests)
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+project(suture LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE MATCHES "^(Debug|Release)$")
+  message(FATAL_ERROR
+    "CMAKE_BUILD_TYPE must be Debug (tests, deal.II assertions on) or "
+    "Release (production runs); got '${CMAKE_BUILD_TYPE}'.")
+endif()
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+file(GLOB SUTURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM SUTURE_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
+
+add_library(suture_core SHARED ${SUTURE_SOURCES})
+target_include_directories(suture_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(suture_core Eigen3::Eigen)
+deal_ii_setup_target(suture_core)
+
+add_executable(suture ${CMAKE_SOURCE_DIR}/source/main.cc)
+target_link_libraries(suture suture_core)
+deal_ii_setup_target(suture)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,150 @@
+#ifndef suture_geometry_h
+#define suture_geometry_h
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/types.h>
+
+#include <deal.II/grid/tria.h>
+
+#include <suture/parameters.h>
+
+#include <ostream>
+#include <string>
+
+/**
+ * The V-wound: its reference geometry, its boundary ids, and the two ways
+ * of meshing it with quadrilaterals (hexahedra in 3D).
+ */
+namespace Suture
+{
+  /**
+   * Boundary ids of the V-wound, the same for every mesh route.  Id 0 is
+   * never used on the boundary: a face left at 0 is a meshing error.
+   */
+  namespace BoundaryIds
+  {
+    constexpr dealii::types::boundary_id bottom      = 1; ///< y = 0
+    constexpr dealii::types::boundary_id left_side   = 2; ///< x = 0
+    constexpr dealii::types::boundary_id right_side  = 3; ///< x = L
+    constexpr dealii::types::boundary_id top_left    = 4; ///< y = H, left
+    constexpr dealii::types::boundary_id top_right   = 5; ///< y = H, right
+    constexpr dealii::types::boundary_id left_flank  = 6; ///< wound face
+    constexpr dealii::types::boundary_id right_flank = 7; ///< wound face
+    constexpr dealii::types::boundary_id front       = 8; ///< z = 0 (3D)
+    constexpr dealii::types::boundary_id back        = 9; ///< z = Lz (3D)
+    /** One past the largest id. */
+    constexpr unsigned int n_ids = 10;
+
+    /** Human-readable name of an id ("bottom", "left flank", ...). */
+    std::string
+    name(const dealii::types::boundary_id id);
+  } // namespace BoundaryIds
+
+  /** The two faces of the wound. */
+  enum class Flank
+  {
+    left,
+    right
+  };
+
+  /**
+   * Reference geometry of the tissue section: the rectangle [0, L] x [0, H]
+   * minus the triangle with apex (x_c, H - d) and top corners
+   * (x_c - w_l, H), (x_c + w_r, H).  Stitch site k = 1..n lies on each flank
+   * at height y_k = (H - d) + k d / n.
+   */
+  class VWound
+  {
+  public:
+    /** From the Geometry section and the number of stitch sites per flank. */
+    VWound(const Parameters::Geometry &geometry, const unsigned int n_sites);
+
+    double       length;           ///< L [m]
+    double       height;           ///< H [m]
+    double       depth;            ///< d [m]
+    double       centre;           ///< x_c [m]
+    double       left_half_width;  ///< w_l [m]
+    double       right_half_width; ///< w_r [m]
+    double       wound_length;     ///< extrusion length along z in 3D [m]
+    unsigned int n_sites;          ///< stitch sites per flank
+
+    /** (x_c, H - d) */
+    dealii::Point<2>
+    apex() const;
+
+    /** x of the flank at height y in [H - d, H]. */
+    double
+    flank_x(const Flank flank, const double y) const;
+
+    /** Reference position of stitch site k = 1..n on a flank. */
+    dealii::Point<2>
+    stitch_site(const Flank flank, const unsigned int k) const;
+
+    /** L H - (w_l + w_r) d / 2 [m^2] */
+    double
+    area() const;
+
+    /** Exact length of the part of the 2D boundary with this id [m]. */
+    double
+    boundary_length(const dealii::types::boundary_id id) const;
+
+    /**
+     * The boundary id of a boundary point of the 2D section, from its
+     * position alone (tolerance relative to L).
+     */
+    dealii::types::boundary_id
+    classify(const dealii::Point<2> &p) const;
+  };
+
+  /**
+   * Structured coarse mesh of mapped blocks: below the apex one block over
+   * the whole length, above it one block on each side with horizontal rows
+   * through every stitch site.  Columns are graded toward the wound.
+   */
+  void
+  make_builtin_mesh(const VWound &                geometry,
+                    const Parameters::Mesh &      mesh,
+                    dealii::Triangulation<2, 2> & triangulation);
+
+  /**
+   * Coarse mesh of a gmsh .geo file meshed through the gmsh API; the
+   * geometry's values override the file's DefineConstant[] entries. The
+   * physical curves of the file are the boundary ids.
+   */
+  void
+  make_gmsh_mesh(const VWound &                geometry,
+                 const Parameters::Mesh &      mesh,
+                 const std::string &           geo_file,
+                 dealii::Triangulation<2, 2> & triangulation);
+
+  /**
+   * The mesh of a run: the coarse 2D mesh of the chosen route, extruded
+   * along z in 3D, globally refined as asked.
+   */
+  template <int dim>
+  void
+  make_mesh(const Parameters::AllParameters &parameters,
+            dealii::Triangulation<dim> &     triangulation);
+
+  /** Mesh quality summary. */
+  struct MeshStatistics
+  {
+    unsigned int n_active_cells;
+    unsigned int n_vertices;
+    double       min_aspect_ratio;
+    double       max_aspect_ratio;
+    /** smallest angle between two edges of a cell at a vertex [deg] */
+    double min_angle;
+    /** largest such angle [deg] */
+    double max_angle;
+
+    void
+    print(std::ostream &out) const;
+  };
+
+  template <int dim>
+  MeshStatistics
+  compute_mesh_statistics(const dealii::Triangulation<dim> &triangulation);
+} // namespace Suture
+
+#endif

@@ -1,0 +1,99 @@
+#ifndef suture_material_h
+#define suture_material_h
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+
+#include <suture/parameters.h>
+
+#include <memory>
+#include <string>
+
+/**
+ * Constitutive laws at a quadrature point, in the total-Lagrangian form the
+ * seed paper uses: given the deformation gradient F = I + Grad u, the second
+ * Piola-Kirchhoff stress S and the material tangent dS/dE (so that the
+ * incremental law reads dS = D dE, paper eq. 8).  In 2D the tensors are the
+ * in-plane parts under the plane model of the parameter file.
+ */
+namespace Suture
+{
+  /** Stress and tangent of a hyperelastic law at one point. */
+  template <int dim>
+  struct MaterialState
+  {
+    /** second Piola-Kirchhoff stress S [Pa] */
+    dealii::SymmetricTensor<2, dim> S;
+    /** material tangent D = dS/dE [Pa] */
+    dealii::SymmetricTensor<4, dim> D;
+    /** strain energy density W per reference volume [J/m^3] */
+    double energy;
+  };
+
+  /** One small interface for every law. */
+  template <int dim>
+  class Material
+  {
+  public:
+    virtual ~Material() = default;
+
+    /** S, D and W at deformation gradient F (det F > 0 required). */
+    virtual MaterialState<dim>
+    evaluate(const dealii::Tensor<2, dim> &F) const = 0;
+
+    /** Name as in the parameter file. */
+    virtual std::string
+    name() const = 0;
+  };
+
+  /**
+   * St. Venant-Kirchhoff: S = lambda tr(E) I + 2 mu E, E = (F^T F - I) / 2
+   * (paper eq. 1), i.e. the incremental Hooke law dS = D dE with constant
+   * isotropic D (eq. 8).  Plane stress uses lambda* = 2 lambda mu /
+   * (lambda + 2 mu).
+   */
+  template <int dim>
+  class StVenantKirchhoff : public Material<dim>
+  {
+  public:
+    StVenantKirchhoff(const double lambda, const double mu);
+
+    MaterialState<dim>
+    evaluate(const dealii::Tensor<2, dim> &F) const override;
+
+    std::string
+    name() const override;
+
+  private:
+    const double lambda;
+    const double mu;
+  };
+
+  /**
+   * Compressible neo-Hookean: W = mu/2 (I1 - 3 - 2 ln J) + lambda/2 (ln J)^2,
+   * S = mu (I - C^-1) + lambda ln J C^-1.  In 2D plane strain (C33 = 1).
+   */
+  template <int dim>
+  class NeoHookean : public Material<dim>
+  {
+  public:
+    NeoHookean(const double lambda, const double mu);
+
+    MaterialState<dim>
+    evaluate(const dealii::Tensor<2, dim> &F) const override;
+
+    std::string
+    name() const override;
+
+  private:
+    const double lambda;
+    const double mu;
+  };
+
+  /** The law selected in the Material section. */
+  template <int dim>
+  std::unique_ptr<Material<dim>>
+  create_material(const Parameters::Material &parameters);
+} // namespace Suture
+
+#endif

@@ -1,0 +1,105 @@
+#ifndef suture_output_h
+#define suture_output_h
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/table_handler.h>
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+/**
+ * What a run writes into its folder output/<run name>/: the resolved
+ * parameters, one VTU per increment with a .pvd record kept valid after
+ * every increment, and a plain-text table of per-increment scalars.
+ */
+namespace Suture
+{
+  /**
+   * Create (if needed) the run folder and check that it is writable.
+   * Throws InputError naming the Output entries when it is not.
+   */
+  void
+  prepare_run_directory(const std::string &directory);
+
+  /** Write the complete resolved parameter set to @p directory/parameters.prm. */
+  void
+  write_resolved_parameters(const dealii::ParameterHandler &prm,
+                            const std::string &             directory);
+
+  /**
+   * A VTU series: one `<base>-NNNN.vtu` per increment and `<base>.pvd`
+   * listing them with their load parameter.  The .pvd is rewritten (through
+   * a temporary file and a rename) after each increment, so a killed run
+   * leaves a valid series of all increments written so far.
+   */
+  class OutputSeries
+  {
+  public:
+    OutputSeries(const std::string &directory, const std::string &base_name);
+
+    /**
+     * Write increment @p increment at load parameter @p time: the
+     * displacement field (named "displacement", a vector, so ParaView's
+     * Warp By Vector finds it) and the fields of @p derived.  Output cells
+     * are subdivided @p subdivisions times (use the polynomial degree).
+     * Returns the VTU file name (without folder).
+     */
+    template <int dim>
+    std::string
+    write(const dealii::DoFHandler<dim> &                      dof_handler,
+          const dealii::Vector<double> &                       displacement,
+          const std::vector<const dealii::DataPostprocessor<dim> *> &derived,
+          const unsigned int                                   increment,
+          const double                                         time,
+          const unsigned int                                   subdivisions);
+
+    /** (time, file name) of every increment written so far. */
+    const std::vector<std::pair<double, std::string>> &
+    records() const;
+
+  private:
+    const std::string                           directory;
+    const std::string                           base_name;
+    std::vector<std::pair<double, std::string>> times_and_names;
+  };
+
+  /**
+   * Per-increment scalars of a run (ASPECT's "statistics" file): one row per
+   * increment, written out completely after every row.
+   */
+  class RunTable
+  {
+  public:
+    explicit RunTable(const std::string &file_name);
+
+    /** Add a value to the current row; @p precision significant digits. */
+    void
+    add(const std::string &key, const double value, const unsigned int precision = 8);
+    void
+    add(const std::string &key, const unsigned int value);
+    void
+    add(const std::string &key, const std::string &value);
+
+    /** Rewrite the file with all rows so far. */
+    void
+    write() const;
+
+  private:
+    const std::string     file_name;
+    dealii::TableHandler  table;
+  };
+
+  /** "1m 05s" style duration for progress lines. */
+  std::string
+  format_duration(const double seconds);
+} // namespace Suture
+
+#endif

@@ -1,0 +1,296 @@
+#ifndef suture_parameters_h
+#define suture_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+/**
+ * Run-time parameters of a suture simulation.  Every subsection of a `.prm`
+ * file is one struct with `declare_parameters()` / `parse_parameters()`;
+ * SI units throughout (m, Pa, N), stated in each entry's documentation.
+ */
+namespace Suture
+{
+  /**
+   * A user error in the input (parameter file, command line, output folder).
+   * The message names the entry, the value and what is allowed; the program
+   * prints it to stderr and exits non-zero without writing results.
+   */
+  class InputError : public std::runtime_error
+  {
+  public:
+    explicit InputError(const std::string &message);
+  };
+
+  namespace Parameters
+  {
+    /** How the two flanks of the V are given. */
+    enum class FlankDefinition
+    {
+      /** opening width w at the top surface and the left share of it */
+      width,
+      /** flank angles from the vertical, left and right */
+      angles
+    };
+
+    /**
+     * Reference geometry of the tissue section: [0, L] x [0, H] minus a
+     * V-shaped notch cut from the top surface, apex at (x_c, H - d).
+     * In 3D the section is extruded along z by the wound length.
+     */
+    struct Geometry
+    {
+      unsigned int    dimension;
+      double          length;
+      double          height;
+      double          notch_depth;
+      double          wound_centre;
+      FlankDefinition flank_definition;
+      double          opening_width;
+      double          left_share;
+      double          left_flank_angle;
+      double          right_flank_angle;
+      double          wound_length;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Which mesher builds the coarse quadrilateral mesh. */
+    enum class MeshGenerator
+    {
+      builtin,
+      gmsh
+    };
+
+    /** Mesh of the V-wound: structured mapped blocks or a gmsh .geo file. */
+    struct Mesh
+    {
+      MeshGenerator generator;
+      unsigned int  elements_along_flank;
+      unsigned int  elements_below_apex;
+      unsigned int  elements_along_half_length;
+      double        grading;
+      std::string   gmsh_file;
+      double        gmsh_size_at_wound;
+      double        gmsh_size_far;
+      unsigned int  elements_along_wound_length;
+      unsigned int  global_refinements;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Finite element space: continuous Lagrange elements of a degree. */
+    struct FiniteElement
+    {
+      unsigned int polynomial_degree;
+      unsigned int quadrature_order;
+
+      /** Gauss points per direction: the given order or degree + 1. */
+      unsigned int
+      n_quadrature_points_1d() const;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Constitutive laws available. */
+    enum class ConstitutiveLaw
+    {
+      /** S = D E: the seed paper's incremental Hooke law (eq. 8) */
+      st_venant_kirchhoff,
+      /** compressible neo-Hookean */
+      neo_hookean
+    };
+
+    /** 2D kinematic assumption. */
+    enum class PlaneModel
+    {
+      plane_strain,
+      plane_stress
+    };
+
+    /** Isotropic hyperelastic tissue. */
+    struct Material
+    {
+      ConstitutiveLaw law;
+      double          youngs_modulus;
+      double          poissons_ratio;
+      PlaneModel      plane_model;
+
+      /** First Lame constant lambda = E nu / ((1 + nu)(1 - 2 nu)) [Pa]. */
+      double
+      lambda() const;
+      /** Shear modulus mu = E / (2 (1 + nu)) [Pa]. */
+      double
+      mu() const;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Order in which the stitches are tied. */
+    enum class InsertionOrder
+    {
+      bottom_up,
+      top_down,
+      custom
+    };
+
+    /**
+     * Stitch sites on the two flanks, which of them are tied and in which
+     * order, and how each tie is applied.
+     */
+    struct Stitches
+    {
+      unsigned int              n_sites;
+      unsigned int              n_inserted;
+      InsertionOrder            order;
+      std::vector<unsigned int> custom_order;
+      unsigned int              increments_per_stitch;
+      double                    bite_width;
+
+      /**
+       * The stitches to tie, 1-based site indices (1 = lowest, n = top
+       * corner), in the order they are tied.
+       */
+      std::vector<unsigned int>
+      sequence() const;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** What the outer boundaries are held by. */
+    enum class SideSupport
+    {
+      /** u_x = 0, u_y free (the seed paper) */
+      roller,
+      /** u = 0 */
+      clamped,
+      /** traction free */
+      free
+    };
+
+    /** Dirichlet data on the outer boundaries. */
+    struct BoundaryConditions
+    {
+      SideSupport bottom;
+      SideSupport sides;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Equilibrium iterations per increment. */
+    enum class SolutionMode
+    {
+      /** one linear solve per increment, no equilibrium correction */
+      incremental,
+      /** incremental-iterative Newton-Raphson */
+      newton
+    };
+
+    /** Non-linear and linear solver controls. */
+    struct Solver
+    {
+      SolutionMode mode;
+      double       residual_tolerance_relative;
+      double       residual_tolerance_absolute;
+      double       update_tolerance;
+      unsigned int max_newton_iterations;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** How much the program prints. */
+    enum class Verbosity
+    {
+      quiet,
+      normal,
+      verbose
+    };
+
+    /** Where and what the program writes. */
+    struct Output
+    {
+      std::string  directory;
+      std::string  run_name;
+      Verbosity    verbosity;
+      bool         test_mode;
+      bool         write_vtu;
+
+      /** `directory/run_name` */
+      std::string
+      run_directory() const;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** The whole parameter file. */
+    struct AllParameters
+    {
+      Geometry           geometry;
+      Mesh               mesh;
+      FiniteElement      finite_element;
+      Material           material;
+      Stitches           stitches;
+      BoundaryConditions boundary_conditions;
+      Solver             solver;
+      Output             output;
+
+      /** Folder of the parameter file; relative file entries refer to it. */
+      std::string input_directory;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /**
+       * Checks between entries that a Patterns:: check on a single entry
+       * cannot do (e.g. the notch must fit into the section).  Throws
+       * InputError naming the entries.
+       */
+      void
+      validate() const;
+
+      /** A file entry resolved against input_directory when relative. */
+      std::string
+      resolve_path(const std::string &file) const;
+    };
+
+    /**
+     * Declare everything, read @p filename, parse and validate.  On any
+     * error throws InputError whose message names the entry, the value and
+     * what is allowed; @p prm then holds the file's values for writing the
+     * resolved set.
+     */
+    AllParameters
+    read(const std::string &filename, dealii::ParameterHandler &prm);
+  } // namespace Parameters
+} // namespace Suture
+
+#endif

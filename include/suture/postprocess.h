@@ -1,0 +1,49 @@
+#ifndef suture_postprocess_h
+#define suture_postprocess_h
+
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <suture/material.h>
+
+/**
+ * Derived fields for the VTU output, computed from the displacement
+ * gradient at the output points.
+ */
+namespace Suture
+{
+  /**
+   * Kinematics and stress of the deformed tissue:
+   *  - `J`: det F (volume ratio; <= 0 means an inverted element),
+   *  - `cauchy_stress`: sigma = J^-1 F S F^T [Pa] (the paper's eq. 3
+   *    inverted), as a tensor field,
+   *  - `first_principal_stress`: the largest eigenvalue of sigma [Pa],
+   *  - `first_principal_direction`: its eigenvector scaled by the value, the
+   *    paper's Figure 5 vectors [Pa].
+   */
+  template <int dim>
+  class StressPostprocessor : public dealii::DataPostprocessor<dim>
+  {
+  public:
+    explicit StressPostprocessor(const Material<dim> &material);
+
+    void
+    evaluate_vector_field(
+      const dealii::DataPostprocessorInputs::Vector<dim> &inputs,
+      std::vector<dealii::Vector<double>> &computed_quantities) const override;
+
+    std::vector<std::string>
+    get_names() const override;
+
+    std::vector<
+      dealii::DataComponentInterpretation::DataComponentInterpretation>
+    get_data_component_interpretation() const override;
+
+    dealii::UpdateFlags
+    get_needed_update_flags() const override;
+
+  private:
+    const Material<dim> &material;
+  };
+} // namespace Suture
+
+#endif

@@ -1,0 +1,463 @@
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/fe/mapping_q1.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <suture/geometry.h>
+
+#include <gmsh.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <unistd.h>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  std::string
+  BoundaryIds::name(const types::boundary_id id)
+  {
+    switch (id)
+      {
+        case bottom:
+          return "bottom";
+        case left_side:
+          return "left side";
+        case right_side:
+          return "right side";
+        case top_left:
+          return "top left";
+        case top_right:
+          return "top right";
+        case left_flank:
+          return "left flank";
+        case right_flank:
+          return "right flank";
+        case front:
+          return "front";
+        case back:
+          return "back";
+        default:
+          return "unassigned (" + std::to_string(id) + ")";
+      }
+  }
+
+  // ---------------------------------------------------------------- VWound
+  VWound::VWound(const Parameters::Geometry &g, const unsigned int n_sites)
+    : length(g.length)
+    , height(g.height)
+    , depth(g.notch_depth)
+    , centre(g.wound_centre)
+    , wound_length(g.wound_length)
+    , n_sites(n_sites)
+  {
+    if (g.flank_definition == Parameters::FlankDefinition::width)
+      {
+        left_half_width  = g.left_share * g.opening_width;
+        right_half_width = (1.0 - g.left_share) * g.opening_width;
+      }
+    else
+      {
+        left_half_width  = depth * std::tan(g.left_flank_angle * M_PI / 180.);
+        right_half_width = depth * std::tan(g.right_flank_angle * M_PI / 180.);
+      }
+  }
+
+  Point<2>
+  VWound::apex() const
+  {
+    return Point<2>(centre, height - depth);
+  }
+
+  double
+  VWound::flank_x(const Flank flank, const double y) const
+  {
+    const double s = (y - (height - depth)) / depth; // 0 at apex, 1 at top
+    return flank == Flank::left ? centre - s * left_half_width :
+                                  centre + s * right_half_width;
+  }
+
+  Point<2>
+  VWound::stitch_site(const Flank flank, const unsigned int k) const
+  {
+    Assert(k >= 1 && k <= n_sites, ExcIndexRange(k, 1, n_sites + 1));
+    const double y = (height - depth) + k * depth / n_sites;
+    return Point<2>(flank_x(flank, y), y);
+  }
+
+  double
+  VWound::area() const
+  {
+    return length * height - 0.5 * (left_half_width + right_half_width) * depth;
+  }
+
+  double
+  VWound::boundary_length(const types::boundary_id id) const
+  {
+    switch (id)
+      {
+        case BoundaryIds::bottom:
+          return length;
+        case BoundaryIds::left_side:
+        case BoundaryIds::right_side:
+          return height;
+        case BoundaryIds::top_left:
+          return centre - left_half_width;
+        case BoundaryIds::top_right:
+          return length - centre - right_half_width;
+        case BoundaryIds::left_flank:
+          return std::hypot(left_half_width, depth);
+        case BoundaryIds::right_flank:
+          return std::hypot(right_half_width, depth);
+        default:
+          return 0;
+      }
+  }
+
+  types::boundary_id
+  VWound::classify(const Point<2> &p) const
+  {
+    const double tol = 1e-9 * length;
+    if (std::abs(p[1]) < tol)
+      return BoundaryIds::bottom;
+    if (std::abs(p[0]) < tol)
+      return BoundaryIds::left_side;
+    if (std::abs(p[0] - length) < tol)
+      return BoundaryIds::right_side;
+    if (std::abs(p[1] - height) < tol)
+      return p[0] < centre ? BoundaryIds::top_left : BoundaryIds::top_right;
+    if (p[1] > height - depth - tol)
+      {
+        if (std::abs(p[0] - flank_x(Flank::left, p[1])) < tol)
+          return BoundaryIds::left_flank;
+        if (std::abs(p[0] - flank_x(Flank::right, p[1])) < tol)
+          return BoundaryIds::right_flank;
+      }
+    return 0;
+  }
+
+  // --------------------------------------------------------- builtin mesh
+  namespace
+  {
+    /**
+     * Column positions t_0 = 0 < ... < t_n = 1 whose spacing shrinks
+     * geometrically from t = 0 to t = 1 with h_first / h_last = grading.
+     */
+    std::vector<double>
+    graded_columns(const unsigned int n, const double grading)
+    {
+      std::vector<double> h(n, 1.0);
+      if (n > 1)
+        for (unsigned int j = 0; j < n; ++j)
+          h[j] = std::pow(grading, 1.0 - double(j) / (n - 1));
+      std::vector<double> t(n + 1, 0.0);
+      for (unsigned int j = 0; j < n; ++j)
+        t[j + 1] = t[j] + h[j];
+      for (double &x : t)
+        x /= t[n];
+      return t;
+    }
+
+    /** Assign boundary ids by position; throws if a face fits no part. */
+    void
+    set_boundary_ids(const VWound &geometry, Triangulation<2> &tria)
+    {
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary())
+            {
+              const types::boundary_id id = geometry.classify(face->center());
+              AssertThrow(id != 0,
+                          ExcMessage("boundary face at " +
+                                     Utilities::to_string(face->center()[0]) +
+                                     ", " +
+                                     Utilities::to_string(face->center()[1]) +
+                                     " lies on no part of the V-wound"));
+              face->set_boundary_id(id);
+            }
+    }
+  } // namespace
+
+  void
+  make_builtin_mesh(const VWound &          g,
+                    const Parameters::Mesh &mesh,
+                    Triangulation<2> &      tria)
+  {
+    const unsigned int nx = mesh.elements_along_half_length;
+    const unsigned int m  = mesh.elements_along_flank;
+    const unsigned int nb = mesh.elements_below_apex;
+    AssertThrow(m % g.n_sites == 0,
+                ExcMessage("Elements along flank must be a multiple of the "
+                           "number of stitch sites"));
+
+    const std::vector<double> t = graded_columns(nx, mesh.grading);
+    const double              y_apex = g.height - g.depth;
+
+    std::vector<Point<2>> vertices;
+    // lower block: rows j = 0..nb, columns c = 0..2 nx (c = nx: below apex)
+    const auto lower = [&](const unsigned int j, const unsigned int c) {
+      return j * (2 * nx + 1) + c;
+    };
+    for (unsigned int j = 0; j <= nb; ++j)
+      {
+        const double y = y_apex * j / nb;
+        for (unsigned int c = 0; c <= 2 * nx; ++c)
+          {
+            const double x = c <= nx ?
+                               t[c] * g.centre :
+                               g.centre + (1.0 - t[2 * nx - c]) *
+                                            (g.length - g.centre);
+            vertices.emplace_back(x, y);
+          }
+      }
+    // upper blocks: rows k = 1..m through the flank, columns i = 0..nx;
+    // left: i = nx on the flank; right: i = 0 on the flank
+    const unsigned int n_lower = vertices.size();
+    const auto         upper   = [&](const Flank        f,
+                           const unsigned int k,
+                           const unsigned int i) {
+      if (k == 0)
+        return f == Flank::left ? lower(nb, i) : lower(nb, nx + i);
+      return n_lower + ((f == Flank::left ? 0 : 1) * m + (k - 1)) * (nx + 1) +
+             i;
+    };
+    for (const Flank f : {Flank::left, Flank::right})
+      for (unsigned int k = 1; k <= m; ++k)
+        {
+          const double y  = y_apex + k * g.depth / m;
+          const double xf = g.flank_x(f, y);
+          for (unsigned int i = 0; i <= nx; ++i)
+            {
+              const double x = f == Flank::left ?
+                                 t[i] * xf :
+                                 xf + (1.0 - t[nx - i]) * (g.length - xf);
+              vertices.emplace_back(x, y);
+            }
+        }
+
+    std::vector<CellData<2>> cells;
+    const auto add_cell = [&](const unsigned int v0,
+                              const unsigned int v1,
+                              const unsigned int v2,
+                              const unsigned int v3) {
+      CellData<2> c;
+      c.vertices    = {v0, v1, v2, v3};
+      c.material_id = 1;
+      cells.push_back(c);
+    };
+    for (unsigned int j = 0; j < nb; ++j)
+      for (unsigned int c = 0; c < 2 * nx; ++c)
+        add_cell(lower(j, c),
+                 lower(j, c + 1),
+                 lower(j + 1, c),
+                 lower(j + 1, c + 1));
+    for (const Flank f : {Flank::left, Flank::right})
+      for (unsigned int k = 0; k < m; ++k)
+        for (unsigned int i = 0; i < nx; ++i)
+          add_cell(upper(f, k, i),
+                   upper(f, k, i + 1),
+                   upper(f, k + 1, i),
+                   upper(f, k + 1, i + 1));
+
+    tria.clear();
+    tria.create_triangulation(vertices, cells, SubCellData());
+    set_boundary_ids(g, tria);
+  }
+
+  // ------------------------------------------------------------ gmsh mesh
+  void
+  make_gmsh_mesh(const VWound &          g,
+                 const Parameters::Mesh &mesh,
+                 const std::string &     geo_file,
+                 Triangulation<2> &      tria)
+  {
+    AssertThrow(std::ifstream(geo_file),
+                ExcMessage("cannot read gmsh geometry file '" + geo_file +
+                           "'"));
+    const std::filesystem::path msh =
+      std::filesystem::temp_directory_path() /
+      ("suture-" + std::to_string(::getpid()) + ".msh");
+
+    gmsh::initialize();
+    try
+      {
+        gmsh::option::setNumber("General.Terminal", 0);
+        gmsh::option::setNumber("General.Verbosity", 1);
+        const std::vector<std::pair<std::string, double>> values = {
+          {"L", g.length},
+          {"H", g.height},
+          {"d", g.depth},
+          {"xc", g.centre},
+          {"wl", g.left_half_width},
+          {"wr", g.right_half_width},
+          {"n", g.n_sites},
+          {"lc_wound", mesh.gmsh_size_at_wound},
+          {"lc_far", mesh.gmsh_size_far}};
+        for (const auto &[name, value] : values)
+          gmsh::onelab::setNumber("Suture/" + name, {value});
+        gmsh::open(geo_file);
+        gmsh::model::mesh::generate(2);
+        gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
+        gmsh::option::setNumber("Mesh.SaveAll", 0);
+        gmsh::write(msh.string());
+      }
+    catch (...)
+      {
+        gmsh::finalize();
+        std::filesystem::remove(msh);
+        throw ExcMessage("gmsh failed to mesh '" + geo_file + "'");
+      }
+    gmsh::finalize();
+
+    tria.clear();
+    GridIn<2> grid_in;
+    grid_in.attach_triangulation(tria);
+    {
+      std::ifstream in(msh);
+      grid_in.read_msh(in);
+    }
+    std::filesystem::remove(msh);
+
+    // Every boundary face must carry one of the file's physical curve ids,
+    // and that id must be the one its position says.
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          AssertThrow(face->boundary_id() == g.classify(face->center()),
+                      ExcMessage("gmsh file '" + geo_file +
+                                 "': boundary face at (" +
+                                 Utilities::to_string(face->center()[0]) +
+                                 ", " +
+                                 Utilities::to_string(face->center()[1]) +
+                                 ") has id " +
+                                 std::to_string(face->boundary_id()) +
+                                 ", its position says '" +
+                                 BoundaryIds::name(
+                                   g.classify(face->center())) +
+                                 "'"));
+  }
+
+  // ------------------------------------------------------------ make_mesh
+  namespace
+  {
+    void
+    make_coarse_section(const Parameters::AllParameters &p,
+                        Triangulation<2> &               tria)
+    {
+      const VWound g(p.geometry, p.stitches.n_sites);
+      if (p.mesh.generator == Parameters::MeshGenerator::builtin)
+        make_builtin_mesh(g, p.mesh, tria);
+      else
+        make_gmsh_mesh(g, p.mesh, p.resolve_path(p.mesh.gmsh_file), tria);
+    }
+
+    void
+    make_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
+    {
+      make_coarse_section(p, tria);
+    }
+
+    void
+    make_coarse(const Parameters::AllParameters &p, Triangulation<3> &tria)
+    {
+      Triangulation<2> section;
+      make_coarse_section(p, section);
+      GridGenerator::extrude_triangulation(section,
+                                           p.mesh.elements_along_wound_length +
+                                             1,
+                                           p.geometry.wound_length,
+                                           tria);
+      // The side walls keep the section's ids; name the end caps.
+      const double tol = 1e-9 * p.geometry.length;
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary())
+            {
+              const double z = face->center()[2];
+              if (std::abs(z) < tol)
+                face->set_boundary_id(BoundaryIds::front);
+              else if (std::abs(z - p.geometry.wound_length) < tol)
+                face->set_boundary_id(BoundaryIds::back);
+            }
+    }
+  } // namespace
+
+  template <int dim>
+  void
+  make_mesh(const Parameters::AllParameters &p, Triangulation<dim> &tria)
+  {
+    make_coarse(p, tria);
+    tria.refine_global(p.mesh.global_refinements);
+  }
+
+  // ----------------------------------------------------------- statistics
+  template <int dim>
+  MeshStatistics
+  compute_mesh_statistics(const Triangulation<dim> &tria)
+  {
+    MeshStatistics s;
+    s.n_active_cells = tria.n_active_cells();
+    s.n_vertices     = tria.n_used_vertices();
+
+    const Vector<double> ar =
+      GridTools::compute_aspect_ratio_of_cells(MappingQ1<dim>(),
+                                               tria,
+                                               QGauss<dim>(2));
+    s.min_aspect_ratio = std::numeric_limits<double>::max();
+    s.max_aspect_ratio = 0;
+    for (const double a : ar)
+      {
+        s.min_aspect_ratio = std::min(s.min_aspect_ratio, a);
+        s.max_aspect_ratio = std::max(s.max_aspect_ratio, a);
+      }
+
+    // Angles between the edges meeting at each vertex of a cell: in the
+    // reference hypercube the neighbours of vertex v are v ^ (1 << d).
+    s.min_angle = 180;
+    s.max_angle = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = a + 1; b < dim; ++b)
+            {
+              const Tensor<1, dim> ea =
+                cell->vertex(v ^ (1u << a)) - cell->vertex(v);
+              const Tensor<1, dim> eb =
+                cell->vertex(v ^ (1u << b)) - cell->vertex(v);
+              const double c = ea * eb / (ea.norm() * eb.norm());
+              const double angle =
+                std::acos(std::max(-1.0, std::min(1.0, c))) * 180. / M_PI;
+              s.min_angle = std::min(s.min_angle, angle);
+              s.max_angle = std::max(s.max_angle, angle);
+            }
+    return s;
+  }
+
+  void
+  MeshStatistics::print(std::ostream &out) const
+  {
+    const auto flags = out.flags();
+    out << "Mesh: " << n_active_cells << " cells, " << n_vertices
+        << " vertices; aspect ratio " << std::setprecision(3)
+        << min_aspect_ratio << " .. " << max_aspect_ratio << "; angles "
+        << std::fixed << std::setprecision(1) << min_angle << " .. "
+        << max_angle << " deg" << std::endl;
+    out.flags(flags);
+  }
+
+  template void
+  make_mesh(const Parameters::AllParameters &, Triangulation<2> &);
+  template void
+  make_mesh(const Parameters::AllParameters &, Triangulation<3> &);
+  template MeshStatistics
+  compute_mesh_statistics(const Triangulation<2> &);
+  template MeshStatistics
+  compute_mesh_statistics(const Triangulation<3> &);
+} // namespace Suture

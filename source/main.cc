@@ -1,0 +1,73 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <suture/parameters.h>
+#include <suture/solid.h>
+
+#include <iostream>
+#include <string>
+
+namespace
+{
+  void
+  print_usage(std::ostream &out)
+  {
+    out << "Usage: suture <file.prm>     run the scene of a parameter file\n"
+           "       suture --defaults     print every parameter with its "
+           "default and documentation\n";
+  }
+} // namespace
+
+int
+main(int argc, char *argv[])
+{
+  using namespace Suture;
+  try
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+
+      if (argc != 2)
+        {
+          print_usage(std::cerr);
+          return 2;
+        }
+      const std::string arg = argv[1];
+      if (arg == "--help" || arg == "-h")
+        {
+          print_usage(std::cout);
+          return 0;
+        }
+      if (arg == "--defaults")
+        {
+          dealii::ParameterHandler prm;
+          Parameters::AllParameters::declare_parameters(prm);
+          prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+          return 0;
+        }
+
+      dealii::ParameterHandler        prm;
+      const Parameters::AllParameters parameters = Parameters::read(arg, prm);
+      if (parameters.geometry.dimension == 2)
+        Solid<2>(parameters, prm).run();
+      else
+        Solid<3>(parameters, prm).run();
+    }
+  catch (const InputError &e)
+    {
+      std::cerr << "Input error: " << e.what() << std::endl;
+      return 2;
+    }
+  catch (const dealii::ExceptionBase &e)
+    {
+      std::cerr << "Error: ";
+      e.print_info(std::cerr);
+      std::cerr << std::endl;
+      return 1;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "Error: " << e.what() << std::endl;
+      return 1;
+    }
+  return 0;
+}

@@ -1,0 +1,123 @@
+#include <deal.II/base/exceptions.h>
+
+#include <deal.II/physics/elasticity/standard_tensors.h>
+
+#include <suture/material.h>
+
+#include <cmath>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    template <int dim>
+    SymmetricTensor<2, dim>
+    right_cauchy_green(const Tensor<2, dim> &F)
+    {
+      return symmetrize(transpose(F) * F);
+    }
+  } // namespace
+
+  // ---------------------------------------------------- StVenantKirchhoff
+  template <int dim>
+  StVenantKirchhoff<dim>::StVenantKirchhoff(const double lambda,
+                                            const double mu)
+    : lambda(lambda)
+    , mu(mu)
+  {}
+
+  template <int dim>
+  MaterialState<dim>
+  StVenantKirchhoff<dim>::evaluate(const Tensor<2, dim> &F) const
+  {
+    using Std = Physics::Elasticity::StandardTensors<dim>;
+    const SymmetricTensor<2, dim> E = 0.5 * (right_cauchy_green(F) - Std::I);
+    MaterialState<dim>            s;
+    s.S      = lambda * trace(E) * Std::I + 2.0 * mu * E;
+    s.D      = lambda * Std::IxI + 2.0 * mu * Std::S;
+    s.energy = 0.5 * lambda * trace(E) * trace(E) + mu * (E * E);
+    return s;
+  }
+
+  template <int dim>
+  std::string
+  StVenantKirchhoff<dim>::name() const
+  {
+    return "st_venant_kirchhoff";
+  }
+
+  // ----------------------------------------------------------- NeoHookean
+  template <int dim>
+  NeoHookean<dim>::NeoHookean(const double lambda, const double mu)
+    : lambda(lambda)
+    , mu(mu)
+  {}
+
+  template <int dim>
+  MaterialState<dim>
+  NeoHookean<dim>::evaluate(const Tensor<2, dim> &F) const
+  {
+    using Std      = Physics::Elasticity::StandardTensors<dim>;
+    const double J = determinant(F);
+    AssertThrow(J > 0,
+                ExcMessage("neo-Hookean law evaluated at det F = " +
+                           std::to_string(J) + " <= 0"));
+    const SymmetricTensor<2, dim> C    = right_cauchy_green(F);
+    const SymmetricTensor<2, dim> Cinv = invert(C);
+    const double                  lnJ  = std::log(J);
+    // I1 of the 3D tensor: plane strain adds C33 = 1
+    const double I1 = trace(C) + (dim == 2 ? 1.0 : 0.0);
+
+    MaterialState<dim> s;
+    s.S = mu * (Std::I - Cinv) + lambda * lnJ * Cinv;
+    // dS/dE = lambda C^-1 (x) C^-1 + 2 (mu - lambda ln J) I_{C^-1},
+    // (I_{C^-1})_ijkl = (C^-1_ik C^-1_jl + C^-1_il C^-1_jk) / 2
+    SymmetricTensor<4, dim> ICinv;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = i; j < dim; ++j)
+        for (unsigned int k = 0; k < dim; ++k)
+          for (unsigned int l = k; l < dim; ++l)
+            ICinv[i][j][k][l] =
+              0.5 * (Cinv[i][k] * Cinv[j][l] + Cinv[i][l] * Cinv[j][k]);
+    s.D = lambda * outer_product(Cinv, Cinv) + 2.0 * (mu - lambda * lnJ) * ICinv;
+    s.energy = 0.5 * mu * (I1 - 3.0 - 2.0 * lnJ) + 0.5 * lambda * lnJ * lnJ;
+    return s;
+  }
+
+  template <int dim>
+  std::string
+  NeoHookean<dim>::name() const
+  {
+    return "neo_hookean";
+  }
+
+  // -------------------------------------------------------------- factory
+  template <int dim>
+  std::unique_ptr<Material<dim>>
+  create_material(const Parameters::Material &p)
+  {
+    double lambda = p.lambda();
+    if (dim == 2 && p.plane_model == Parameters::PlaneModel::plane_stress)
+      lambda = 2.0 * lambda * p.mu() / (lambda + 2.0 * p.mu());
+    switch (p.law)
+      {
+        case Parameters::ConstitutiveLaw::st_venant_kirchhoff:
+          return std::make_unique<StVenantKirchhoff<dim>>(lambda, p.mu());
+        case Parameters::ConstitutiveLaw::neo_hookean:
+          return std::make_unique<NeoHookean<dim>>(lambda, p.mu());
+      }
+    AssertThrow(false, ExcInternalError());
+    return nullptr;
+  }
+
+  template class StVenantKirchhoff<2>;
+  template class StVenantKirchhoff<3>;
+  template class NeoHookean<2>;
+  template class NeoHookean<3>;
+  template std::unique_ptr<Material<2>>
+  create_material(const Parameters::Material &);
+  template std::unique_ptr<Material<3>>
+  create_material(const Parameters::Material &);
+} // namespace Suture

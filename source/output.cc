@@ -1,0 +1,195 @@
+#include <deal.II/base/data_out_base.h>
+
+#include <deal.II/numerics/data_out.h>
+
+#include <suture/output.h>
+#include <suture/parameters.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  void
+  prepare_run_directory(const std::string &directory)
+  {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    fs::create_directories(directory, error);
+    if (error || !fs::is_directory(directory))
+      throw InputError("output folder '" + directory +
+                       "' (parameters 'Output/Directory' and 'Output/Run "
+                       "name') cannot be created: " +
+                       (error ? error.message() : "not a directory") +
+                       ". Choose a writable folder.");
+    const fs::path probe = fs::path(directory) / ".write-test";
+    {
+      std::ofstream out(probe);
+      out << "x";
+      if (!out)
+        throw InputError("output folder '" + directory +
+                         "' (parameters 'Output/Directory' and 'Output/Run "
+                         "name') is not writable. Choose a writable folder.");
+    }
+    fs::remove(probe, error);
+  }
+
+  void
+  write_resolved_parameters(const ParameterHandler &prm,
+                            const std::string &     directory)
+  {
+    std::ofstream out(std::filesystem::path(directory) / "parameters.prm");
+    out << "# Resolved parameters of this run: every entry with the value "
+           "used.\n";
+    prm.print_parameters(out, ParameterHandler::Text);
+    AssertThrow(out, ExcIO());
+  }
+
+  // --------------------------------------------------------- OutputSeries
+  OutputSeries::OutputSeries(const std::string &directory,
+                             const std::string &base_name)
+    : directory(directory)
+    , base_name(base_name)
+  {}
+
+  template <int dim>
+  std::string
+  OutputSeries::write(
+    const DoFHandler<dim> &                            dof_handler,
+    const Vector<double> &                             displacement,
+    const std::vector<const DataPostprocessor<dim> *> &derived,
+    const unsigned int                                 increment,
+    const double                                       time,
+    const unsigned int                                 subdivisions)
+  {
+    namespace fs = std::filesystem;
+    DataOut<dim> data_out;
+    data_out.attach_dof_handler(dof_handler);
+    data_out.add_data_vector(
+      displacement,
+      std::vector<std::string>(dim, "displacement"),
+      DataOut<dim>::type_dof_data,
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+        dim, DataComponentInterpretation::component_is_part_of_vector));
+    for (const DataPostprocessor<dim> *p : derived)
+      data_out.add_data_vector(displacement, *p);
+    data_out.build_patches(subdivisions);
+
+    DataOutBase::VtkFlags flags;
+    flags.time  = time;
+    flags.cycle = increment;
+    data_out.set_flags(flags);
+
+    std::ostringstream name;
+    name << base_name << '-' << std::setw(4) << std::setfill('0') << increment
+         << ".vtu";
+    {
+      std::ofstream out(fs::path(directory) / name.str());
+      data_out.write_vtu(out);
+      AssertThrow(out, ExcIO());
+    }
+
+    // replace an earlier record of this increment (a restart) or append
+    bool replaced = false;
+    for (auto &r : times_and_names)
+      if (r.second == name.str())
+        {
+          r.first  = time;
+          replaced = true;
+        }
+    if (!replaced)
+      times_and_names.emplace_back(time, name.str());
+
+    const fs::path pvd = fs::path(directory) / (base_name + ".pvd");
+    const fs::path tmp = fs::path(directory) / (base_name + ".pvd.tmp");
+    {
+      std::ofstream out(tmp);
+      DataOutBase::write_pvd_record(out, times_and_names);
+      AssertThrow(out, ExcIO());
+    }
+    fs::rename(tmp, pvd);
+    return name.str();
+  }
+
+  const std::vector<std::pair<double, std::string>> &
+  OutputSeries::records() const
+  {
+    return times_and_names;
+  }
+
+  // ------------------------------------------------------------- RunTable
+  RunTable::RunTable(const std::string &file_name)
+    : file_name(file_name)
+  {}
+
+  void
+  RunTable::add(const std::string &key,
+                const double       value,
+                const unsigned int precision)
+  {
+    table.add_value(key, value);
+    table.set_precision(key, precision);
+    table.set_scientific(key, true);
+  }
+
+  void
+  RunTable::add(const std::string &key, const unsigned int value)
+  {
+    table.add_value(key, value);
+  }
+
+  void
+  RunTable::add(const std::string &key, const std::string &value)
+  {
+    table.add_value(key, value);
+  }
+
+  void
+  RunTable::write() const
+  {
+    const std::string tmp = file_name + ".tmp";
+    {
+      std::ofstream out(tmp);
+      table.write_text(out, TableHandler::table_with_separate_column_description);
+      AssertThrow(out, ExcIO());
+    }
+    std::filesystem::rename(tmp, file_name);
+  }
+
+  std::string
+  format_duration(const double seconds)
+  {
+    std::ostringstream s;
+    const long         t = std::lround(seconds);
+    if (t >= 3600)
+      s << t / 3600 << "h " << std::setw(2) << std::setfill('0')
+        << (t % 3600) / 60 << "m";
+    else if (t >= 60)
+      s << t / 60 << "m " << std::setw(2) << std::setfill('0') << t % 60
+        << "s";
+    else
+      s << std::fixed << std::setprecision(1) << seconds << "s";
+    return s.str();
+  }
+
+  template std::string
+  OutputSeries::write(const DoFHandler<2> &,
+                      const Vector<double> &,
+                      const std::vector<const DataPostprocessor<2> *> &,
+                      const unsigned int,
+                      const double,
+                      const unsigned int);
+  template std::string
+  OutputSeries::write(const DoFHandler<3> &,
+                      const Vector<double> &,
+                      const std::vector<const DataPostprocessor<3> *> &,
+                      const unsigned int,
+                      const double,
+                      const unsigned int);
+} // namespace Suture

@@ -1,0 +1,775 @@
+#include <deal.II/base/exceptions.h>
+
+#include <suture/parameters.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  InputError::InputError(const std::string &message)
+    : std::runtime_error(message)
+  {}
+
+  namespace
+  {
+    /** deal.II's multi-line exception text on one line. */
+    std::string
+    one_line(const std::string &text)
+    {
+      std::string s = std::regex_replace(text, std::regex("\\s+"), " ");
+      while (!s.empty() && s.back() == ' ')
+        s.pop_back();
+      while (!s.empty() && s.front() == ' ')
+        s.erase(s.begin());
+      return s;
+    }
+
+    template <typename Number>
+    std::string
+    to_string(const Number x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
+    /** Throws InputError for entry @p entry of @p section. */
+    [[noreturn]] void
+    reject(const std::string &section,
+           const std::string &entry,
+           const std::string &value,
+           const std::string &allowed)
+    {
+      throw InputError("parameter '" + section + "/" + entry + "' = " + value +
+                       " is not allowed: " + allowed);
+    }
+  } // namespace
+
+  namespace Parameters
+  {
+    // ------------------------------------------------------------ Geometry
+    void
+    Geometry::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Geometry");
+      {
+        prm.declare_entry("Dimension",
+                          "2",
+                          Patterns::Integer(2, 3),
+                          "Space dimension: 2 (plane section) or 3 (section "
+                          "extruded along z by the wound length).");
+        prm.declare_entry("Length",
+                          "0.10",
+                          Patterns::Double(0.0),
+                          "L: length of the tissue section along x. Units: m.");
+        prm.declare_entry("Height",
+                          "0.02",
+                          Patterns::Double(0.0),
+                          "H: thickness of the tissue section along y; the "
+                          "bottom is y = 0, the skin surface y = H. Units: m.");
+        prm.declare_entry("Notch depth",
+                          "0.015",
+                          Patterns::Double(0.0),
+                          "d: depth of the V-shaped wound; the apex is at "
+                          "(x_c, H - d). Must be < H. Units: m.");
+        prm.declare_entry("Wound centre",
+                          "0.05",
+                          Patterns::Double(0.0),
+                          "x_c: x coordinate of the apex of the V. Units: m.");
+        prm.declare_entry("Flank definition",
+                          "width",
+                          Patterns::Selection("width|angles"),
+                          "How the flanks are given: 'width' uses Opening "
+                          "width and Left share of opening; 'angles' uses the "
+                          "two flank angles.");
+        prm.declare_entry("Opening width",
+                          "0.01",
+                          Patterns::Double(0.0),
+                          "w: width of the wound at the top surface y = H "
+                          "(Flank definition = width). Units: m.");
+        prm.declare_entry("Left share of opening",
+                          "0.5",
+                          Patterns::Double(0.0, 1.0),
+                          "Fraction of w left of x_c: the left flank ends at "
+                          "x_c - share w, the right at x_c + (1 - share) w. "
+                          "0.5 is a symmetric V. Must be in (0, 1).");
+        prm.declare_entry("Left flank angle",
+                          "18.434948822922",
+                          Patterns::Double(0.0, 90.0),
+                          "Angle of the left flank from the vertical "
+                          "(Flank definition = angles), in (0, 90). Units: "
+                          "degrees.");
+        prm.declare_entry("Right flank angle",
+                          "18.434948822922",
+                          Patterns::Double(0.0, 90.0),
+                          "Angle of the right flank from the vertical "
+                          "(Flank definition = angles), in (0, 90). Units: "
+                          "degrees.");
+        prm.declare_entry("Wound length",
+                          "0.03",
+                          Patterns::Double(0.0),
+                          "Extent of the wound along z (Dimension = 3 only). "
+                          "Units: m.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Geometry::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Geometry");
+      {
+        dimension    = prm.get_integer("Dimension");
+        length       = prm.get_double("Length");
+        height       = prm.get_double("Height");
+        notch_depth  = prm.get_double("Notch depth");
+        wound_centre = prm.get_double("Wound centre");
+        flank_definition = prm.get("Flank definition") == "width" ?
+                             FlankDefinition::width :
+                             FlankDefinition::angles;
+        opening_width     = prm.get_double("Opening width");
+        left_share        = prm.get_double("Left share of opening");
+        left_flank_angle  = prm.get_double("Left flank angle");
+        right_flank_angle = prm.get_double("Right flank angle");
+        wound_length      = prm.get_double("Wound length");
+      }
+      prm.leave_subsection();
+    }
+
+    // ---------------------------------------------------------------- Mesh
+    void
+    Mesh::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Mesh");
+      {
+        prm.declare_entry("Generator",
+                          "builtin",
+                          Patterns::Selection("builtin|gmsh"),
+                          "'builtin': structured mapped quadrilateral blocks "
+                          "(no external tool). 'gmsh': mesh the .geo file "
+                          "given by 'Gmsh geometry file' with gmsh's API.");
+        prm.declare_entry("Elements along flank",
+                          "10",
+                          Patterns::Integer(1),
+                          "Element layers from the apex to the top surface "
+                          "(builtin). Must be a multiple of 'Stitches/Number "
+                          "of sites' so that every stitch site is a vertex.");
+        prm.declare_entry("Elements below apex",
+                          "4",
+                          Patterns::Integer(1),
+                          "Element layers through the thickness between the "
+                          "bottom and the apex (builtin).");
+        prm.declare_entry("Elements along half-length",
+                          "12",
+                          Patterns::Integer(1),
+                          "Elements along x on each side of the wound, from "
+                          "the side boundary to the wound (builtin).");
+        prm.declare_entry("Grading toward wound",
+                          "4",
+                          Patterns::Double(1.0),
+                          "Ratio of the largest element length along x (at "
+                          "the side boundary) to the smallest (at the wound); "
+                          "1 is uniform (builtin).");
+        prm.declare_entry("Gmsh geometry file",
+                          "v_wound.geo",
+                          Patterns::FileName(),
+                          "gmsh .geo file of the V-wound (Generator = gmsh); "
+                          "a relative path refers to the folder of this "
+                          "parameter file. Its physical curves carry the "
+                          "boundary ids, its DefineConstant[] values are "
+                          "overridden by the Geometry section.");
+        prm.declare_entry("Gmsh size at wound",
+                          "0.0015",
+                          Patterns::Double(0.0),
+                          "Target element size at the flanks (gmsh). "
+                          "Units: m.");
+        prm.declare_entry("Gmsh size far",
+                          "0.005",
+                          Patterns::Double(0.0),
+                          "Target element size at the side boundaries (gmsh). "
+                          "Units: m.");
+        prm.declare_entry("Elements along wound length",
+                          "4",
+                          Patterns::Integer(1),
+                          "Element layers along z (Dimension = 3 only).");
+        prm.declare_entry("Global refinements",
+                          "0",
+                          Patterns::Integer(0, 12),
+                          "Uniform refinements of the coarse mesh; each "
+                          "halves the element size and keeps the stitch "
+                          "sites vertices.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Mesh::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Mesh");
+      {
+        generator = prm.get("Generator") == "builtin" ? MeshGenerator::builtin :
+                                                        MeshGenerator::gmsh;
+        elements_along_flank        = prm.get_integer("Elements along flank");
+        elements_below_apex         = prm.get_integer("Elements below apex");
+        elements_along_half_length  = prm.get_integer("Elements along half-length");
+        grading                     = prm.get_double("Grading toward wound");
+        gmsh_file                   = prm.get("Gmsh geometry file");
+        gmsh_size_at_wound          = prm.get_double("Gmsh size at wound");
+        gmsh_size_far               = prm.get_double("Gmsh size far");
+        elements_along_wound_length = prm.get_integer("Elements along wound length");
+        global_refinements          = prm.get_integer("Global refinements");
+      }
+      prm.leave_subsection();
+    }
+
+    // ------------------------------------------------------- FiniteElement
+    unsigned int
+    FiniteElement::n_quadrature_points_1d() const
+    {
+      return quadrature_order > 0 ? quadrature_order : polynomial_degree + 1;
+    }
+
+    void
+    FiniteElement::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Finite element");
+      {
+        prm.declare_entry("Polynomial degree",
+                          "1",
+                          Patterns::Integer(1, 4),
+                          "Degree p of the continuous Lagrange elements "
+                          "(Q1, Q2, ...) for the displacement.");
+        prm.declare_entry("Quadrature order",
+                          "0",
+                          Patterns::Integer(0, 8),
+                          "Gauss points per direction; 0 chooses p + 1.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    FiniteElement::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Finite element");
+      {
+        polynomial_degree = prm.get_integer("Polynomial degree");
+        quadrature_order  = prm.get_integer("Quadrature order");
+      }
+      prm.leave_subsection();
+    }
+
+    // ------------------------------------------------------------ Material
+    double
+    Material::lambda() const
+    {
+      return youngs_modulus * poissons_ratio /
+             ((1.0 + poissons_ratio) * (1.0 - 2.0 * poissons_ratio));
+    }
+
+    double
+    Material::mu() const
+    {
+      return youngs_modulus / (2.0 * (1.0 + poissons_ratio));
+    }
+
+    void
+    Material::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Material");
+      {
+        prm.declare_entry("Constitutive law",
+                          "neo_hookean",
+                          Patterns::Selection(
+                            "st_venant_kirchhoff|neo_hookean"),
+                          "'st_venant_kirchhoff': S = D E with constant "
+                          "isotropic D, the seed paper's incremental Hooke "
+                          "law (eq. 8). 'neo_hookean': W = mu/2 (I1 - 3 - "
+                          "2 ln J) + lambda/2 (ln J)^2. Both use the Lame "
+                          "constants of E and nu.");
+        prm.declare_entry("Young's modulus",
+                          "1e6",
+                          Patterns::Double(0.0),
+                          "E, small-strain Young's modulus of the tissue. "
+                          "Units: Pa.");
+        prm.declare_entry("Poisson's ratio",
+                          "0.4",
+                          Patterns::Double(-1.0, 0.5),
+                          "nu, small-strain Poisson's ratio, in (-1, 0.5).");
+        prm.declare_entry("Plane model",
+                          "plane_strain",
+                          Patterns::Selection("plane_strain|plane_stress"),
+                          "2D assumption: plane strain (E33 = 0) or plane "
+                          "stress (S33 = 0).");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Material::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Material");
+      {
+        law = prm.get("Constitutive law") == "neo_hookean" ?
+                ConstitutiveLaw::neo_hookean :
+                ConstitutiveLaw::st_venant_kirchhoff;
+        youngs_modulus = prm.get_double("Young's modulus");
+        poissons_ratio = prm.get_double("Poisson's ratio");
+        plane_model    = prm.get("Plane model") == "plane_strain" ?
+                           PlaneModel::plane_strain :
+                           PlaneModel::plane_stress;
+      }
+      prm.leave_subsection();
+    }
+
+    // ------------------------------------------------------------ Stitches
+    std::vector<unsigned int>
+    Stitches::sequence() const
+    {
+      std::vector<unsigned int> s;
+      switch (order)
+        {
+          case InsertionOrder::bottom_up:
+            for (unsigned int k = 1; k <= n_inserted; ++k)
+              s.push_back(k);
+            break;
+          case InsertionOrder::top_down:
+            for (unsigned int k = 0; k < n_inserted; ++k)
+              s.push_back(n_sites - k);
+            break;
+          case InsertionOrder::custom:
+            s = custom_order;
+            break;
+        }
+      return s;
+    }
+
+    void
+    Stitches::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Stitches");
+      {
+        prm.declare_entry("Number of sites",
+                          "10",
+                          Patterns::Integer(1, 100),
+                          "n: stitch sites per flank, at reference heights "
+                          "y_k = (H - d) + k d / n, k = 1..n (k = n is the "
+                          "top corner of the flank).");
+        prm.declare_entry("Stitches inserted",
+                          "7",
+                          Patterns::Integer(0, 100),
+                          "How many stitches are tied (bottom_up: sites "
+                          "1..m; top_down: sites n..n-m+1). Ignored for a "
+                          "custom order.");
+        prm.declare_entry("Insertion order",
+                          "bottom_up",
+                          Patterns::Selection("bottom_up|top_down|custom"),
+                          "Order in which the stitches are tied.");
+        prm.declare_entry("Custom order",
+                          "",
+                          Patterns::List(Patterns::Integer(1, 100), 0),
+                          "Comma-separated site indices, tied in this order "
+                          "(Insertion order = custom), e.g. 4, 1, 7.");
+        prm.declare_entry("Increments per stitch",
+                          "4",
+                          Patterns::Integer(1, 10000),
+                          "Load increments over which each stitch is pulled "
+                          "closed.");
+        prm.declare_entry("Bite width",
+                          "0",
+                          Patterns::Double(0.0),
+                          "Length of flank each stitch grips, centred at its "
+                          "site; 0 ties single node pairs (mesh-dependent in "
+                          "2D). Units: m.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Stitches::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Stitches");
+      {
+        n_sites    = prm.get_integer("Number of sites");
+        n_inserted = prm.get_integer("Stitches inserted");
+        const std::string o = prm.get("Insertion order");
+        order = o == "bottom_up" ? InsertionOrder::bottom_up :
+                o == "top_down"  ? InsertionOrder::top_down :
+                                   InsertionOrder::custom;
+        custom_order.clear();
+        for (const auto &item :
+             Utilities::split_string_list(prm.get("Custom order")))
+          custom_order.push_back(Utilities::string_to_int(item));
+        increments_per_stitch = prm.get_integer("Increments per stitch");
+        bite_width            = prm.get_double("Bite width");
+      }
+      prm.leave_subsection();
+    }
+
+    // -------------------------------------------------- BoundaryConditions
+    namespace
+    {
+      SideSupport
+      parse_support(const std::string &s)
+      {
+        return s == "roller" ? SideSupport::roller :
+               s == "clamped" ? SideSupport::clamped :
+                                SideSupport::free;
+      }
+    } // namespace
+
+    void
+    BoundaryConditions::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Boundary conditions");
+      {
+        prm.declare_entry("Bottom",
+                          "clamped",
+                          Patterns::Selection("clamped|roller|free"),
+                          "Bottom y = 0 (boundary id 0): 'clamped' u = 0; "
+                          "'roller' u_y = 0; 'free' traction free.");
+        prm.declare_entry("Sides",
+                          "roller",
+                          Patterns::Selection("roller|clamped|free"),
+                          "Sides x = 0 and x = L (ids 1, 2): 'roller' u_x = "
+                          "0 with u_y free (the seed paper); 'clamped' u = "
+                          "0; 'free' traction free.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    BoundaryConditions::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Boundary conditions");
+      {
+        bottom = parse_support(prm.get("Bottom"));
+        sides  = parse_support(prm.get("Sides"));
+      }
+      prm.leave_subsection();
+    }
+
+    // -------------------------------------------------------------- Solver
+    void
+    Solver::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      {
+        prm.declare_entry("Solution mode",
+                          "newton",
+                          Patterns::Selection("newton|incremental"),
+                          "'newton': Newton-Raphson equilibrium iterations "
+                          "in every increment. 'incremental': the seed "
+                          "paper's scheme, one linear solve of the "
+                          "incremental equations (eq. 7, 8) per increment.");
+        prm.declare_entry("Relative residual tolerance",
+                          "1e-8",
+                          Patterns::Double(0.0, 1.0),
+                          "Newton stops when |r| <= this times the first "
+                          "residual of the increment (or the absolute one).");
+        prm.declare_entry("Absolute residual tolerance",
+                          "1e-10",
+                          Patterns::Double(0.0),
+                          "Newton stops when |r| <= this. Units: N.");
+        prm.declare_entry("Update tolerance",
+                          "1e-8",
+                          Patterns::Double(0.0, 1.0),
+                          "Newton also needs |du| <= this times |u|.");
+        prm.declare_entry("Max Newton iterations",
+                          "25",
+                          Patterns::Integer(1, 1000),
+                          "Newton iterations per increment before the "
+                          "increment fails.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Solver::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      {
+        mode = prm.get("Solution mode") == "newton" ? SolutionMode::newton :
+                                                      SolutionMode::incremental;
+        residual_tolerance_relative =
+          prm.get_double("Relative residual tolerance");
+        residual_tolerance_absolute =
+          prm.get_double("Absolute residual tolerance");
+        update_tolerance      = prm.get_double("Update tolerance");
+        max_newton_iterations = prm.get_integer("Max Newton iterations");
+      }
+      prm.leave_subsection();
+    }
+
+    // -------------------------------------------------------------- Output
+    std::string
+    Output::run_directory() const
+    {
+      return (std::filesystem::path(directory) / run_name).string();
+    }
+
+    void
+    Output::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      {
+        prm.declare_entry("Directory",
+                          "output",
+                          Patterns::DirectoryName(),
+                          "Folder for all runs, relative to the working "
+                          "directory; results go to <Directory>/<Run name>/.");
+        prm.declare_entry("Run name",
+                          "v_wound",
+                          Patterns::Anything(),
+                          "Name of this run's folder; letters, digits, '_', "
+                          "'-' and '.' only.");
+        prm.declare_entry("Verbosity",
+                          "normal",
+                          Patterns::Selection("quiet|normal|verbose"),
+                          "'quiet': errors and the final summary; 'normal': "
+                          "a progress line per increment; 'verbose': also "
+                          "Newton iterations and mesh details.");
+        prm.declare_entry("Test mode",
+                          "false",
+                          Patterns::Bool(),
+                          "Print only deterministic quantities (no timings, "
+                          "no paths), for the test suite.");
+        prm.declare_entry("Write VTU",
+                          "true",
+                          Patterns::Bool(),
+                          "Write one .vtu per increment and the .pvd record.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Output::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      {
+        directory = prm.get("Directory");
+        run_name  = prm.get("Run name");
+        const std::string v = prm.get("Verbosity");
+        verbosity           = v == "quiet"  ? Verbosity::quiet :
+                              v == "normal" ? Verbosity::normal :
+                                              Verbosity::verbose;
+        test_mode           = prm.get_bool("Test mode");
+        write_vtu           = prm.get_bool("Write VTU");
+      }
+      prm.leave_subsection();
+    }
+
+    // ------------------------------------------------------- AllParameters
+    void
+    AllParameters::declare_parameters(ParameterHandler &prm)
+    {
+      Geometry::declare_parameters(prm);
+      Mesh::declare_parameters(prm);
+      FiniteElement::declare_parameters(prm);
+      Material::declare_parameters(prm);
+      Stitches::declare_parameters(prm);
+      BoundaryConditions::declare_parameters(prm);
+      Solver::declare_parameters(prm);
+      Output::declare_parameters(prm);
+    }
+
+    void
+    AllParameters::parse_parameters(ParameterHandler &prm)
+    {
+      geometry.parse_parameters(prm);
+      mesh.parse_parameters(prm);
+      finite_element.parse_parameters(prm);
+      material.parse_parameters(prm);
+      stitches.parse_parameters(prm);
+      boundary_conditions.parse_parameters(prm);
+      solver.parse_parameters(prm);
+      output.parse_parameters(prm);
+    }
+
+    std::string
+    AllParameters::resolve_path(const std::string &file) const
+    {
+      const std::filesystem::path p(file);
+      if (p.is_absolute() || input_directory.empty())
+        return p.string();
+      return (std::filesystem::path(input_directory) / p).string();
+    }
+
+    void
+    AllParameters::validate() const
+    {
+      const Geometry &g = geometry;
+      if (!(g.length > 0))
+        reject("Geometry", "Length", to_string(g.length), "must be > 0");
+      if (!(g.height > 0))
+        reject("Geometry", "Height", to_string(g.height), "must be > 0");
+      if (!(g.notch_depth > 0 && g.notch_depth < g.height))
+        reject("Geometry",
+               "Notch depth",
+               to_string(g.notch_depth),
+               "must lie in (0, Height = " + to_string(g.height) + ")");
+
+      double wl = 0, wr = 0;
+      if (g.flank_definition == FlankDefinition::width)
+        {
+          if (!(g.opening_width > 0))
+            reject("Geometry",
+                   "Opening width",
+                   to_string(g.opening_width),
+                   "must be > 0");
+          if (!(g.left_share > 0 && g.left_share < 1))
+            reject("Geometry",
+                   "Left share of opening",
+                   to_string(g.left_share),
+                   "must lie in (0, 1)");
+          wl = g.left_share * g.opening_width;
+          wr = (1 - g.left_share) * g.opening_width;
+        }
+      else
+        {
+          for (const auto &[name, a] :
+               {std::make_pair("Left flank angle", g.left_flank_angle),
+                std::make_pair("Right flank angle", g.right_flank_angle)})
+            if (!(a > 0 && a < 90))
+              reject("Geometry", name, to_string(a), "must lie in (0, 90)");
+          wl = g.notch_depth * std::tan(g.left_flank_angle * M_PI / 180);
+          wr = g.notch_depth * std::tan(g.right_flank_angle * M_PI / 180);
+        }
+      if (!(g.wound_centre - wl > 0 && g.wound_centre + wr < g.length))
+        reject("Geometry",
+               "Wound centre",
+               to_string(g.wound_centre),
+               "the opening [" + to_string(g.wound_centre - wl) + ", " +
+                 to_string(g.wound_centre + wr) +
+                 "] must lie inside (0, Length = " + to_string(g.length) +
+                 ")");
+      if (g.dimension == 3 && !(g.wound_length > 0))
+        reject("Geometry",
+               "Wound length",
+               to_string(g.wound_length),
+               "must be > 0 in 3D");
+
+      if (mesh.generator == MeshGenerator::builtin &&
+          mesh.elements_along_flank % stitches.n_sites != 0)
+        reject("Mesh",
+               "Elements along flank",
+               to_string(mesh.elements_along_flank),
+               "must be a multiple of 'Stitches/Number of sites' = " +
+                 to_string(stitches.n_sites) +
+                 " so that every stitch site is a vertex");
+      if (mesh.generator == MeshGenerator::gmsh)
+        {
+          const std::string geo = resolve_path(mesh.gmsh_file);
+          if (!std::ifstream(geo))
+            reject("Mesh",
+                   "Gmsh geometry file",
+                   mesh.gmsh_file,
+                   "cannot read '" + geo + "' (a relative path refers to "
+                   "the folder of the parameter file)");
+          if (!(mesh.gmsh_size_far >= mesh.gmsh_size_at_wound))
+            reject("Mesh",
+                   "Gmsh size far",
+                   to_string(mesh.gmsh_size_far),
+                   "must be >= 'Gmsh size at wound' = " +
+                     to_string(mesh.gmsh_size_at_wound));
+        }
+
+      const double nu = material.poissons_ratio;
+      if (!(nu > -1.0 && nu < 0.5))
+        reject("Material",
+               "Poisson's ratio",
+               to_string(nu),
+               "must lie in (-1, 0.5); 0.5 (incompressible) needs a mixed "
+               "formulation");
+      if (material.plane_model == PlaneModel::plane_stress &&
+          material.law != ConstitutiveLaw::st_venant_kirchhoff &&
+          geometry.dimension == 2)
+        reject("Material",
+               "Plane model",
+               "plane_stress",
+               "is available with 'Constitutive law = st_venant_kirchhoff' "
+               "only; use plane_strain");
+      if (!(material.youngs_modulus > 0))
+        reject("Material",
+               "Young's modulus",
+               to_string(material.youngs_modulus),
+               "must be > 0");
+
+      const Stitches &s = stitches;
+      if (s.order != InsertionOrder::custom && s.n_inserted > s.n_sites)
+        reject("Stitches",
+               "Stitches inserted",
+               to_string(s.n_inserted),
+               "must be <= 'Number of sites' = " + to_string(s.n_sites));
+      if (s.order == InsertionOrder::custom)
+        {
+          std::vector<bool> seen(s.n_sites + 1, false);
+          for (const unsigned int k : s.custom_order)
+            {
+              if (k > s.n_sites)
+                reject("Stitches",
+                       "Custom order",
+                       to_string(k),
+                       "site indices must lie in 1.." + to_string(s.n_sites));
+              if (seen[k])
+                reject("Stitches",
+                       "Custom order",
+                       to_string(k),
+                       "each site may be tied once only");
+              seen[k] = true;
+            }
+        }
+      if (!(s.bite_width >= 0 && s.bite_width < g.notch_depth / s.n_sites))
+        reject("Stitches",
+               "Bite width",
+               to_string(s.bite_width),
+               "must lie in [0, flank height / Number of sites = " +
+                 to_string(g.notch_depth / s.n_sites) + ") measured along y");
+
+      if (!std::regex_match(output.run_name, std::regex("[A-Za-z0-9_.-]+")) ||
+          output.run_name == "." || output.run_name == "..")
+        reject("Output",
+               "Run name",
+               "'" + output.run_name + "'",
+               "use letters, digits, '_', '-' and '.' only");
+      if (output.directory.empty())
+        reject("Output", "Directory", "''", "must not be empty");
+    }
+
+    AllParameters
+    read(const std::string &filename, ParameterHandler &prm)
+    {
+      AllParameters::declare_parameters(prm);
+
+      if (!std::filesystem::is_regular_file(filename) ||
+          !std::ifstream(filename))
+        throw InputError("parameter file '" + filename +
+                         "' cannot be read: no such readable file. Usage: "
+                         "suture <file.prm>; the files in parameters/ are "
+                         "examples.");
+      try
+        {
+          prm.parse_input(filename, "", false, false);
+        }
+      catch (const ExceptionBase &e)
+        {
+          std::ostringstream info;
+          e.print_info(info);
+          throw InputError("in parameter file '" + filename +
+                           "': " + one_line(info.str()));
+        }
+
+      AllParameters p;
+      p.input_directory =
+        std::filesystem::path(filename).parent_path().string();
+      p.parse_parameters(prm);
+      p.validate();
+      return p;
+    }
+  } // namespace Parameters
+} // namespace Suture
