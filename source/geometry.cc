@@ -1,7 +1,5 @@
 #include <deal.II/base/quadrature_lib.h>
-
 #include <deal.II/fe/mapping_q1.h>
-
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
@@ -9,13 +7,13 @@
 #include <suture/geometry.h>
 
 #include <gmsh.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
-#include <unistd.h>
 
 namespace Suture
 {
@@ -186,9 +184,9 @@ namespace Suture
   } // namespace
 
   void
-  make_builtin_mesh(const VWound &          g,
+  make_builtin_mesh(const VWound           &g,
                     const Parameters::Mesh &mesh,
-                    Triangulation<2> &      tria)
+                    Triangulation<2>       &tria)
   {
     const unsigned int nx = mesh.elements_along_half_length;
     const unsigned int m  = mesh.elements_along_flank;
@@ -197,7 +195,7 @@ namespace Suture
                 ExcMessage("Elements along flank must be a multiple of the "
                            "number of stitch sites"));
 
-    const std::vector<double> t = graded_columns(nx, mesh.grading);
+    const std::vector<double> t      = graded_columns(nx, mesh.grading);
     const double              y_apex = g.height - g.depth;
 
     std::vector<Point<2>> vertices;
@@ -210,24 +208,22 @@ namespace Suture
         const double y = y_apex * j / nb;
         for (unsigned int c = 0; c <= 2 * nx; ++c)
           {
-            const double x = c <= nx ?
-                               t[c] * g.centre :
-                               g.centre + (1.0 - t[2 * nx - c]) *
-                                            (g.length - g.centre);
+            const double x = c <= nx ? t[c] * g.centre :
+                                       g.centre + (1.0 - t[2 * nx - c]) *
+                                                    (g.length - g.centre);
             vertices.emplace_back(x, y);
           }
       }
     // upper blocks: rows k = 1..m through the flank, columns i = 0..nx;
     // left: i = nx on the flank; right: i = 0 on the flank
     const unsigned int n_lower = vertices.size();
-    const auto         upper   = [&](const Flank        f,
-                           const unsigned int k,
-                           const unsigned int i) {
-      if (k == 0)
-        return f == Flank::left ? lower(nb, i) : lower(nb, nx + i);
-      return n_lower + ((f == Flank::left ? 0 : 1) * m + (k - 1)) * (nx + 1) +
-             i;
-    };
+    const auto         upper =
+      [&](const Flank f, const unsigned int k, const unsigned int i) {
+        if (k == 0)
+          return f == Flank::left ? lower(nb, i) : lower(nb, nx + i);
+        return n_lower + ((f == Flank::left ? 0 : 1) * m + (k - 1)) * (nx + 1) +
+               i;
+      };
     for (const Flank f : {Flank::left, Flank::right})
       for (unsigned int k = 1; k <= m; ++k)
         {
@@ -243,7 +239,7 @@ namespace Suture
         }
 
     std::vector<CellData<2>> cells;
-    const auto add_cell = [&](const unsigned int v0,
+    const auto               add_cell = [&](const unsigned int v0,
                               const unsigned int v1,
                               const unsigned int v2,
                               const unsigned int v3) {
@@ -273,10 +269,10 @@ namespace Suture
 
   // ------------------------------------------------------------ gmsh mesh
   void
-  make_gmsh_mesh(const VWound &          g,
+  make_gmsh_mesh(const VWound           &g,
                  const Parameters::Mesh &mesh,
-                 const std::string &     geo_file,
-                 Triangulation<2> &      tria)
+                 const std::string      &geo_file,
+                 Triangulation<2>       &tria)
   {
     AssertThrow(std::ifstream(geo_file),
                 ExcMessage("cannot read gmsh geometry file '" + geo_file +
@@ -331,17 +327,13 @@ namespace Suture
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary())
           AssertThrow(face->boundary_id() == g.classify(face->center()),
-                      ExcMessage("gmsh file '" + geo_file +
-                                 "': boundary face at (" +
-                                 Utilities::to_string(face->center()[0]) +
-                                 ", " +
-                                 Utilities::to_string(face->center()[1]) +
-                                 ") has id " +
-                                 std::to_string(face->boundary_id()) +
-                                 ", its position says '" +
-                                 BoundaryIds::name(
-                                   g.classify(face->center())) +
-                                 "'"));
+                      ExcMessage(
+                        "gmsh file '" + geo_file + "': boundary face at (" +
+                        Utilities::to_string(face->center()[0]) + ", " +
+                        Utilities::to_string(face->center()[1]) + ") has id " +
+                        std::to_string(face->boundary_id()) +
+                        ", its position says '" +
+                        BoundaryIds::name(g.classify(face->center())) + "'"));
   }
 
   // ------------------------------------------------------------ make_mesh
@@ -349,7 +341,7 @@ namespace Suture
   {
     void
     make_coarse_section(const Parameters::AllParameters &p,
-                        Triangulation<2> &               tria)
+                        Triangulation<2>                &tria)
     {
       const VWound g(p.geometry, p.stitches.n_sites);
       if (p.mesh.generator == Parameters::MeshGenerator::builtin)

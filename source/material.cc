@@ -1,5 +1,4 @@
 #include <deal.II/base/exceptions.h>
-
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
 #include <suture/material.h>
@@ -32,7 +31,7 @@ namespace Suture
   MaterialState<dim>
   StVenantKirchhoff<dim>::evaluate(const Tensor<2, dim> &F) const
   {
-    using Std = Physics::Elasticity::StandardTensors<dim>;
+    using Std                       = Physics::Elasticity::StandardTensors<dim>;
     const SymmetricTensor<2, dim> E = 0.5 * (right_cauchy_green(F) - Std::I);
     MaterialState<dim>            s;
     s.S      = lambda * trace(E) * Std::I + 2.0 * mu * E;
@@ -81,7 +80,8 @@ namespace Suture
           for (unsigned int l = k; l < dim; ++l)
             ICinv[i][j][k][l] =
               0.5 * (Cinv[i][k] * Cinv[j][l] + Cinv[i][l] * Cinv[j][k]);
-    s.D = lambda * outer_product(Cinv, Cinv) + 2.0 * (mu - lambda * lnJ) * ICinv;
+    s.D =
+      lambda * outer_product(Cinv, Cinv) + 2.0 * (mu - lambda * lnJ) * ICinv;
     s.energy = 0.5 * mu * (I1 - 3.0 - 2.0 * lnJ) + 0.5 * lambda * lnJ * lnJ;
     return s;
   }

@@ -1,5 +1,4 @@
 #include <deal.II/base/data_out_base.h>
-
 #include <deal.II/numerics/data_out.h>
 
 #include <suture/output.h>
@@ -42,7 +41,7 @@ namespace Suture
 
   void
   write_resolved_parameters(const ParameterHandler &prm,
-                            const std::string &     directory)
+                            const std::string      &directory)
   {
     std::ofstream out(std::filesystem::path(directory) / "parameters.prm");
     out << "# Resolved parameters of this run: every entry with the value "
@@ -61,8 +60,8 @@ namespace Suture
   template <int dim>
   std::string
   OutputSeries::write(
-    const DoFHandler<dim> &                            dof_handler,
-    const Vector<double> &                             displacement,
+    const DoFHandler<dim>                             &dof_handler,
+    const Vector<double>                              &displacement,
     const std::vector<const DataPostprocessor<dim> *> &derived,
     const unsigned int                                 increment,
     const double                                       time,
@@ -156,7 +155,8 @@ namespace Suture
     const std::string tmp = file_name + ".tmp";
     {
       std::ofstream out(tmp);
-      table.write_text(out, TableHandler::table_with_separate_column_description);
+      table.write_text(out,
+                       TableHandler::table_with_separate_column_description);
       AssertThrow(out, ExcIO());
     }
     std::filesystem::rename(tmp, file_name);
@@ -171,8 +171,7 @@ namespace Suture
       s << t / 3600 << "h " << std::setw(2) << std::setfill('0')
         << (t % 3600) / 60 << "m";
     else if (t >= 60)
-      s << t / 60 << "m " << std::setw(2) << std::setfill('0') << t % 60
-        << "s";
+      s << t / 60 << "m " << std::setw(2) << std::setfill('0') << t % 60 << "s";
     else
       s << std::fixed << std::setprecision(1) << seconds << "s";
     return s.str();

@@ -125,14 +125,14 @@ namespace Suture
     {
       prm.enter_subsection("Geometry");
       {
-        dimension    = prm.get_integer("Dimension");
-        length       = prm.get_double("Length");
-        height       = prm.get_double("Height");
-        notch_depth  = prm.get_double("Notch depth");
-        wound_centre = prm.get_double("Wound centre");
-        flank_definition = prm.get("Flank definition") == "width" ?
-                             FlankDefinition::width :
-                             FlankDefinition::angles;
+        dimension         = prm.get_integer("Dimension");
+        length            = prm.get_double("Length");
+        height            = prm.get_double("Height");
+        notch_depth       = prm.get_double("Notch depth");
+        wound_centre      = prm.get_double("Wound centre");
+        flank_definition  = prm.get("Flank definition") == "width" ?
+                              FlankDefinition::width :
+                              FlankDefinition::angles;
         opening_width     = prm.get_double("Opening width");
         left_share        = prm.get_double("Left share of opening");
         left_flank_angle  = prm.get_double("Left flank angle");
@@ -215,15 +215,17 @@ namespace Suture
       {
         generator = prm.get("Generator") == "builtin" ? MeshGenerator::builtin :
                                                         MeshGenerator::gmsh;
-        elements_along_flank        = prm.get_integer("Elements along flank");
-        elements_below_apex         = prm.get_integer("Elements below apex");
-        elements_along_half_length  = prm.get_integer("Elements along half-length");
-        grading                     = prm.get_double("Grading toward wound");
-        gmsh_file                   = prm.get("Gmsh geometry file");
-        gmsh_size_at_wound          = prm.get_double("Gmsh size at wound");
-        gmsh_size_far               = prm.get_double("Gmsh size far");
-        elements_along_wound_length = prm.get_integer("Elements along wound length");
-        global_refinements          = prm.get_integer("Global refinements");
+        elements_along_flank = prm.get_integer("Elements along flank");
+        elements_below_apex  = prm.get_integer("Elements below apex");
+        elements_along_half_length =
+          prm.get_integer("Elements along half-length");
+        grading            = prm.get_double("Grading toward wound");
+        gmsh_file          = prm.get("Gmsh geometry file");
+        gmsh_size_at_wound = prm.get_double("Gmsh size at wound");
+        gmsh_size_far      = prm.get_double("Gmsh size far");
+        elements_along_wound_length =
+          prm.get_integer("Elements along wound length");
+        global_refinements = prm.get_integer("Global refinements");
       }
       prm.leave_subsection();
     }
@@ -315,9 +317,9 @@ namespace Suture
     {
       prm.enter_subsection("Material");
       {
-        law = prm.get("Constitutive law") == "neo_hookean" ?
-                ConstitutiveLaw::neo_hookean :
-                ConstitutiveLaw::st_venant_kirchhoff;
+        law            = prm.get("Constitutive law") == "neo_hookean" ?
+                           ConstitutiveLaw::neo_hookean :
+                           ConstitutiveLaw::st_venant_kirchhoff;
         youngs_modulus = prm.get_double("Young's modulus");
         poissons_ratio = prm.get_double("Poisson's ratio");
         plane_model    = prm.get("Plane model") == "plane_strain" ?
@@ -395,12 +397,12 @@ namespace Suture
     {
       prm.enter_subsection("Stitches");
       {
-        n_sites    = prm.get_integer("Number of sites");
-        n_inserted = prm.get_integer("Stitches inserted");
+        n_sites             = prm.get_integer("Number of sites");
+        n_inserted          = prm.get_integer("Stitches inserted");
         const std::string o = prm.get("Insertion order");
-        order = o == "bottom_up" ? InsertionOrder::bottom_up :
-                o == "top_down"  ? InsertionOrder::top_down :
-                                   InsertionOrder::custom;
+        order               = o == "bottom_up" ? InsertionOrder::bottom_up :
+                              o == "top_down"  ? InsertionOrder::top_down :
+                                                 InsertionOrder::custom;
         custom_order.clear();
         for (const auto &item :
              Utilities::split_string_list(prm.get("Custom order")))
@@ -417,7 +419,7 @@ namespace Suture
       SideSupport
       parse_support(const std::string &s)
       {
-        return s == "roller" ? SideSupport::roller :
+        return s == "roller"  ? SideSupport::roller :
                s == "clamped" ? SideSupport::clamped :
                                 SideSupport::free;
       }
@@ -552,8 +554,8 @@ namespace Suture
     {
       prm.enter_subsection("Output");
       {
-        directory = prm.get("Directory");
-        run_name  = prm.get("Run name");
+        directory           = prm.get("Directory");
+        run_name            = prm.get("Run name");
         const std::string v = prm.get("Verbosity");
         verbosity           = v == "quiet"  ? Verbosity::quiet :
                               v == "normal" ? Verbosity::normal :
@@ -646,8 +648,7 @@ namespace Suture
                to_string(g.wound_centre),
                "the opening [" + to_string(g.wound_centre - wl) + ", " +
                  to_string(g.wound_centre + wr) +
-                 "] must lie inside (0, Length = " + to_string(g.length) +
-                 ")");
+                 "] must lie inside (0, Length = " + to_string(g.length) + ")");
       if (g.dimension == 3 && !(g.wound_length > 0))
         reject("Geometry",
                "Wound length",
@@ -669,8 +670,9 @@ namespace Suture
             reject("Mesh",
                    "Gmsh geometry file",
                    mesh.gmsh_file,
-                   "cannot read '" + geo + "' (a relative path refers to "
-                   "the folder of the parameter file)");
+                   "cannot read '" + geo +
+                     "' (a relative path refers to "
+                     "the folder of the parameter file)");
           if (!(mesh.gmsh_size_far >= mesh.gmsh_size_at_wound))
             reject("Mesh",
                    "Gmsh size far",

@@ -48,7 +48,7 @@ namespace Suture
   void
   StressPostprocessor<dim>::evaluate_vector_field(
     const DataPostprocessorInputs::Vector<dim> &inputs,
-    std::vector<Vector<double>> &               computed) const
+    std::vector<Vector<double>>                &computed) const
   {
     const unsigned int n_points = inputs.solution_gradients.size();
     for (unsigned int q = 0; q < n_points; ++q)
@@ -71,7 +71,7 @@ namespace Suture
           for (unsigned int j = 0; j < dim; ++j)
             out[1 + i * dim + j] = sigma[i][j];
 
-        const auto eig = eigenvectors(sigma); // sorted, largest first
+        const auto eig     = eigenvectors(sigma); // sorted, largest first
         out[1 + dim * dim] = eig[0].first;
         for (unsigned int i = 0; i < dim; ++i)
           out[2 + dim * dim + i] = eig[0].first * eig[0].second[i];

@@ -1,12 +1,9 @@
 #include <deal.II/base/function.h>
 #include <deal.II/base/utilities.h>
-
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
-
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values_extractors.h>
-
 #include <deal.II/numerics/vector_tools.h>
 
 #include <suture/postprocess.h>
@@ -46,7 +43,7 @@ namespace Suture
   // ---------------------------------------------------------------- Solid
   template <int dim>
   Solid<dim>::Solid(const Parameters::AllParameters &parameters,
-                    const ParameterHandler &         prm)
+                    const ParameterHandler          &prm)
     : parameters(parameters)
     , prm(prm)
     , test_mode(parameters.output.test_mode)
@@ -55,8 +52,8 @@ namespace Suture
     , vout(std::cout,
            parameters.output.verbosity == Parameters::Verbosity::verbose)
     , timer(pcout,
-            test_mode || parameters.output.verbosity ==
-                           Parameters::Verbosity::quiet ?
+            test_mode ||
+                parameters.output.verbosity == Parameters::Verbosity::quiet ?
               TimerOutput::never :
               TimerOutput::summary,
             TimerOutput::wall_times)
@@ -100,8 +97,8 @@ namespace Suture
     DoFRenumbering::Cuthill_McKee(dof_handler);
     solution.reinit(dof_handler.n_dofs());
     make_constraints();
-    pcout << "Finite element: " << fe.get_name() << ", "
-          << dof_handler.n_dofs() << " DoFs, " << quadrature.size()
+    pcout << "Finite element: " << fe.get_name() << ", " << dof_handler.n_dofs()
+          << " DoFs, " << quadrature.size()
           << " quadrature points per cell, law " << material->name()
           << std::endl;
   }
@@ -114,14 +111,14 @@ namespace Suture
     DoFTools::make_hanging_node_constraints(dof_handler, constraints);
 
     const FEValuesExtractors::Scalar ux(0), uy(1);
-    const auto support = [&](const types::boundary_id      id,
-                             const Parameters::SideSupport s,
+    const auto                       support = [&](const types::boundary_id         id,
+                             const Parameters::SideSupport    s,
                              const FEValuesExtractors::Scalar normal) {
       if (s == Parameters::SideSupport::free)
         return;
       const ComponentMask mask = s == Parameters::SideSupport::clamped ?
-                                   ComponentMask(dim, true) :
-                                   fe.component_mask(normal);
+                                                         ComponentMask(dim, true) :
+                                                         fe.component_mask(normal);
       VectorTools::interpolate_boundary_values(
         dof_handler, id, Functions::ZeroFunction<dim>(dim), constraints, mask);
     };

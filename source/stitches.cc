@@ -13,8 +13,8 @@ namespace Suture
   std::vector<StitchSite>
   locate_stitch_sites(const Triangulation<dim> &tria, const VWound &g)
   {
-    const double tol = 1e-9 * g.length;
-    std::vector<StitchSite>            sites(g.n_sites);
+    const double                        tol = 1e-9 * g.length;
+    std::vector<StitchSite>             sites(g.n_sites);
     std::vector<std::set<unsigned int>> left(g.n_sites), right(g.n_sites);
     for (unsigned int k = 1; k <= g.n_sites; ++k)
       {
@@ -41,8 +41,7 @@ namespace Suture
                     const Point<2> &s = is_left ? sites[k].left_position :
                                                   sites[k].right_position;
                     if (p.distance(s) < tol)
-                      (is_left ? left : right)[k].insert(
-                        face->vertex_index(v));
+                      (is_left ? left : right)[k].insert(face->vertex_index(v));
                   }
               }
           }

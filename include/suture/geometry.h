@@ -3,7 +3,6 @@
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/types.h>
-
 #include <deal.II/grid/tria.h>
 
 #include <suture/parameters.h>
@@ -102,9 +101,9 @@ namespace Suture
    * through every stitch site.  Columns are graded toward the wound.
    */
   void
-  make_builtin_mesh(const VWound &                geometry,
-                    const Parameters::Mesh &      mesh,
-                    dealii::Triangulation<2, 2> & triangulation);
+  make_builtin_mesh(const VWound                &geometry,
+                    const Parameters::Mesh      &mesh,
+                    dealii::Triangulation<2, 2> &triangulation);
 
   /**
    * Coarse mesh of a gmsh .geo file meshed through the gmsh API; the
@@ -112,10 +111,10 @@ namespace Suture
    * physical curves of the file are the boundary ids.
    */
   void
-  make_gmsh_mesh(const VWound &                geometry,
-                 const Parameters::Mesh &      mesh,
-                 const std::string &           geo_file,
-                 dealii::Triangulation<2, 2> & triangulation);
+  make_gmsh_mesh(const VWound                &geometry,
+                 const Parameters::Mesh      &mesh,
+                 const std::string           &geo_file,
+                 dealii::Triangulation<2, 2> &triangulation);
 
   /**
    * The mesh of a run: the coarse 2D mesh of the chosen route, extruded
@@ -124,7 +123,7 @@ namespace Suture
   template <int dim>
   void
   make_mesh(const Parameters::AllParameters &parameters,
-            dealii::Triangulation<dim> &     triangulation);
+            dealii::Triangulation<dim>      &triangulation);
 
   /** Mesh quality summary. */
   struct MeshStatistics

@@ -3,11 +3,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/table_handler.h>
-
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/lac/vector.h>
-
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <ostream>
@@ -29,10 +26,11 @@ namespace Suture
   void
   prepare_run_directory(const std::string &directory);
 
-  /** Write the complete resolved parameter set to @p directory/parameters.prm. */
+  /** Write the complete resolved parameter set to @p directory/parameters.prm.
+   */
   void
   write_resolved_parameters(const dealii::ParameterHandler &prm,
-                            const std::string &             directory);
+                            const std::string              &directory);
 
   /**
    * A VTU series: one `<base>-NNNN.vtu` per increment and `<base>.pvd`
@@ -54,12 +52,12 @@ namespace Suture
      */
     template <int dim>
     std::string
-    write(const dealii::DoFHandler<dim> &                      dof_handler,
-          const dealii::Vector<double> &                       displacement,
+    write(const dealii::DoFHandler<dim> &dof_handler,
+          const dealii::Vector<double>  &displacement,
           const std::vector<const dealii::DataPostprocessor<dim> *> &derived,
-          const unsigned int                                   increment,
-          const double                                         time,
-          const unsigned int                                   subdivisions);
+          const unsigned int                                         increment,
+          const double                                               time,
+          const unsigned int subdivisions);
 
     /** (time, file name) of every increment written so far. */
     const std::vector<std::pair<double, std::string>> &
@@ -82,7 +80,9 @@ namespace Suture
 
     /** Add a value to the current row; @p precision significant digits. */
     void
-    add(const std::string &key, const double value, const unsigned int precision = 8);
+    add(const std::string &key,
+        const double       value,
+        const unsigned int precision = 8);
     void
     add(const std::string &key, const unsigned int value);
     void
@@ -93,8 +93,8 @@ namespace Suture
     write() const;
 
   private:
-    const std::string     file_name;
-    dealii::TableHandler  table;
+    const std::string    file_name;
+    dealii::TableHandler table;
   };
 
   /** "1m 05s" style duration for progress lines. */

@@ -233,11 +233,11 @@ namespace Suture
     /** Where and what the program writes. */
     struct Output
     {
-      std::string  directory;
-      std::string  run_name;
-      Verbosity    verbosity;
-      bool         test_mode;
-      bool         write_vtu;
+      std::string directory;
+      std::string run_name;
+      Verbosity   verbosity;
+      bool        test_mode;
+      bool        write_vtu;
 
       /** `directory/run_name` */
       std::string

@@ -5,13 +5,9 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
-
 #include <deal.II/dofs/dof_handler.h>
-
 #include <deal.II/fe/fe_system.h>
-
 #include <deal.II/grid/tria.h>
-
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
@@ -68,7 +64,7 @@ namespace Suture
      * parameters.
      */
     Solid(const Parameters::AllParameters &parameters,
-          const dealii::ParameterHandler & prm);
+          const dealii::ParameterHandler  &prm);
 
     void
     run();
@@ -86,7 +82,7 @@ namespace Suture
     print_progress(const unsigned int increment) const;
 
     const Parameters::AllParameters &parameters;
-    const dealii::ParameterHandler & prm;
+    const dealii::ParameterHandler  &prm;
     const bool                       test_mode;
 
     dealii::ConditionalOStream pcout;

@@ -2,7 +2,6 @@
 #define suture_stitches_h
 
 #include <deal.II/base/point.h>
-
 #include <deal.II/grid/tria.h>
 
 #include <suture/geometry.h>
@@ -40,7 +39,7 @@ namespace Suture
   template <int dim>
   std::vector<StitchSite>
   locate_stitch_sites(const dealii::Triangulation<dim> &triangulation,
-                      const VWound &                    geometry);
+                      const VWound                     &geometry);
 } // namespace Suture
 
 #endif
