@@ -8,7 +8,7 @@ cf=$(command -v clang-format-14 || command -v clang-format || true)
 [ -n "$cf" ] || { echo "clang-format (14) not found: apt-get install -y clang-format" >&2; exit 1; }
 "$cf" --version | grep -q "version 14" \
   || { echo "clang-format 14 expected, found: $("$cf" --version)" >&2; exit 1; }
-files=$(git ls-files '*.cc' '*.h' 2>/dev/null || find source include tests -name '*.cc' -o -name '*.h')
+files=$(git ls-files --cached --others --exclude-standard '*.cc' '*.h' 2>/dev/null || find source include tests -name '*.cc' -o -name '*.h')
 if [ "${1:-}" = "--fix" ]; then
   "$cf" -i $files
   exit 0

@@ -32,9 +32,7 @@ suture_build()
 {
   local type="$1" dir="$2"; shift 2
   local top; top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-  if [ ! -f "$dir/CMakeCache.txt" ]; then
-    cmake -S "$top" -B "$dir" -DCMAKE_BUILD_TYPE="$type" >/dev/null \
-      || { echo "cmake configure failed in $dir" >&2; exit 1; }
-  fi
+  cmake -S "$top" -B "$dir" -DCMAKE_BUILD_TYPE="$type" >/dev/null \
+    || { echo "cmake configure failed in $dir" >&2; exit 1; }
   cmake --build "$dir" -j "$(nproc)" "$@" || { echo "build failed in $dir" >&2; exit 1; }
 }

@@ -439,7 +439,7 @@ namespace Suture
     out << "Mesh: " << n_active_cells << " cells, " << n_vertices
         << " vertices; aspect ratio " << std::setprecision(3)
         << min_aspect_ratio << " .. " << max_aspect_ratio << "; angles "
-        << std::fixed << std::setprecision(1) << min_angle << " .. "
+        << std::fixed << std::setprecision(3) << min_angle << " .. "
         << max_angle << " deg" << std::endl;
     out.flags(flags);
   }

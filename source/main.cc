@@ -13,6 +13,8 @@ namespace
   print_usage(std::ostream &out)
   {
     out << "Usage: suture <file.prm>     run the scene of a parameter file\n"
+           "       suture --check <file.prm>  read and check the file, build "
+           "the mesh, write nothing\n"
            "       suture --defaults     print every parameter with its "
            "default and documentation\n";
   }
@@ -26,12 +28,13 @@ main(int argc, char *argv[])
     {
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
 
-      if (argc != 2)
+      const bool check_only = argc == 3 && std::string(argv[1]) == "--check";
+      if (argc != 2 && !check_only)
         {
           print_usage(std::cerr);
           return 2;
         }
-      const std::string arg = argv[1];
+      const std::string arg = argv[argc - 1];
       if (arg == "--help" || arg == "-h")
         {
           print_usage(std::cout);
@@ -47,7 +50,15 @@ main(int argc, char *argv[])
 
       dealii::ParameterHandler        prm;
       const Parameters::AllParameters parameters = Parameters::read(arg, prm);
-      if (parameters.geometry.dimension == 2)
+      if (check_only)
+        {
+          if (parameters.geometry.dimension == 2)
+            Solid<2>(parameters, prm).check();
+          else
+            Solid<3>(parameters, prm).check();
+          std::cout << arg << ": parameters and mesh OK" << std::endl;
+        }
+      else if (parameters.geometry.dimension == 2)
         Solid<2>(parameters, prm).run();
       else
         Solid<3>(parameters, prm).run();

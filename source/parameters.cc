@@ -763,7 +763,9 @@ namespace Suture
           std::ostringstream info;
           e.print_info(info);
           throw InputError("in parameter file '" + filename +
-                           "': " + one_line(info.str()));
+                           "': " + one_line(info.str()) +
+                           " Run 'suture --defaults' for every entry and "
+                           "what it allows.");
         }
 
       AllParameters p;

@@ -170,6 +170,14 @@ namespace Suture
 
   template <int dim>
   void
+  Solid<dim>::check()
+  {
+    make_grid();
+    setup_system();
+  }
+
+  template <int dim>
+  void
   Solid<dim>::run()
   {
     wall_clock.start();

@@ -69,6 +69,13 @@ namespace Suture
     void
     run();
 
+    /**
+     * Build the mesh, locate the stitch sites and set up the system, as
+     * run() does, then stop without writing anything.
+     */
+    void
+    check();
+
   private:
     void
     make_grid();

@@ -1,1 +1,29 @@
+## Bad input: each case runs the program in an empty folder and requires exit
+## code 2, a message naming the entry, the value and what is allowed, and no
+## file written.  Fragments are the parts of the message that must appear.
+set(_drv ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(_work ${CMAKE_CURRENT_BINARY_DIR})
 
+function(suture_input_test name prm)
+  add_test(NAME input/${name}
+    COMMAND bash ${_drv} $<TARGET_FILE:suture> ${_work}/${name} ${prm} ${ARGN})
+endfunction()
+
+suture_input_test(unknown_entry ${_dir}/unknown_entry.prm
+  "unknown_entry.prm" "Poisson ratio" "was declared")
+suture_input_test(out_of_range ${_dir}/out_of_range.prm
+  "Poisson's ratio" "0.7" "-1...0.5")
+suture_input_test(bad_selection ${_dir}/bad_selection.prm
+  "Constitutive law" "mooney_rivlin" "st_venant_kirchhoff|neo_hookean")
+suture_input_test(notch_too_deep ${_dir}/notch_too_deep.prm
+  "Geometry/Notch depth" "0.025" "must lie in (0, Height = 0.02)")
+suture_input_test(flank_elements ${_dir}/flank_elements.prm
+  "Mesh/Elements along flank" "15" "multiple of 'Stitches/Number of sites' = 10")
+suture_input_test(missing_file ${_work}/missing_file/no_such.prm
+  "no_such.prm" "cannot be read")
+suture_input_test(missing_geo ${_dir}/missing_geo.prm
+  "Mesh/Gmsh geometry file" "no_such_file.geo" "cannot read")
+suture_input_test(unwritable_output ${_dir}/unwritable_output.prm
+  "not_a_folder/runs/v_wound" "Output/Directory" "cannot be created"
+  -- "echo a regular file > not_a_folder")

@@ -1,1 +1,21 @@
+## Output read back by an independent VTU reader (Debian's python3-meshio, in
+## the system python3, not a pyenv one earlier on PATH).
+find_program(SUTURE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SUTURE_SYSTEM_PYTHON)
+  message(FATAL_ERROR "/usr/bin/python3 not found: apt-get install -y python3-meshio")
+endif()
 
+# The writer on a known field (series written by unit/output_series).
+add_test(NAME output/homogeneous_series_readback
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py
+    homogeneous ${CMAKE_BINARY_DIR}/tests/unit/output_series.${SUTURE_BUILD_SUFFIX}/series
+    0.1 -0.05 1e6 0.4)
+set_tests_properties(output/homogeneous_series_readback PROPERTIES
+  FIXTURES_REQUIRED unit_output_series)
+
+# A run of the program (series written by scenes/v_wound_reference).
+add_test(NAME output/run_series_readback
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py
+    run ${CMAKE_BINARY_DIR}/tests/scenes/v_wound_reference.${SUTURE_BUILD_SUFFIX}/runs/v_wound_reference 1)
+set_tests_properties(output/run_series_readback PROPERTIES
+  FIXTURES_REQUIRED scene_v_wound_reference)

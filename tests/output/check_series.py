@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""Read a VTU series back with meshio (an independent reader) and check it.
+
+  check_series.py homogeneous <dir> <a> <b> <E> <nu>
+      The series written by tests/unit/output_series: increment i holds
+      u = i (a x, b y).  Every point value of displacement, J and the Cauchy
+      stress must equal the closed forms (to Float32 precision) for F = diag(1 + i a, 1 + i b) with
+      the St. Venant-Kirchhoff law, plane strain.
+
+  check_series.py run <dir> <n>
+      A run of the program: the .pvd lists n increments 0..n-1, each file is
+      a readable VTU with the named fields and finite values.
+"""
+import os
+import re
+import sys
+
+import meshio
+import numpy as np
+
+# deal.II stores VTU points and fields as Float32: 6e-8 relative rounding.
+TOL = 1e-6
+FIELDS = ["displacement", "J", "cauchy_stress", "first_principal_stress",
+          "first_principal_direction"]
+
+
+def pvd_entries(directory):
+    text = open(os.path.join(directory, "solution.pvd")).read()
+    return re.findall(r'<DataSet timestep="([^"]+)"[^>]*file="([^"]+)"', text)
+
+
+def read(directory, name):
+    mesh = meshio.read(os.path.join(directory, name))
+    missing = [f for f in FIELDS if f not in mesh.point_data]
+    if missing:
+        sys.exit(f"FAIL: {name} lacks fields {missing}")
+    return mesh
+
+
+def homogeneous(directory, a, b, E, nu):
+    lam = E * nu / ((1 + nu) * (1 - 2 * nu))
+    mu = E / (2 * (1 + nu))
+    entries = pvd_entries(directory)
+    if len(entries) != 3:
+        sys.exit(f"FAIL: pvd lists {len(entries)} increments, expected 3")
+    worst = 0.0
+    for i, (time, name) in enumerate(entries):
+        m = read(directory, name)
+        X = m.points[:, :2]
+        u = m.point_data["displacement"][:, :2]
+        F11, F22 = 1 + i * a, 1 + i * b
+        J = F11 * F22
+        E11, E22 = (F11**2 - 1) / 2, (F22**2 - 1) / 2
+        S11 = lam * (E11 + E22) + 2 * mu * E11
+        S22 = lam * (E11 + E22) + 2 * mu * E22
+        s11, s22 = F11**2 * S11 / J, F22**2 * S22 / J
+        sig = m.point_data["cauchy_stress"].reshape(len(X), -1)
+        checks = {
+            "displacement": np.abs(u - np.column_stack([i * a * X[:, 0], i * b * X[:, 1]])).max()
+            / max(np.abs(a), np.abs(b)) / np.abs(X).max(),
+            "J": np.abs(m.point_data["J"].ravel() - J).max(),
+            "sigma_xx": np.abs(sig[:, 0] - s11).max() / E,
+            "sigma_yy": np.abs(sig[:, 3 if sig.shape[1] == 4 else 4] - s22).max() / E,
+            "sigma_xy": np.abs(sig[:, 1]).max() / E,
+            "first principal": np.abs(m.point_data["first_principal_stress"].ravel() - max(s11, s22)).max() / E,
+        }
+        for k, v in checks.items():
+            worst = max(worst, v)
+            status = "ok" if v < TOL else "FAIL"
+            print(f"increment {i} (time {time}): {k:16s} max rel. error {v:.1e} {status}")
+    if worst >= TOL:
+        sys.exit("FAIL: values differ from the closed forms")
+    print(f"PASS: {len(entries)} increments read back, every value within {TOL:g}")
+
+
+def run(directory, n):
+    entries = pvd_entries(directory)
+    if [int(re.search(r"(\d+)\.vtu$", f).group(1)) for _, f in entries] != list(range(n)):
+        sys.exit(f"FAIL: pvd lists {[f for _, f in entries]}, expected increments 0..{n - 1}")
+    for _, name in entries:
+        m = read(directory, name)
+        for f in FIELDS:
+            if not np.all(np.isfinite(m.point_data[f])):
+                sys.exit(f"FAIL: {name}: {f} has non-finite values")
+        print(f"{name}: {len(m.points)} points, fields {sorted(m.point_data)}")
+    print(f"PASS: {n} increments listed and readable")
+
+
+if __name__ == "__main__":
+    if sys.argv[1] == "homogeneous":
+        homogeneous(sys.argv[2], *map(float, sys.argv[3:7]))
+    else:
+        run(sys.argv[2], int(sys.argv[3]))

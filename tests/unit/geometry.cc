@@ -1,0 +1,196 @@
+// Geometry and meshes of the V-wound, checked against the exact geometry:
+//  - area (2D) / volume (3D) = sum of cell measures equals L H - (w_l + w_r)
+//    d / 2 (times the wound length) to 1e-12 relative,
+//  - the length of every boundary id equals its exact length,
+//  - no boundary face is left without an id,
+//  - every stitch site is a vertex of a face of its flank's boundary id,
+//    once per flank in 2D (once per z layer in 3D),
+// on the built-in mesh at three refinement levels, for the canonical V, a
+// non-symmetric off-centre V given by flank angles and another site count,
+// and the gmsh route for both (which must agree with the built-in route).
+// The printed numbers are the exact values; the checks print "yes".
+
+#include <deal.II/grid/tria.h>
+
+#include <suture/geometry.h>
+#include <suture/parameters.h>
+#include <suture/stitches.h>
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <string>
+
+using namespace dealii;
+using namespace Suture;
+
+namespace
+{
+  Parameters::AllParameters
+  parameters_from(const std::string &text)
+  {
+    ParameterHandler prm;
+    Parameters::AllParameters::declare_parameters(prm);
+    prm.parse_input_from_string(text);
+    Parameters::AllParameters p;
+    p.parse_parameters(prm);
+    p.input_directory = SOURCE_DIR "/../../parameters";
+    p.validate();
+    return p;
+  }
+
+  const char *
+  yes(const bool b)
+  {
+    return b ? "yes" : "NO";
+  }
+
+  template <int dim>
+  std::map<types::boundary_id, double>
+  boundary_measures(const Triangulation<dim> &tria, unsigned int &n_unset)
+  {
+    std::map<types::boundary_id, double> m;
+    n_unset = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            m[face->boundary_id()] += face->measure();
+            if (face->boundary_id() == 0 ||
+                face->boundary_id() >= BoundaryIds::n_ids)
+              ++n_unset;
+          }
+    return m;
+  }
+
+  template <int dim>
+  double
+  measure(const Triangulation<dim> &tria)
+  {
+    double v = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      v += cell->measure();
+    return v;
+  }
+
+  /** Checks of one mesh; returns the boundary measures for comparisons. */
+  template <int dim>
+  std::map<types::boundary_id, double>
+  check(const std::string &label, const Parameters::AllParameters &p)
+  {
+    Triangulation<dim> tria;
+    make_mesh(p, tria);
+    const VWound g(p.geometry, p.stitches.n_sites);
+    const double extent = dim == 3 ? g.wound_length : 1.0;
+
+    const double exact_area = g.area() * extent;
+    const double area_error = std::abs(measure(tria) - exact_area) / exact_area;
+
+    unsigned int n_unset       = 0;
+    const auto   bm            = boundary_measures(tria, n_unset);
+    double       max_len_error = 0;
+    for (types::boundary_id id = BoundaryIds::bottom;
+         id <= BoundaryIds::right_flank;
+         ++id)
+      {
+        const double exact = g.boundary_length(id) * extent;
+        const auto   it    = bm.find(id);
+        const double got   = it == bm.end() ? 0.0 : it->second;
+        max_len_error = std::max(max_len_error, std::abs(got - exact) / exact);
+      }
+
+    const std::vector<StitchSite> sites = locate_stitch_sites(tria, g);
+    const unsigned int            per_site =
+      dim == 3 ? p.mesh.elements_along_wound_length + 1 : 1;
+    bool sites_ok = sites.size() == g.n_sites;
+    for (const StitchSite &s : sites)
+      sites_ok = sites_ok && s.left_vertices.size() == per_site &&
+                 s.right_vertices.size() == per_site &&
+                 s.left_vertices != s.right_vertices;
+
+    std::cout << label << " (" << dim << "D, "
+              << (p.mesh.generator == Parameters::MeshGenerator::builtin ?
+                    "builtin" :
+                    "gmsh")
+              << ", refinements " << p.mesh.global_refinements
+              << "): exact measure " << std::setprecision(10) << exact_area
+              << "\n  measure matches to 1e-12: " << yes(area_error < 1e-12)
+              << "\n  boundary lengths match to 1e-12: "
+              << yes(max_len_error < 1e-12)
+              << "\n  boundary faces without id: " << n_unset
+              << "\n  stitch sites that are flank vertices: " << sites.size()
+              << " of " << g.n_sites << ", " << per_site
+              << " vertex(es) per flank: " << yes(sites_ok) << std::endl;
+    return bm;
+  }
+
+  const std::string canonical = "";
+
+  const std::string nonsymmetric = R"(
+subsection Geometry
+  set Length            = 0.12
+  set Height            = 0.025
+  set Notch depth       = 0.012
+  set Wound centre      = 0.045
+  set Flank definition  = angles
+  set Left flank angle  = 10
+  set Right flank angle = 30
+end
+subsection Stitches
+  set Number of sites   = 6
+  set Stitches inserted = 4
+end
+subsection Mesh
+  set Elements along flank       = 12
+  set Elements along half-length = 9
+  set Grading toward wound       = 2.5
+end
+)";
+
+  std::string
+  with_mesh(const std::string &base,
+            const std::string &generator,
+            const unsigned int refinements)
+  {
+    return base + "subsection Mesh\n  set Generator = " + generator +
+           "\n  set Global refinements = " + std::to_string(refinements) +
+           "\nend\n";
+  }
+} // namespace
+
+int
+main()
+{
+  for (unsigned int r = 0; r < 3; ++r)
+    check<2>("canonical V",
+             parameters_from(with_mesh(canonical, "builtin", r)));
+  for (unsigned int r = 0; r < 2; ++r)
+    check<2>("non-symmetric V",
+             parameters_from(with_mesh(nonsymmetric, "builtin", r)));
+
+  // gmsh route: the same ids and lengths as the built-in route
+  for (const std::string &scene : {canonical, nonsymmetric})
+    {
+      const auto p_b = parameters_from(with_mesh(scene, "builtin", 0));
+      const auto p_g = parameters_from(with_mesh(scene, "gmsh", 1));
+      const auto b   = check<2>("builtin", p_b);
+      const auto g   = check<2>("gmsh", p_g);
+      double     d   = 0;
+      for (const auto &[id, length] : b)
+        d = std::max(d, std::abs(g.at(id) - length) / length);
+      std::cout << "gmsh and builtin agree on every boundary length: "
+                << yes(d < 1e-12 && b.size() == g.size()) << std::endl;
+    }
+
+  // 3D: the section extruded along z
+  check<3>("canonical V",
+           parameters_from(with_mesh("subsection Geometry\n set Dimension = "
+                                     "3\nend\n",
+                                     "builtin",
+                                     0)));
+  check<3>("non-symmetric V",
+           parameters_from(nonsymmetric +
+                           "subsection Geometry\n set Dimension = 3\n set "
+                           "Wound length = 0.02\nend\n"));
+}
