@@ -1,0 +1,165 @@
+// Constitutive laws at a point, against closed forms and finite differences:
+//  - both laws give S = 0 and D = lambda I x I + 2 mu II at F = I, so they
+//    agree with linear elasticity for small strains;
+//  - St. Venant-Kirchhoff under F = diag(s, 1): S11 = (lambda + 2 mu) E11,
+//    S22 = lambda E11, E11 = (s^2 - 1) / 2 (plane strain);
+//  - neo-Hookean under F = diag(s, 1): S11 = mu (1 - 1/s^2) + lambda ln s /
+//    s^2, S22 = lambda ln s;
+//  - S = dW/dE and D = dS/dE, checked by central differences in E (through
+//    F = sqrt(I + 2 E) for symmetric perturbations) at a general F, 2D and
+//    3D, for both laws;
+//  - plane stress (St. Venant-Kirchhoff) uses lambda* = 2 lambda mu /
+//    (lambda + 2 mu): S11 = E_Y / (1 - nu^2) E11 at F = diag(s, 1).
+// Each check prints its relative error class ("< 1e-6: yes").
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/physics/elasticity/standard_tensors.h>
+
+#include <suture/material.h>
+
+#include <cmath>
+#include <iostream>
+
+using namespace dealii;
+using namespace Suture;
+
+namespace
+{
+  const char *
+  yes(const bool b)
+  {
+    return b ? "yes" : "NO";
+  }
+
+  /** F with F^T F = I + 2 E: the symmetric square root (eigenvalues). */
+  template <int dim>
+  Tensor<2, dim>
+  stretch_of(const SymmetricTensor<2, dim> &E)
+  {
+    const SymmetricTensor<2, dim> C =
+      Physics::Elasticity::StandardTensors<dim>::I + 2.0 * E;
+    const auto     eig = eigenvectors(C);
+    Tensor<2, dim> U;
+    for (unsigned int a = 0; a < dim; ++a)
+      U +=
+        std::sqrt(eig[a].first) * outer_product(eig[a].second, eig[a].second);
+    return U;
+  }
+
+  template <int dim>
+  double
+  fd_errors(const Material<dim> &m, const SymmetricTensor<2, dim> &E0)
+  {
+    const double h   = 1e-6;
+    const auto   s0  = m.evaluate(stretch_of(E0));
+    double       err = 0, scale = s0.D.norm();
+    for (unsigned int k = 0; k < dim; ++k)
+      for (unsigned int l = k; l < dim; ++l)
+        {
+          SymmetricTensor<2, dim> dE;
+          dE[k][l]            = h; // symmetric storage: dE_kl = dE_lk = h
+          const double factor = (k == l ? 1.0 : 0.5);
+          const auto   sp     = m.evaluate(stretch_of<dim>(E0 + dE));
+          const auto   sm     = m.evaluate(stretch_of<dim>(E0 - dE));
+          // dW/dE_kl (both kl and lk entries moved) = S_kl (k == l) or
+          // 2 S_kl (k != l)
+          const double dW = (sp.energy - sm.energy) / (2 * h);
+          err = std::max(err, std::abs(dW * factor - s0.S[k][l]) / s0.S.norm());
+          const SymmetricTensor<2, dim> dS = (sp.S - sm.S) / (2 * h);
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = i; j < dim; ++j)
+              err = std::max(err,
+                             std::abs(dS[i][j] * factor - s0.D[i][j][k][l]) /
+                               scale);
+        }
+    return err;
+  }
+
+  template <int dim>
+  void
+  check_general(const double lambda, const double mu)
+  {
+    SymmetricTensor<2, dim> E;
+    E[0][0] = 0.12;
+    E[1][1] = -0.08;
+    E[0][1] = 0.05;
+    if (dim == 3)
+      {
+        E[dim - 1][dim - 1] = 0.03;
+        E[0][dim - 1]       = -0.02;
+      }
+    const StVenantKirchhoff<dim> svk(lambda, mu);
+    const NeoHookean<dim>        nh(lambda, mu);
+    std::cout << dim << "D St. Venant-Kirchhoff: S = dW/dE, D = dS/dE "
+              << "to 1e-6: " << yes(fd_errors(svk, E) < 1e-6) << std::endl;
+    std::cout << dim << "D neo-Hookean: S = dW/dE, D = dS/dE to 1e-6: "
+              << yes(fd_errors(nh, E) < 1e-6) << std::endl;
+
+    using Std = Physics::Elasticity::StandardTensors<dim>;
+    const SymmetricTensor<4, dim> D_lin = lambda * Std::IxI + 2 * mu * Std::S;
+    const Tensor<2, dim>          I     = Std::I;
+    for (const Material<dim> *m : {static_cast<const Material<dim> *>(&svk),
+                                   static_cast<const Material<dim> *>(&nh)})
+      {
+        const auto s = m->evaluate(I);
+        std::cout << dim << "D " << m->name()
+                  << " at F = I: S = 0, W = 0, D = linear elasticity: "
+                  << yes(s.S.norm() < 1e-9 && std::abs(s.energy) < 1e-9 &&
+                         (s.D - D_lin).norm() < 1e-12 * D_lin.norm())
+                  << std::endl;
+      }
+  }
+} // namespace
+
+int
+main()
+{
+  const double E = 1e6, nu = 0.4;
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+  const double mu     = E / (2 * (1 + nu));
+
+  check_general<2>(lambda, mu);
+  check_general<3>(lambda, mu);
+
+  for (const double s : {0.6, 0.9, 1.3})
+    {
+      Tensor<2, 2> F;
+      F[0][0]            = s;
+      F[1][1]            = 1;
+      const double E11   = (s * s - 1) / 2;
+      const auto   a     = StVenantKirchhoff<2>(lambda, mu).evaluate(F);
+      const auto   b     = NeoHookean<2>(lambda, mu).evaluate(F);
+      const double svk11 = (lambda + 2 * mu) * E11, svk22 = lambda * E11;
+      const double nh11 =
+        mu * (1 - 1 / (s * s)) + lambda * std::log(s) / (s * s);
+      const double nh22 = lambda * std::log(s);
+      std::cout << "stretch " << s << ": St. Venant-Kirchhoff S11 " << a.S[0][0]
+                << " S22 " << a.S[1][1] << " closed form: "
+                << yes(std::abs(a.S[0][0] - svk11) < 1e-9 * E &&
+                       std::abs(a.S[1][1] - svk22) < 1e-9 * E)
+                << "; neo-Hookean S11 " << b.S[0][0] << " S22 " << b.S[1][1]
+                << " closed form: "
+                << yes(std::abs(b.S[0][0] - nh11) < 1e-9 * E &&
+                       std::abs(b.S[1][1] - nh22) < 1e-9 * E)
+                << std::endl;
+    }
+
+  Parameters::Material p;
+  p.law            = Parameters::ConstitutiveLaw::st_venant_kirchhoff;
+  p.youngs_modulus = E;
+  p.poissons_ratio = nu;
+  p.plane_model    = Parameters::PlaneModel::plane_stress;
+  const auto   ps  = create_material<2>(p);
+  Tensor<2, 2> F;
+  F[0][0]          = 1.1;
+  F[1][1]          = 1;
+  const double E11 = (1.1 * 1.1 - 1) / 2;
+  const auto   s   = ps->evaluate(F);
+  std::cout << "plane stress: S11 = E / (1 - nu^2) E11: "
+            << yes(std::abs(s.S[0][0] - E / (1 - nu * nu) * E11) < 1e-9 * E)
+            << ", S22 = nu E / (1 - nu^2) E11: "
+            << yes(std::abs(s.S[1][1] - nu * E / (1 - nu * nu) * E11) <
+                   1e-9 * E)
+            << std::endl;
+}
