@@ -19,14 +19,14 @@ namespace Suture
     }
   } // namespace
 
-  // ---------------------------------------------------- StVenantKirchhoff
   template <int dim>
-  StVenantKirchhoff<dim>::StVenantKirchhoff(const double lambda,
+  IsotropicMaterial<dim>::IsotropicMaterial(const double lambda,
                                             const double mu)
     : lambda(lambda)
     , mu(mu)
   {}
 
+  // ---------------------------------------------------- StVenantKirchhoff
   template <int dim>
   MaterialState<dim>
   StVenantKirchhoff<dim>::evaluate(const Tensor<2, dim> &F) const
@@ -34,6 +34,7 @@ namespace Suture
     using Std                       = Physics::Elasticity::StandardTensors<dim>;
     const SymmetricTensor<2, dim> E = 0.5 * (right_cauchy_green(F) - Std::I);
     MaterialState<dim>            s;
+    const double                  lambda = this->lambda, mu = this->mu;
     s.S      = lambda * trace(E) * Std::I + 2.0 * mu * E;
     s.D      = lambda * Std::IxI + 2.0 * mu * Std::S;
     s.energy = 0.5 * lambda * trace(E) * trace(E) + mu * (E * E);
@@ -49,16 +50,11 @@ namespace Suture
 
   // ----------------------------------------------------------- NeoHookean
   template <int dim>
-  NeoHookean<dim>::NeoHookean(const double lambda, const double mu)
-    : lambda(lambda)
-    , mu(mu)
-  {}
-
-  template <int dim>
   MaterialState<dim>
   NeoHookean<dim>::evaluate(const Tensor<2, dim> &F) const
   {
-    using Std      = Physics::Elasticity::StandardTensors<dim>;
+    using Std           = Physics::Elasticity::StandardTensors<dim>;
+    const double lambda = this->lambda, mu = this->mu;
     const double J = determinant(F);
     AssertThrow(J > 0,
                 ExcMessage("neo-Hookean law evaluated at det F = " +
@@ -112,6 +108,8 @@ namespace Suture
     return nullptr;
   }
 
+  template class IsotropicMaterial<2>;
+  template class IsotropicMaterial<3>;
   template class StVenantKirchhoff<2>;
   template class StVenantKirchhoff<3>;
   template class NeoHookean<2>;

@@ -46,6 +46,19 @@ namespace Suture
     name() const = 0;
   };
 
+  /** A law given by the two Lame constants of E and nu. */
+  template <int dim>
+  class IsotropicMaterial : public Material<dim>
+  {
+  public:
+    /** lambda, mu [Pa] */
+    IsotropicMaterial(const double lambda, const double mu);
+
+  protected:
+    const double lambda;
+    const double mu;
+  };
+
   /**
    * St. Venant-Kirchhoff: S = lambda tr(E) I + 2 mu E, E = (F^T F - I) / 2
    * (paper eq. 1), i.e. the incremental Hooke law dS = D dE with constant
@@ -53,20 +66,16 @@ namespace Suture
    * (lambda + 2 mu).
    */
   template <int dim>
-  class StVenantKirchhoff : public Material<dim>
+  class StVenantKirchhoff : public IsotropicMaterial<dim>
   {
   public:
-    StVenantKirchhoff(const double lambda, const double mu);
+    using IsotropicMaterial<dim>::IsotropicMaterial;
 
     MaterialState<dim>
     evaluate(const dealii::Tensor<2, dim> &F) const override;
 
     std::string
     name() const override;
-
-  private:
-    const double lambda;
-    const double mu;
   };
 
   /**
@@ -74,20 +83,16 @@ namespace Suture
    * S = mu (I - C^-1) + lambda ln J C^-1.  In 2D plane strain (C33 = 1).
    */
   template <int dim>
-  class NeoHookean : public Material<dim>
+  class NeoHookean : public IsotropicMaterial<dim>
   {
   public:
-    NeoHookean(const double lambda, const double mu);
+    using IsotropicMaterial<dim>::IsotropicMaterial;
 
     MaterialState<dim>
     evaluate(const dealii::Tensor<2, dim> &F) const override;
 
     std::string
     name() const override;
-
-  private:
-    const double lambda;
-    const double mu;
   };
 
   /** The law selected in the Material section. */
