@@ -340,8 +340,7 @@ namespace Suture
   namespace
   {
     void
-    make_coarse_section(const Parameters::AllParameters &p,
-                        Triangulation<2>                &tria)
+    make_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
     {
       const VWound g(p.geometry, p.stitches.n_sites);
       if (p.mesh.generator == Parameters::MeshGenerator::builtin)
@@ -351,16 +350,10 @@ namespace Suture
     }
 
     void
-    make_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
-    {
-      make_coarse_section(p, tria);
-    }
-
-    void
     make_coarse(const Parameters::AllParameters &p, Triangulation<3> &tria)
     {
       Triangulation<2> section;
-      make_coarse_section(p, section);
+      make_coarse(p, section);
       GridGenerator::extrude_triangulation(section,
                                            p.mesh.elements_along_wound_length +
                                              1,
