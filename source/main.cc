@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <suture/newton.h>
 #include <suture/parameters.h>
 #include <suture/solid.h>
 
@@ -16,7 +17,10 @@ namespace
            "       suture --check <file.prm>  read and check the file, build "
            "the mesh, write nothing\n"
            "       suture --defaults     print every parameter with its "
-           "default and documentation\n";
+           "default and documentation\n"
+           "Exit codes: 0 done, 2 bad input (nothing written), 3 an "
+           "increment failed (the converged ones are written), 1 other "
+           "errors.\n";
   }
 } // namespace
 
@@ -67,6 +71,11 @@ main(int argc, char *argv[])
     {
       std::cerr << "Input error: " << e.what() << std::endl;
       return 2;
+    }
+  catch (const SolveFailure &e)
+    {
+      std::cerr << "Solve failed: " << e.what() << std::endl;
+      return 3;
     }
   catch (const dealii::ExceptionBase &e)
     {

@@ -21,9 +21,11 @@ namespace Suture
 
   template <int dim>
   IsotropicMaterial<dim>::IsotropicMaterial(const double lambda,
-                                            const double mu)
+                                            const double mu,
+                                            const bool   plane_strain)
     : lambda(lambda)
     , mu(mu)
+    , plane_strain(plane_strain)
   {}
 
   // ---------------------------------------------------- StVenantKirchhoff
@@ -38,6 +40,8 @@ namespace Suture
     s.S      = lambda * trace(E) * Std::I + 2.0 * mu * E;
     s.D      = lambda * Std::IxI + 2.0 * mu * Std::S;
     s.energy = 0.5 * lambda * trace(E) * trace(E) + mu * (E * E);
+    if (dim == 2 && this->plane_strain)
+      s.S33 = lambda * trace(E); // E33 = 0
     return s;
   }
 
@@ -79,6 +83,8 @@ namespace Suture
     s.D =
       lambda * outer_product(Cinv, Cinv) + 2.0 * (mu - lambda * lnJ) * ICinv;
     s.energy = 0.5 * mu * (I1 - 3.0 - 2.0 * lnJ) + 0.5 * lambda * lnJ * lnJ;
+    if (dim == 2)
+      s.S33 = lambda * lnJ; // mu (1 - C33^-1) vanishes for C33 = 1
     return s;
   }
 
@@ -94,13 +100,17 @@ namespace Suture
   std::unique_ptr<Material<dim>>
   create_material(const Parameters::Material &p)
   {
-    double lambda = p.lambda();
-    if (dim == 2 && p.plane_model == Parameters::PlaneModel::plane_stress)
+    double     lambda = p.lambda();
+    const bool plane_stress =
+      dim == 2 && p.plane_model == Parameters::PlaneModel::plane_stress;
+    if (plane_stress)
       lambda = 2.0 * lambda * p.mu() / (lambda + 2.0 * p.mu());
     switch (p.law)
       {
         case Parameters::ConstitutiveLaw::st_venant_kirchhoff:
-          return std::make_unique<StVenantKirchhoff<dim>>(lambda, p.mu());
+          return std::make_unique<StVenantKirchhoff<dim>>(lambda,
+                                                          p.mu(),
+                                                          !plane_stress);
         case Parameters::ConstitutiveLaw::neo_hookean:
           return std::make_unique<NeoHookean<dim>>(lambda, p.mu());
       }

@@ -81,6 +81,8 @@ namespace Suture
     data_out.build_patches(subdivisions);
 
     DataOutBase::VtkFlags flags;
+    flags.compression_level =
+      DataOutBase::VtkFlags::ZlibCompressionLevel::best_speed;
     flags.time  = time;
     flags.cycle = increment;
     data_out.set_flags(flags);

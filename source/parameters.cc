@@ -377,17 +377,35 @@ namespace Suture
                           Patterns::List(Patterns::Integer(1, 100), 0),
                           "Comma-separated site indices, tied in this order "
                           "(Insertion order = custom), e.g. 4, 1, 7.");
+        prm.declare_entry("Insertion mode",
+                          "sequential",
+                          Patterns::Selection("sequential|simultaneous"),
+                          "'sequential': the stitches are pulled closed one "
+                          "after the other in the insertion order, each over "
+                          "'Increments per stitch' increments, and stay tied. "
+                          "'simultaneous': all of them together over "
+                          "'Increments per stitch' increments.");
         prm.declare_entry("Increments per stitch",
                           "4",
                           Patterns::Integer(1, 10000),
                           "Load increments over which each stitch is pulled "
                           "closed.");
+        prm.declare_entry("Closure fraction",
+                          "1",
+                          Patterns::Double(0.0, 1.0),
+                          "Share of its gap a stitch closes: 1 brings the two "
+                          "sites together, 0.2 shortens the gap it finds "
+                          "when it is inserted by 20% (a partly tightened "
+                          "suture). Must be > 0.");
         prm.declare_entry("Bite width",
                           "0",
                           Patterns::Double(0.0),
                           "Length of flank each stitch grips, centred at its "
-                          "site; 0 ties single node pairs (mesh-dependent in "
-                          "2D). Units: m.");
+                          "site and measured along the flank: every flank "
+                          "node within half of it is tied to the point at "
+                          "the same reference height on the other flank. 0 "
+                          "ties single node pairs (the seed paper; "
+                          "mesh-dependent in 2D). Units: m.");
       }
       prm.leave_subsection();
     }
@@ -407,7 +425,11 @@ namespace Suture
         for (const auto &item :
              Utilities::split_string_list(prm.get("Custom order")))
           custom_order.push_back(Utilities::string_to_int(item));
+        mode                  = prm.get("Insertion mode") == "sequential" ?
+                                  InsertionMode::sequential :
+                                  InsertionMode::simultaneous;
         increments_per_stitch = prm.get_integer("Increments per stitch");
+        closure_fraction      = prm.get_double("Closure fraction");
         bite_width            = prm.get_double("Bite width");
       }
       prm.leave_subsection();
@@ -487,6 +509,14 @@ namespace Suture
                           Patterns::Integer(1, 1000),
                           "Newton iterations per increment before the "
                           "increment fails.");
+        prm.declare_entry("Max increment cuts",
+                          "4",
+                          Patterns::Integer(0, 20),
+                          "When Newton fails (no convergence, or det F <= 0 "
+                          "at a quadrature point), the load step is halved "
+                          "and retried, at most this many times in a row; "
+                          "then the run stops with a message, keeping every "
+                          "converged increment.");
       }
       prm.leave_subsection();
     }
@@ -504,6 +534,7 @@ namespace Suture
           prm.get_double("Absolute residual tolerance");
         update_tolerance      = prm.get_double("Update tolerance");
         max_newton_iterations = prm.get_integer("Max Newton iterations");
+        max_increment_cuts    = prm.get_integer("Max increment cuts");
       }
       prm.leave_subsection();
     }
@@ -726,12 +757,23 @@ namespace Suture
               seen[k] = true;
             }
         }
-      if (!(s.bite_width >= 0 && s.bite_width < g.notch_depth / s.n_sites))
+      {
+        // the shorter flank's site spacing, measured along the flank
+        const double w       = std::min(wl, wr);
+        const double spacing = std::hypot(g.notch_depth, w) / s.n_sites;
+        if (!(s.bite_width >= 0 && s.bite_width < spacing))
+          reject("Stitches",
+                 "Bite width",
+                 to_string(s.bite_width),
+                 "must lie in [0, flank length / Number of sites = " +
+                   to_string(spacing) +
+                   " m) so that neighbouring bites do not overlap");
+      }
+      if (!(s.closure_fraction > 0))
         reject("Stitches",
-               "Bite width",
-               to_string(s.bite_width),
-               "must lie in [0, flank height / Number of sites = " +
-                 to_string(g.notch_depth / s.n_sites) + ") measured along y");
+               "Closure fraction",
+               to_string(s.closure_fraction),
+               "must lie in (0, 1]");
 
       if (!std::regex_match(output.run_name, std::regex("[A-Za-z0-9_.-]+")) ||
           output.run_name == "." || output.run_name == "..")

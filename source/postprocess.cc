@@ -2,6 +2,8 @@
 
 #include <suture/postprocess.h>
 
+#include <cmath>
+
 namespace Suture
 {
   using namespace dealii;
@@ -15,12 +17,15 @@ namespace Suture
   std::vector<std::string>
   StressPostprocessor<dim>::get_names() const
   {
-    std::vector<std::string> names = {"J"};
+    std::vector<std::string> names = {"J", "displacement_magnitude"};
     for (unsigned int i = 0; i < dim * dim; ++i)
       names.emplace_back("cauchy_stress");
     names.emplace_back("first_principal_stress");
     for (unsigned int i = 0; i < dim; ++i)
       names.emplace_back("first_principal_direction");
+    names.emplace_back("von_mises_stress");
+    for (unsigned int i = 0; i < dim * dim; ++i)
+      names.emplace_back("green_lagrange_strain");
     return names;
   }
 
@@ -30,10 +35,12 @@ namespace Suture
   {
     using namespace DataComponentInterpretation;
     std::vector<DataComponentInterpretation::DataComponentInterpretation> i = {
-      component_is_scalar};
+      component_is_scalar, component_is_scalar};
     i.insert(i.end(), dim * dim, component_is_part_of_tensor);
     i.push_back(component_is_scalar);
     i.insert(i.end(), dim, component_is_part_of_vector);
+    i.push_back(component_is_scalar);
+    i.insert(i.end(), dim * dim, component_is_part_of_tensor);
     return i;
   }
 
@@ -41,7 +48,7 @@ namespace Suture
   UpdateFlags
   StressPostprocessor<dim>::get_needed_update_flags() const
   {
-    return update_gradients;
+    return update_values | update_gradients;
   }
 
   template <int dim>
@@ -61,20 +68,42 @@ namespace Suture
         Vector<double> &out = computed[q];
         out                 = 0;
         out[0]              = J;
+        double u2           = 0;
+        for (unsigned int i = 0; i < dim; ++i)
+          u2 += inputs.solution_values[q][i] * inputs.solution_values[q][i];
+        out[1] = std::sqrt(u2);
+
+        const unsigned int            e = 3 + dim * dim + dim;
+        const SymmetricTensor<2, dim> E =
+          0.5 * (symmetrize(transpose(F) * F) -
+                 Physics::Elasticity::StandardTensors<dim>::I);
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            out[e + 1 + i * dim + j] = E[i][j];
         if (J <= 0)
           continue; // stress undefined on an inverted element: left at 0
 
-        const SymmetricTensor<2, dim> S = material.evaluate(F).S;
+        const MaterialState<dim>      state = material.evaluate(F);
         const SymmetricTensor<2, dim> sigma =
-          symmetrize(F * Tensor<2, dim>(S) * transpose(F)) / J;
+          symmetrize(F * Tensor<2, dim>(state.S) * transpose(F)) / J;
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
-            out[1 + i * dim + j] = sigma[i][j];
+            out[2 + i * dim + j] = sigma[i][j];
 
         const auto eig     = eigenvectors(sigma); // sorted, largest first
-        out[1 + dim * dim] = eig[0].first;
+        out[2 + dim * dim] = eig[0].first;
         for (unsigned int i = 0; i < dim; ++i)
-          out[2 + dim * dim + i] = eig[0].first * eig[0].second[i];
+          out[3 + dim * dim + i] = eig[0].first * eig[0].second[i];
+
+        // von Mises of the 3D stress; in 2D plane strain sigma_33 = S33 / J
+        SymmetricTensor<2, 3> s3;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = i; j < dim; ++j)
+            s3[i][j] = sigma[i][j];
+        if (dim == 2)
+          s3[2][2] = state.S33 / J;
+        const SymmetricTensor<2, 3> dev = deviator(s3);
+        out[e]                          = std::sqrt(1.5 * (dev * dev));
       }
   }
 

@@ -9,36 +9,15 @@
 #include <suture/postprocess.h>
 #include <suture/solid.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <sstream>
 
 namespace Suture
 {
   using namespace dealii;
-
-  // --------------------------------------------------------- LoadSequence
-  LoadSequence::LoadSequence(const Parameters::Stitches &stitches)
-    : order(stitches.sequence())
-    , increments_per_stitch(stitches.increments_per_stitch)
-  {}
-
-  unsigned int
-  LoadSequence::n_increments() const
-  {
-    return order.size() * increments_per_stitch;
-  }
-
-  double
-  LoadSequence::time(const unsigned int increment) const
-  {
-    return double(increment) / increments_per_stitch;
-  }
-
-  const std::vector<unsigned int> &
-  LoadSequence::sequence() const
-  {
-    return order;
-  }
 
   // ---------------------------------------------------------------- Solid
   template <int dim>
@@ -97,18 +76,48 @@ namespace Suture
     DoFRenumbering::Cuthill_McKee(dof_handler);
     solution.reinit(dof_handler.n_dofs());
     make_constraints();
+
+    ties = make_tie_lines(mapping,
+                          dof_handler,
+                          geometry,
+                          load.sequence(),
+                          parameters.stitches.bite_width);
+    // the pattern must hold every stitch that will be tied
+    AffineConstraints<double> all;
+    all.copy_from(base_constraints);
+    add_tie_constraints(
+      ties,
+      [](const TieLine &) { return true; },
+      [](const TieLine &) { return 0.0; },
+      all);
+    all.close();
+    system = std::make_unique<EquilibriumSystem<dim>>(dof_handler,
+                                                      quadrature,
+                                                      *material);
+    system->reinit(all);
+    nodes = std::make_unique<NodalGeometry<dim>>(mapping, dof_handler);
+
     pcout << "Finite element: " << fe.get_name() << ", " << dof_handler.n_dofs()
           << " DoFs, " << quadrature.size()
           << " quadrature points per cell, law " << material->name()
           << std::endl;
+    const double b = parameters.stitches.bite_width;
+    pcout << "Stitches: " << load.sequence().size() << " of "
+          << geometry.n_sites << " sites, ";
+    if (b > 0)
+      pcout << "bite " << b * 1e3 << " mm";
+    else
+      pcout << "node pairs";
+    pcout << ", " << ties.size() << " tied DoFs" << std::endl;
   }
 
   template <int dim>
   void
   Solid<dim>::make_constraints()
   {
-    constraints.clear();
-    DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    base_constraints.clear();
+    support_constraints.clear();
+    DoFTools::make_hanging_node_constraints(dof_handler, base_constraints);
 
     const FEValuesExtractors::Scalar ux(0), uy(1);
     const auto                       support = [&](const types::boundary_id         id,
@@ -119,14 +128,122 @@ namespace Suture
       const ComponentMask mask = s == Parameters::SideSupport::clamped ?
                                                          ComponentMask(dim, true) :
                                                          fe.component_mask(normal);
-      VectorTools::interpolate_boundary_values(
-        dof_handler, id, Functions::ZeroFunction<dim>(dim), constraints, mask);
+      VectorTools::interpolate_boundary_values(mapping,
+                                               dof_handler,
+                                               id,
+                                               Functions::ZeroFunction<dim>(
+                                                 dim),
+                                               support_constraints,
+                                               mask);
     };
     const auto &bc = parameters.boundary_conditions;
     support(BoundaryIds::bottom, bc.bottom, uy);
     support(BoundaryIds::left_side, bc.sides, ux);
     support(BoundaryIds::right_side, bc.sides, ux);
-    constraints.close();
+    // the supports are homogeneous: merging them keeps base_constraints open
+    for (const auto &line : support_constraints.get_lines())
+      if (!base_constraints.is_constrained(line.index))
+        base_constraints.add_line(line.index);
+    support_constraints.close();
+  }
+
+  template <int dim>
+  void
+  Solid<dim>::make_step_constraints(const double               t_a,
+                                    const double               t_b,
+                                    AffineConstraints<double> &step,
+                                    AffineConstraints<double> &correction)
+  {
+    const double f = parameters.stitches.closure_fraction;
+    for (TieLine &line : ties)
+      if (load.progress(line.site, t_a) == 0 &&
+          load.progress(line.site, t_b) > 0)
+        line.insertion_offset = line.offset(solution); // inserted now
+    const auto active = [&](const TieLine &line) {
+      return load.progress(line.site, t_b) > 0;
+    };
+    step.clear();
+    step.copy_from(base_constraints);
+    add_tie_constraints(
+      ties,
+      active,
+      [&](const TieLine &line) {
+        const double dtau =
+          load.progress(line.site, t_b) - load.progress(line.site, t_a);
+        return f * dtau * (line.reference_gap - line.insertion_offset);
+      },
+      step);
+    step.close();
+    correction.clear();
+    correction.copy_from(base_constraints);
+    add_tie_constraints(
+      ties, active, [](const TieLine &) { return 0.0; }, correction);
+    correction.close();
+  }
+
+  template <int dim>
+  void
+  Solid<dim>::advance(const unsigned int increment,
+                      const double       t_a,
+                      const double       t_b,
+                      const unsigned int depth)
+  {
+    AffineConstraints<double> step, correction;
+    make_step_constraints(t_a, t_b, step, correction);
+
+    const Vector<double> converged = solution;
+    std::ostream        *log =
+      (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
+    StepReport report;
+    {
+      TimerOutput::Scope t(timer, "equilibrium iterations");
+      report = solve_load_step(*system,
+                               linear_solver,
+                               step,
+                               correction,
+                               parameters.solver,
+                               solution,
+                               log);
+    }
+    increment_iterations += report.iterations;
+    if (report.converged)
+      {
+        last_step = report;
+        return;
+      }
+
+    solution = converged; // never keep a state that did not converge
+    std::ostringstream history;
+    for (const double r : report.residuals)
+      history << ' ' << std::setprecision(3) << r;
+    if (depth >= parameters.solver.max_increment_cuts)
+      {
+        std::ostringstream m;
+        m << "increment " << increment << " of " << load.n_increments()
+          << " failed at load " << t_b << " (load step from " << t_a
+          << ", after " << depth << " cuts): " << report.failure
+          << ". Residual history:" << history.str()
+          << "; min det F = " << report.state.min_det_F << ". Increments 0.."
+          << increment - 1 << " converged and are "
+          << "written" << (run_directory.empty() ? "" : " in ") << run_directory
+          << ".";
+        if (material->name() == "st_venant_kirchhoff" &&
+            report.state.min_stretch < 0.7)
+          m << " The smallest principal stretch reached "
+            << report.state.min_stretch
+            << ": St. Venant-Kirchhoff softens in compression (its stress "
+               "peaks at a stretch of 1/sqrt(3) = 0.577), so this is likely "
+               "the material, not the solver; 'Constitutive law = "
+               "neo_hookean' stays stable.";
+        throw SolveFailure(m.str());
+      }
+    ++increment_cuts;
+    const double t_m = 0.5 * (t_a + t_b);
+    pcout << "  increment " << increment << ": " << report.failure
+          << "; cutting the load step " << t_a << " .. " << t_b << " in half"
+          << std::endl;
+    advance(increment, t_a, t_m, depth + 1);
+    advance(increment, t_m, t_b, depth + 1);
   }
 
   template <int dim>
@@ -144,9 +261,56 @@ namespace Suture
                            load.time(increment),
                            parameters.finite_element.polynomial_degree);
       }
+    const double              t_now   = load.time(increment);
+    std::vector<unsigned int> by_site = load.sequence();
+    std::sort(by_site.begin(), by_site.end());
+    const auto forces =
+      stitch_forces<dim>(ties, by_site, system->internal_force, solution);
+    double max_gap = 0, tie_balance = 0;
+    for (const auto &s : forces)
+      {
+        if (load.progress(s.site, t_now) == 1 &&
+            parameters.stitches.closure_fraction == 1)
+          max_gap = std::max(max_gap, s.gap);
+        if (load.progress(s.site, t_now) > 0 && s.on_left.norm() > 0)
+          tie_balance =
+            std::max(tie_balance,
+                     (s.on_left + s.on_right).norm() / s.on_left.norm());
+      }
+    const auto [net, scale] = support_reaction(dof_handler,
+                                               support_constraints,
+                                               system->internal_force);
+    const double overlap    = nodes->flank_overlap(solution);
+    max_overlap             = std::max(max_overlap, overlap);
+    Point<dim> corner;
+    corner[0]                     = geometry.centre - geometry.left_half_width;
+    corner[1]                     = geometry.height;
+    const Tensor<1, dim> u_corner = nodes->nodal_displacement(solution, corner);
+
+    const StateSummary &q = last_step.state;
     table->add("increment", increment);
-    table->add("load", load.time(increment), 6);
+    table->add("load", t_now, 6);
+    table->add("iterations", increment_iterations);
+    table->add("cuts", increment_cuts);
+    table->add("residual", last_step.residual(), 4);
+    table->add("reactions", last_step.reaction_norm, 6);
+    table->add("newton_rate", last_step.rate, 3);
+    table->add("energy", q.energy, 10);
     table->add("max_displacement", solution.linfty_norm(), 8);
+    table->add("min_det_F", increment == 0 ? 1.0 : q.min_det_F, 6);
+    table->add("min_stretch", increment == 0 ? 1.0 : q.min_stretch, 6);
+    table->add("max_strain", q.max_strain, 6);
+    table->add("flank_overlap", overlap, 6);
+    table->add("max_closed_gap", max_gap, 4);
+    table->add("support_balance", scale > 0 ? net.norm() / scale : 0.0, 4);
+    table->add("tie_balance", tie_balance, 4);
+    table->add("symmetry_defect",
+               nodes->symmetry_defect(solution, geometry.centre),
+               3);
+    table->add("corner_ux", u_corner[0], 8);
+    table->add("corner_uy", u_corner[1], 8);
+    for (const auto &s : forces)
+      table->add("tension_" + std::to_string(s.site), s.tension, 8);
     table->write();
   }
 
@@ -158,14 +322,106 @@ namespace Suture
     const double eta =
       increment == 0 ? 0.0 :
                        elapsed / increment * (load.n_increments() - increment);
+    const bool newton =
+      parameters.solver.mode == Parameters::SolutionMode::newton;
     pcout << "Increment " << std::setw(3) << increment << " of "
           << load.n_increments() << "  load " << std::fixed
-          << std::setprecision(3) << load.time(increment) << std::defaultfloat
-          << "  newton 0  residual 0";
+          << std::setprecision(3) << load.time(increment) << std::defaultfloat;
+    if (increment > 0)
+      {
+        pcout << (newton ? "  newton " : "  solves ") << increment_iterations;
+        if (increment_cuts > 0)
+          pcout << " (" << increment_cuts << " cuts)";
+        pcout << "  min det F " << std::setprecision(4)
+              << last_step.state.min_det_F;
+        if (!newton)
+          pcout << "  out-of-balance " << std::setprecision(3)
+                << last_step.residual() / last_step.reaction_norm
+                << " of the reactions";
+        pcout << std::defaultfloat << std::setprecision(6);
+      }
     if (!test_mode)
       pcout << "  elapsed " << format_duration(elapsed) << "  left "
             << format_duration(eta);
     pcout << std::endl;
+  }
+
+  template <int dim>
+  void
+  Solid<dim>::print_summary() const
+  {
+    const double              t_end   = load.time(load.n_increments());
+    std::vector<unsigned int> by_site = load.sequence();
+    std::sort(by_site.begin(), by_site.end());
+    const auto forces =
+      stitch_forces<dim>(ties, by_site, system->internal_force, solution);
+    const char *unit = dim == 2 ? " N/m" : " N";
+    pcout << "Final state (load " << t_end << "):" << std::endl;
+    std::vector<unsigned int> pushing;
+    for (const auto &s : forces)
+      {
+        pcout << "  stitch " << std::setw(2) << s.site << "  tension "
+              << std::setprecision(6) << s.tension << unit << std::endl;
+        if (s.tension < 0)
+          pushing.push_back(s.site);
+      }
+    Point<dim> corner;
+    corner[0]              = geometry.centre - geometry.left_half_width;
+    corner[1]              = geometry.height;
+    const Tensor<1, dim> u = nodes->nodal_displacement(solution, corner);
+    pcout << "  strain energy " << std::setprecision(6)
+          << last_step.state.energy << (dim == 2 ? " J/m" : " J") << std::endl
+          << "  top corner of the left flank moved by (" << u[0] << ", " << u[1]
+          << ") m" << std::endl
+          << "  min det F " << last_step.state.min_det_F
+          << ", principal stretches " << last_step.state.min_stretch << " .. "
+          << last_step.state.max_stretch << std::endl;
+    const double defect = nodes->symmetry_defect(solution, geometry.centre);
+    if (defect >= 0 && geometry.left_half_width == geometry.right_half_width)
+      {
+        pcout << "  mirror symmetry about x = " << geometry.centre
+              << ": defect ";
+        if (test_mode)
+          pcout << (defect < 1e-10 ? "below" : "ABOVE") << " 1e-10";
+        else
+          pcout << std::setprecision(2) << std::scientific << defect
+                << std::defaultfloat << std::setprecision(6);
+        pcout << " of max |u|" << std::endl;
+      }
+
+    // what the model leaves out, said by the run itself
+    if (max_overlap > 1e-6 * geometry.length)
+      pcout << "Warning: the deformed flanks cross each other by up to "
+            << std::setprecision(3) << max_overlap * 1e3
+            << " mm: tissue passes through tissue. Contact between the "
+               "wound faces is not modelled in this version."
+            << std::endl;
+    if (!pushing.empty())
+      {
+        pcout << "Warning: stitch";
+        for (const unsigned int k : pushing)
+          pcout << ' ' << k;
+        pcout << " push" << (pushing.size() == 1 ? "es" : "")
+              << " (negative tension): closing the stitches above rotates "
+                 "each half about the ligament under the apex and presses "
+                 "the lower flanks together, which a suture cannot do; the "
+                 "scene needs contact between the wound faces."
+              << std::endl;
+      }
+    if (parameters.stitches.bite_width == 0 && !load.sequence().empty())
+      pcout << "Note: 'Bite width = 0' ties single node pairs; in 2D such a "
+               "point tie has no mesh-converged force (it keeps changing "
+               "under refinement). A bite width > 0 converges."
+            << std::endl;
+    if (material->name() == "st_venant_kirchhoff" &&
+        (last_step.state.min_stretch < 0.8 || last_step.state.max_strain > 0.2))
+      pcout << "Warning: St. Venant-Kirchhoff used at principal stretch "
+            << std::setprecision(3) << last_step.state.min_stretch
+            << " / strain " << last_step.state.max_strain
+            << ", beyond its trustworthy range (stretch >= 0.8, strain <= "
+               "0.2): it softens in compression. 'Constitutive law = "
+               "neo_hookean' is the remedy."
+            << std::endl;
   }
 
   template <int dim>
@@ -202,15 +458,33 @@ namespace Suture
     pcout << "Stitch sequence:";
     for (const unsigned int k : load.sequence())
       pcout << ' ' << k;
-    pcout << " (" << parameters.stitches.increments_per_stitch
-          << " increments each, " << load.n_increments() << " in all)"
-          << std::endl;
+    pcout << " ("
+          << (parameters.stitches.mode ==
+                  Parameters::InsertionMode::simultaneous ?
+                "simultaneously, " :
+                "")
+          << parameters.stitches.increments_per_stitch << " increments each, "
+          << load.n_increments() << " in all, "
+          << (parameters.solver.mode == Parameters::SolutionMode::newton ?
+                "Newton" :
+                "incremental")
+          << ")" << std::endl;
 
+    // the reference state: its internal force (zero) and quadrature summary
+    last_step.state =
+      system->assemble(solution, support_constraints, false, true);
     output_results(0);
     print_progress(0);
-    pcout << "The equilibrium solver is not part of this version: the "
-             "series holds the reference configuration (increment 0)."
-          << std::endl;
+    for (unsigned int i = 1; i <= load.n_increments(); ++i)
+      {
+        increment_iterations = 0;
+        increment_cuts       = 0;
+        advance(i, load.time(i - 1), load.time(i), 0);
+        total_iterations += increment_iterations;
+        output_results(i);
+        print_progress(i);
+      }
+    print_summary();
   }
 
   template class Solid<2>;

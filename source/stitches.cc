@@ -1,9 +1,15 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/geometry_info.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe.h>
 
 #include <suture/stitches.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
+#include <sstream>
 
 namespace Suture
 {
@@ -69,8 +75,197 @@ namespace Suture
     return sites;
   }
 
+  // --------------------------------------------------------- LoadSequence
+  LoadSequence::LoadSequence(const Parameters::Stitches &stitches)
+    : order(stitches.sequence())
+    , increments_per_stitch(stitches.increments_per_stitch)
+    , simultaneous(stitches.mode == Parameters::InsertionMode::simultaneous)
+  {}
+
+  unsigned int
+  LoadSequence::n_increments() const
+  {
+    if (order.empty())
+      return 0;
+    return (simultaneous ? 1 : order.size()) * increments_per_stitch;
+  }
+
+  double
+  LoadSequence::time(const unsigned int increment) const
+  {
+    return double(increment) / increments_per_stitch;
+  }
+
+  const std::vector<unsigned int> &
+  LoadSequence::sequence() const
+  {
+    return order;
+  }
+
+  double
+  LoadSequence::progress(const unsigned int site, const double t) const
+  {
+    const auto p = std::find(order.begin(), order.end(), site);
+    if (p == order.end())
+      return 0;
+    const double start = simultaneous ? 0.0 : double(p - order.begin());
+    // load parameters are multiples of 1 / increments_per_stitch (or their
+    // halves after cuts): snap round-off so that a finished stitch is at 1
+    const double s = t - start;
+    if (s <= 1e-12)
+      return 0;
+    if (s >= 1 - 1e-12)
+      return 1;
+    return s;
+  }
+
+  // -------------------------------------------------------------- TieLine
+  double
+  TieLine::offset(const Vector<double> &u) const
+  {
+    double c = u[dof];
+    for (const auto &[j, w] : partners)
+      c -= w * u[j];
+    return c;
+  }
+
+  template <int dim>
+  std::vector<TieLine>
+  make_tie_lines(const Mapping<dim>              &mapping,
+                 const DoFHandler<dim>           &dof_handler,
+                 const VWound                    &g,
+                 const std::vector<unsigned int> &tied_sites,
+                 const double                     bite_width)
+  {
+    const FiniteElement<dim> &fe  = dof_handler.get_fe();
+    const double              tol = 1e-9 * g.length;
+    // flank length per unit height: converts the bite along the flank to y
+    const double left_length = std::hypot(g.depth, g.left_half_width) / g.depth;
+
+    // left-flank DoFs: (dof, component, reference support point)
+    std::map<types::global_dof_index, std::pair<unsigned int, Point<dim>>> left;
+    std::vector<typename DoFHandler<dim>::active_cell_iterator> right_cells;
+    std::vector<types::global_dof_index>                        dofs;
+    std::vector<Point<dim>> support_points(dof_handler.n_dofs());
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, support_points);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          {
+            const auto id = cell->face(f)->boundary_id();
+            if (id == BoundaryIds::right_flank)
+              right_cells.push_back(cell);
+            if (id != BoundaryIds::left_flank)
+              continue;
+            dofs.resize(fe.n_dofs_per_face());
+            cell->face(f)->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              {
+                const Point<dim> &p = support_points[dofs[i]];
+                left[dofs[i]] = {fe.face_system_to_component_index(i).first, p};
+              }
+          }
+
+    std::vector<TieLine> lines;
+    for (const unsigned int k : tied_sites)
+      {
+        const double y_k = g.stitch_site(Flank::left, k)[1];
+        // reach in y of half the bite, measured along the flank
+        const double reach = 0.5 * bite_width / left_length + tol;
+        unsigned int n     = 0;
+        for (const auto &[dof, cp] : left)
+          {
+            const auto &[c, X] = cp;
+            if (std::abs(X[1] - y_k) > reach)
+              continue;
+            Point<dim> partner = X;
+            partner[0]         = g.flank_x(Flank::right, X[1]);
+
+            TieLine line;
+            line.site          = k;
+            line.dof           = dof;
+            line.component     = c;
+            line.reference_gap = partner[c] - X[c];
+            bool found         = false;
+            for (const auto &cell : right_cells)
+              {
+                Point<dim> unit;
+                try
+                  {
+                    unit = mapping.transform_real_to_unit_cell(cell, partner);
+                  }
+                catch (const typename Mapping<dim>::ExcTransformationFailed &)
+                  {
+                    continue;
+                  }
+                if (!GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10))
+                  continue;
+                dofs.resize(fe.n_dofs_per_cell());
+                cell->get_dof_indices(dofs);
+                for (unsigned int j = 0; j < dofs.size(); ++j)
+                  if (fe.system_to_component_index(j).first == c)
+                    {
+                      const double w = fe.shape_value_component(j, unit, c);
+                      if (std::abs(w) > 1e-12)
+                        line.partners.emplace_back(
+                          dofs[j], std::abs(w - 1) < 1e-12 ? 1.0 : w);
+                    }
+                found = true;
+                break;
+              }
+            AssertThrow(found,
+                        ExcMessage("stitch " + std::to_string(k) +
+                                   ": no right-flank cell holds the partner "
+                                   "of a left-flank node"));
+            lines.push_back(line);
+            ++n;
+          }
+        AssertThrow(n > 0,
+                    ExcMessage("stitch " + std::to_string(k) +
+                               ": no left-flank node within the bite"));
+      }
+    return lines;
+  }
+
+  void
+  add_tie_constraints(const std::vector<TieLine>                   &lines,
+                      const std::function<bool(const TieLine &)>   &active,
+                      const std::function<double(const TieLine &)> &value,
+                      AffineConstraints<double>                    &constraints)
+  {
+    for (const TieLine &line : lines)
+      {
+        if (!active(line))
+          continue;
+        if (constraints.is_constrained(line.dof))
+          {
+            std::ostringstream m;
+            m << "stitch " << line.site << " ties left-flank DoF " << line.dof
+              << " (component " << line.component
+              << "), which is already constrained by a support or a hanging "
+                 "node; a stitch may not override another constraint";
+            AssertThrow(false, ExcMessage(m.str()));
+          }
+        constraints.add_line(line.dof);
+        constraints.add_entries(line.dof, line.partners);
+        constraints.set_inhomogeneity(line.dof, value(line));
+      }
+  }
+
   template std::vector<StitchSite>
   locate_stitch_sites(const Triangulation<2> &, const VWound &);
   template std::vector<StitchSite>
   locate_stitch_sites(const Triangulation<3> &, const VWound &);
+  template std::vector<TieLine>
+  make_tie_lines(const Mapping<2> &,
+                 const DoFHandler<2> &,
+                 const VWound &,
+                 const std::vector<unsigned int> &,
+                 const double);
+  template std::vector<TieLine>
+  make_tie_lines(const Mapping<3> &,
+                 const DoFHandler<3> &,
+                 const VWound &,
+                 const std::vector<unsigned int> &,
+                 const double);
 } // namespace Suture

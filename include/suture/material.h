@@ -28,6 +28,11 @@ namespace Suture
     dealii::SymmetricTensor<4, dim> D;
     /** strain energy density W per reference volume [J/m^3] */
     double energy;
+    /**
+     * Out-of-plane second Piola-Kirchhoff stress S33 [Pa] in 2D plane
+     * strain (the constraint C33 = 1 carries it); 0 in plane stress and 3D.
+     */
+    double S33 = 0;
   };
 
   /** One small interface for every law. */
@@ -51,12 +56,18 @@ namespace Suture
   class IsotropicMaterial : public Material<dim>
   {
   public:
-    /** lambda, mu [Pa] */
-    IsotropicMaterial(const double lambda, const double mu);
+    /**
+     * lambda, mu [Pa]; @p plane_strain says whether a 2D law carries the
+     * out-of-plane stress of C33 = 1 (plane strain) or none (plane stress).
+     */
+    IsotropicMaterial(const double lambda,
+                      const double mu,
+                      const bool   plane_strain = true);
 
   protected:
     const double lambda;
     const double mu;
+    const bool   plane_strain;
   };
 
   /**

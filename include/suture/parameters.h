@@ -149,6 +149,14 @@ namespace Suture
       custom
     };
 
+    /** Whether the stitches are pulled closed one after the other or all at
+     * once. */
+    enum class InsertionMode
+    {
+      sequential,
+      simultaneous
+    };
+
     /**
      * Stitch sites on the two flanks, which of them are tied and in which
      * order, and how each tie is applied.
@@ -159,7 +167,9 @@ namespace Suture
       unsigned int              n_inserted;
       InsertionOrder            order;
       std::vector<unsigned int> custom_order;
+      InsertionMode             mode;
       unsigned int              increments_per_stitch;
+      double                    closure_fraction;
       double                    bite_width;
 
       /**
@@ -215,6 +225,7 @@ namespace Suture
       double       residual_tolerance_absolute;
       double       update_tolerance;
       unsigned int max_newton_iterations;
+      unsigned int max_increment_cuts;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -14,11 +14,15 @@ namespace Suture
   /**
    * Kinematics and stress of the deformed tissue:
    *  - `J`: det F (volume ratio; <= 0 means an inverted element),
+   *  - `displacement_magnitude`: |u| [m],
    *  - `cauchy_stress`: sigma = J^-1 F S F^T [Pa] (the paper's eq. 3
    *    inverted), as a tensor field,
    *  - `first_principal_stress`: the largest eigenvalue of sigma [Pa],
    *  - `first_principal_direction`: its eigenvector scaled by the value, the
-   *    paper's Figure 5 vectors [Pa].
+   *    paper's Figure 5 vectors [Pa],
+   *  - `von_mises_stress`: of the 3D Cauchy stress (in 2D plane strain with
+   *    the out-of-plane sigma_33) [Pa],
+   *  - `green_lagrange_strain`: E = (F^T F - I) / 2, as a tensor field.
    */
   template <int dim>
   class StressPostprocessor : public dealii::DataPostprocessor<dim>

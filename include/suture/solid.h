@@ -7,12 +7,16 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
+#include <suture/diagnostics.h>
+#include <suture/equilibrium.h>
 #include <suture/geometry.h>
 #include <suture/material.h>
+#include <suture/newton.h>
 #include <suture/output.h>
 #include <suture/parameters.h>
 #include <suture/stitches.h>
@@ -23,37 +27,10 @@
 namespace Suture
 {
   /**
-   * The load history of a run: the stitches are tied one after the other
-   * (in the order of the Stitches section), each over a number of
-   * increments.  Increment 0 is the unloaded reference state.
-   */
-  class LoadSequence
-  {
-  public:
-    explicit LoadSequence(const Parameters::Stitches &stitches);
-
-    /** Number of increments after the reference state. */
-    unsigned int
-    n_increments() const;
-
-    /** Load parameter after increment i: stitches closed so far (0 .. m). */
-    double
-    time(const unsigned int increment) const;
-
-    /** The site indices in tying order. */
-    const std::vector<unsigned int> &
-    sequence() const;
-
-  private:
-    std::vector<unsigned int> order;
-    unsigned int              increments_per_stitch;
-  };
-
-  /**
-   * The tissue section being sutured: mesh, finite element space,
-   * constraints (Dirichlet supports, later the stitches), the load sequence
-   * and the output of every increment.  Shaped after step-44: public run()
-   * only.
+   * The tissue section being sutured: mesh, finite element space, supports
+   * and stitch constraints, the load sequence, the equilibrium iterations
+   * of every increment and what each converged increment writes.  Shaped
+   * after step-44: public run() only.
    */
   template <int dim>
   class Solid
@@ -66,6 +43,11 @@ namespace Suture
     Solid(const Parameters::AllParameters &parameters,
           const dealii::ParameterHandler  &prm);
 
+    /**
+     * Tie the stitches increment by increment and write every converged
+     * increment.  Throws SolveFailure (after writing all converged
+     * increments) when an increment cannot be solved.
+     */
     void
     run();
 
@@ -83,10 +65,32 @@ namespace Suture
     setup_system();
     void
     make_constraints();
+    /**
+     * The constraints of the step from load @p t_a to @p t_b: @p step with
+     * the stitch gap increments as inhomogeneities (for the first solve),
+     * @p correction homogeneous (for the Newton corrections).  Records the
+     * insertion offset of every stitch inserted in this step.
+     */
+    void
+    make_step_constraints(const double                       t_a,
+                          const double                       t_b,
+                          dealii::AffineConstraints<double> &step,
+                          dealii::AffineConstraints<double> &correction);
+    /**
+     * Solve the load step [t_a, t_b] of @p increment, halving it when
+     * Newton fails, at most 'Max increment cuts' times in a row.
+     */
+    void
+    advance(const unsigned int increment,
+            const double       t_a,
+            const double       t_b,
+            const unsigned int depth);
     void
     output_results(const unsigned int increment);
     void
     print_progress(const unsigned int increment) const;
+    void
+    print_summary() const;
 
     const Parameters::AllParameters &parameters;
     const dealii::ParameterHandler  &prm;
@@ -101,13 +105,30 @@ namespace Suture
     const LoadSequence             load;
     std::unique_ptr<Material<dim>> material;
 
-    dealii::Triangulation<dim>        triangulation;
-    const dealii::FESystem<dim>       fe;
-    dealii::DoFHandler<dim>           dof_handler;
-    const dealii::QGauss<dim>         quadrature;
-    dealii::AffineConstraints<double> constraints;
+    dealii::Triangulation<dim>   triangulation;
+    const dealii::MappingQ1<dim> mapping;
+    const dealii::FESystem<dim>  fe;
+    dealii::DoFHandler<dim>      dof_handler;
+    const dealii::QGauss<dim>    quadrature;
+    /** hanging nodes and supports, not closed (the stitches are added) */
+    dealii::AffineConstraints<double> base_constraints;
+    /** the supports alone, for their reactions */
+    dealii::AffineConstraints<double> support_constraints;
     dealii::Vector<double>            solution;
     std::vector<StitchSite>           sites;
+    std::vector<TieLine>              ties;
+
+    std::unique_ptr<EquilibriumSystem<dim>> system;
+    LinearSolver                            linear_solver;
+    std::unique_ptr<NodalGeometry<dim>>     nodes;
+
+    /** of the increment being solved: its sub-steps and their reports */
+    unsigned int increment_iterations = 0;
+    unsigned int increment_cuts       = 0;
+    StepReport   last_step;
+    /** over the run */
+    unsigned int total_iterations = 0;
+    double       max_overlap      = 0;
 
     std::string                   run_directory;
     std::unique_ptr<OutputSeries> series;

@@ -2,10 +2,18 @@
 #define suture_stitches_h
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/types.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
 #include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/vector.h>
 
 #include <suture/geometry.h>
+#include <suture/parameters.h>
 
+#include <functional>
+#include <utility>
 #include <vector>
 
 /**
@@ -40,6 +48,100 @@ namespace Suture
   std::vector<StitchSite>
   locate_stitch_sites(const dealii::Triangulation<dim> &triangulation,
                       const VWound                     &geometry);
+
+  /**
+   * When each stitch is pulled: the load parameter t runs over the
+   * increments; in sequential mode stitch number p of the insertion order
+   * (0-based) closes while t goes from p to p + 1, in simultaneous mode all
+   * of them while t goes from 0 to 1.  Increment 0 is the reference state.
+   */
+  class LoadSequence
+  {
+  public:
+    explicit LoadSequence(const Parameters::Stitches &stitches);
+
+    /** Number of increments after the reference state. */
+    unsigned int
+    n_increments() const;
+
+    /** Load parameter after increment i. */
+    double
+    time(const unsigned int increment) const;
+
+    /** The site indices in tying order. */
+    const std::vector<unsigned int> &
+    sequence() const;
+
+    /**
+     * How far stitch @p site has been pulled at load @p t: 0 (not yet
+     * inserted) .. 1 (pulled by its whole closure).
+     */
+    double
+    progress(const unsigned int site, const double t) const;
+
+  private:
+    std::vector<unsigned int> order;
+    unsigned int              increments_per_stitch;
+    bool                      simultaneous;
+  };
+
+  /**
+   * One scalar tie of a stitch: the displacement component @p component of
+   * the left-flank DoF @p dof follows the partner point on the right flank,
+   *   u_dof = sum_j w_j u_j + c,
+   * where the partner is interpolated from the right flank's DoFs j (weight
+   * 1 on one DoF when the partner is a node).  c ramps from its value when
+   * the stitch is inserted to the reference gap X_R - X_L, at which the two
+   * points coincide in the deformed configuration.
+   */
+  struct TieLine
+  {
+    /** stitch site k (1-based) */
+    unsigned int site;
+    /** the constrained left-flank DoF and its displacement component */
+    dealii::types::global_dof_index dof;
+    unsigned int                    component;
+    /** (right-flank DoF, interpolation weight) */
+    std::vector<std::pair<dealii::types::global_dof_index, double>> partners;
+    /** (X_R - X_L)[component] of the tied points [m] */
+    double reference_gap;
+    /** u_dof - sum_j w_j u_j when the stitch was inserted [m] */
+    double insertion_offset = 0;
+
+    /** u_dof - sum_j w_j u_j of the displacement @p u */
+    double
+    offset(const dealii::Vector<double> &u) const;
+  };
+
+  /**
+   * The tie lines of the stitches at @p tied_sites: every left-flank node
+   * whose distance from the site, measured along the flank, is at most half
+   * the bite width (the site's node alone for bite width 0), tied to the
+   * point at its reference height (and z) on the right flank.  The left
+   * flank gets the constraints, so a line's DoF never appears as another
+   * line's partner.  Throws if a site has no node or a partner lies off the
+   * mesh.
+   */
+  template <int dim>
+  std::vector<TieLine>
+  make_tie_lines(const dealii::Mapping<dim>      &mapping,
+                 const dealii::DoFHandler<dim>   &dof_handler,
+                 const VWound                    &geometry,
+                 const std::vector<unsigned int> &tied_sites,
+                 const double                     bite_width);
+
+  /**
+   * Add the lines of the stitches with a non-zero factor to @p constraints:
+   * u_dof - sum_j w_j u_j = inhomogeneity(line).  Throws, naming the
+   * stitch and the node, if a DoF is already constrained (by a support or a
+   * hanging node): a tie may not override another constraint.
+   */
+  void
+  add_tie_constraints(
+    const std::vector<TieLine>                   &lines,
+    const std::function<bool(const TieLine &)>   &active,
+    const std::function<double(const TieLine &)> &inhomogeneity,
+    dealii::AffineConstraints<double>            &constraints);
 } // namespace Suture
 
 #endif

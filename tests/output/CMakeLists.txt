@@ -16,6 +16,6 @@ set_tests_properties(output/homogeneous_series_readback PROPERTIES
 # A run of the program (series written by scenes/v_wound_reference).
 add_test(NAME output/run_series_readback
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py
-    run ${CMAKE_BINARY_DIR}/tests/scenes/v_wound_reference.${SUTURE_BUILD_SUFFIX}/runs/v_wound_reference 1)
+    run ${CMAKE_BINARY_DIR}/tests/scenes/v_wound_reference.${SUTURE_BUILD_SUFFIX}/runs/v_wound_reference 29)
 set_tests_properties(output/run_series_readback PROPERTIES
   FIXTURES_REQUIRED scene_v_wound_reference)

@@ -3,9 +3,11 @@
 
   check_series.py homogeneous <dir> <a> <b> <E> <nu>
       The series written by tests/unit/output_series: increment i holds
-      u = i (a x, b y).  Every point value of displacement, J and the Cauchy
-      stress must equal the closed forms (to Float32 precision) for F = diag(1 + i a, 1 + i b) with
-      the St. Venant-Kirchhoff law, plane strain.
+      u = i (a x, b y).  Every point value of displacement, |u|, J, the
+      Cauchy stress, its first principal value, von Mises (with the plane
+      strain sigma_33 = lambda tr E / J) and the Green-Lagrange strain must
+      equal the closed forms (to Float32 precision) for F = diag(1 + i a,
+      1 + i b) with the St. Venant-Kirchhoff law, plane strain.
 
   check_series.py run <dir> <n>
       A run of the program: the .pvd lists n increments 0..n-1, each file is
@@ -20,8 +22,9 @@ import numpy as np
 
 # deal.II stores VTU points and fields as Float32: 6e-8 relative rounding.
 TOL = 1e-6
-FIELDS = ["displacement", "J", "cauchy_stress", "first_principal_stress",
-          "first_principal_direction"]
+FIELDS = ["displacement", "J", "displacement_magnitude", "cauchy_stress",
+          "first_principal_stress", "first_principal_direction",
+          "von_mises_stress", "green_lagrange_strain"]
 
 
 def pvd_entries(directory):
@@ -55,6 +58,11 @@ def homogeneous(directory, a, b, E, nu):
         S22 = lam * (E11 + E22) + 2 * mu * E22
         s11, s22 = F11**2 * S11 / J, F22**2 * S22 / J
         sig = m.point_data["cauchy_stress"].reshape(len(X), -1)
+        gl = m.point_data["green_lagrange_strain"].reshape(len(X), -1)
+        # plane strain: sigma_33 = S33 / J with S33 = lambda tr E (E33 = 0)
+        s33 = lam * (E11 + E22) / J
+        vm = np.sqrt(0.5 * ((s11 - s22)**2 + (s22 - s33)**2 + (s33 - s11)**2))
+        k22 = 3 if gl.shape[1] == 4 else 4
         checks = {
             "displacement": np.abs(u - np.column_stack([i * a * X[:, 0], i * b * X[:, 1]])).max()
             / max(np.abs(a), np.abs(b)) / np.abs(X).max(),
@@ -63,6 +71,12 @@ def homogeneous(directory, a, b, E, nu):
             "sigma_yy": np.abs(sig[:, 3 if sig.shape[1] == 4 else 4] - s22).max() / E,
             "sigma_xy": np.abs(sig[:, 1]).max() / E,
             "first principal": np.abs(m.point_data["first_principal_stress"].ravel() - max(s11, s22)).max() / E,
+            "|u|": np.abs(m.point_data["displacement_magnitude"].ravel()
+                          - np.hypot(i * a * X[:, 0], i * b * X[:, 1])).max()
+            / max(np.abs(a), np.abs(b)) / np.abs(X).max(),
+            "von Mises": np.abs(m.point_data["von_mises_stress"].ravel() - vm).max() / E,
+            "E_xx, E_yy": max(np.abs(gl[:, 0] - E11).max(), np.abs(gl[:, k22] - E22).max()),
+            "E_xy": np.abs(gl[:, 1]).max(),
         }
         for k, v in checks.items():
             worst = max(worst, v)

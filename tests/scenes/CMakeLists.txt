@@ -1,3 +1,70 @@
+## Scenes: .prm files run by the program itself in its deterministic test
+## mode (TEST_TARGET); stdout is compared with the .output file, whose
+## derivation is written in the .prm.  The run's table is then checked by
+## check_run.py (equilibrium, ties, symmetry, convergence rate) and two
+## load paths are compared by compare_runs.py.
 deal_ii_pickup_tests()
-set_tests_properties(scenes/v_wound_reference.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_v_wound_reference)
+
+find_program(SUTURE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(_scene_dir ${CMAKE_CURRENT_BINARY_DIR})
+set(_src ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(suture_scene_run_dir var name)
+  set(${var} ${_scene_dir}/${name}.${SUTURE_BUILD_SUFFIX}/runs/${name} PARENT_SCOPE)
+endfunction()
+
+foreach(_scene v_wound_reference v_wound_simultaneous v_wound_bite)
+  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
+    FIXTURES_SETUP scene_${_scene})
+endforeach()
+
+# Equilibrium and ties after every increment of a converged run: the support
+# reactions sum to zero (the stitches are internal forces), each stitch's
+# forces on the two flanks cancel, closed stitches leave no gap (1e-11 of
+# L = 0.1 m), det F > 0 and the mirror-symmetric scene stays symmetric.
+set(_equilibrium
+  "all(min_det_F > 0)"
+  "max(support_balance) <= 1e-10"
+  "max(tie_balance) <= 1e-10"
+  "max(max_closed_gap) <= 1e-11 * 0.1"
+  "max(symmetry_defect) <= 1e-8")
+
+suture_scene_run_dir(_ref v_wound_reference)
+add_test(NAME scenes/v_wound_reference_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_ref}
+    "rows == 29" ${_equilibrium} "all(newton_rate[1:] >= 1.8)"
+    # the known physics of the scene (see issue #3): the lowest stitch
+    # pushes and the flanks below the stitches cross
+    "final('tension_1') < 0" "max(flank_overlap) > 1e-4")
+set_tests_properties(scenes/v_wound_reference_checks PROPERTIES
+  FIXTURES_REQUIRED scene_v_wound_reference)
+
+# Path independence of the elastic final state: sequential vs simultaneous.
+suture_scene_run_dir(_sim v_wound_simultaneous)
+add_test(NAME scenes/v_wound_paths
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_ref} ${_sim} 1e-6
+    tension_1 tension_2 tension_3 tension_4 tension_5 tension_6 tension_7
+    energy corner_ux corner_uy)
+set_tests_properties(scenes/v_wound_paths PROPERTIES
+  FIXTURES_REQUIRED "scene_v_wound_reference;scene_v_wound_simultaneous")
+
+suture_scene_run_dir(_bite v_wound_bite)
+add_test(NAME scenes/v_wound_bite_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_bite}
+    "rows == 15" ${_equilibrium}
+    # 2 increments per stitch: the last triple of residuals clear of
+    # round-off is less deep in the quadratic range than with 4 (where
+    # the reference scene asserts 1.8); its estimate is 1.76 .. 2.0
+    "all(newton_rate[1:] >= 1.7)")
+set_tests_properties(scenes/v_wound_bite_checks PROPERTIES
+  FIXTURES_REQUIRED scene_v_wound_bite)
+
+# An increment that cannot be solved: Newton limited to 3 iterations and one
+# cut cannot reach increment 1 (it needs 4-5): exit code 3, a message with
+# the increment, the load and the reason, and only increment 0 written.
+add_test(NAME scenes/newton_failure
+  COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
+    ${_scene_dir}/newton_failure ${_src}/failure/newton_failure.prm
+    runs/newton_failure 0
+    "increment 1 of 28 failed at load" "after 1 cuts"
+    "Newton did not converge in 3 iterations" "Increments 0..0 converged")

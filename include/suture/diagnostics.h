@@ -1,0 +1,117 @@
+#ifndef suture_diagnostics_h
+#define suture_diagnostics_h
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/vector.h>
+
+#include <suture/stitches.h>
+
+#include <array>
+#include <vector>
+
+/**
+ * What a converged state says beyond the fields: stitch forces, support
+ * reactions, whether the two flanks cross, symmetry, point displacements.
+ * Everything is read from the nodal values, so it can be checked against
+ * the constraints and the equilibrium that produced them.
+ */
+namespace Suture
+{
+  /** The force a stitch carries, from the internal forces at its nodes. */
+  template <int dim>
+  struct StitchForce
+  {
+    unsigned int site = 0;
+    /** force of the stitch on the left / right flank [N/m in 2D, N in 3D] */
+    dealii::Tensor<1, dim> on_left, on_right;
+    /**
+     * tension: the force on the left flank along X_R - X_L of the site
+     * (+x); positive pulls the flanks together, negative pushes them apart
+     */
+    double tension = 0;
+    /** largest |u_L - sum w u_R - (X_R - X_L)| over its ties [m]: the
+     * deformed gap left */
+    double gap = 0;
+  };
+
+  /**
+   * Stitch forces of the sites @p sites from the internal force vector @p f
+   * (f = reactions where the stitch ties; equilibrium elsewhere) and the
+   * gaps from @p u.
+   */
+  template <int dim>
+  std::vector<StitchForce<dim>>
+  stitch_forces(const std::vector<TieLine>      &lines,
+                const std::vector<unsigned int> &sites,
+                const dealii::Vector<double>    &f,
+                const dealii::Vector<double>    &u);
+
+  /**
+   * Support points of the DoFs and the nodes on the two flanks, for
+   * geometric checks of the deformed state.
+   */
+  template <int dim>
+  class NodalGeometry
+  {
+  public:
+    NodalGeometry(const dealii::Mapping<dim>    &mapping,
+                  const dealii::DoFHandler<dim> &dof_handler);
+
+    /**
+     * Largest overlap of the deformed flanks [m]: how far a node of one
+     * flank lies inside the tissue behind the other flank, measured
+     * horizontally against the other flank's deformed node polyline (per
+     * layer of equal z in 3D); 0 when they do not cross.
+     */
+    double
+    flank_overlap(const dealii::Vector<double> &u) const;
+
+    /**
+     * Mirror symmetry about x = @p x_mirror: the largest
+     * |u_x(p) + u_x(p')|, |u_y(p) - u_y(p')| (and z) over all nodes p and
+     * their mirror images p', divided by max |u|; negative if the mesh is not
+     * mirror symmetric.
+     */
+    double
+    symmetry_defect(const dealii::Vector<double> &u,
+                    const double                  x_mirror) const;
+
+    /** The displacement at a node at @p p (throws if there is none). */
+    dealii::Tensor<1, dim>
+    nodal_displacement(const dealii::Vector<double> &u,
+                       const dealii::Point<dim>     &p) const;
+
+  private:
+    /** node: its reference point and its DoF per component */
+    struct Node
+    {
+      dealii::Point<dim>                               X;
+      std::array<dealii::types::global_dof_index, dim> dofs;
+    };
+    /** all nodes, sorted by x */
+    std::vector<Node> nodes;
+    /** nodes of the left / right flank, sorted by z, then y */
+    std::vector<Node> left, right;
+    double            tolerance;
+
+    const Node *
+    find(const dealii::Point<dim> &p) const;
+  };
+
+  /**
+   * Sum over the DoFs constrained in @p supports of the internal force:
+   * the net support reaction (zero in equilibrium, the stitches being
+   * internal forces), and the sum of its absolute values as a scale.
+   */
+  template <int dim>
+  std::pair<dealii::Tensor<1, dim>, double>
+  support_reaction(const dealii::DoFHandler<dim>           &dof_handler,
+                   const dealii::AffineConstraints<double> &supports,
+                   const dealii::Vector<double>            &f);
+} // namespace Suture
+
+#endif

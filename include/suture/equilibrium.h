@@ -1,0 +1,98 @@
+#ifndef suture_equilibrium_h
+#define suture_equilibrium_h
+
+#include <deal.II/base/quadrature.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <suture/material.h>
+
+#include <limits>
+
+/**
+ * The discrete equilibrium equations of the total-Lagrangian formulation
+ * (seed paper eq. 7) and their consistent linearisation, assembled with
+ * FEValues.  With P = F S the first Piola-Kirchhoff stress and
+ * dE = sym(F^T Grad du) the increment of the Green-Lagrange strain that is
+ * linear in du (eq. 2):
+ *   internal force  f_i  = int S : sym(F^T Grad phi_i) dV,
+ *   tangent         K_ij = int sym(F^T Grad phi_i) : D : sym(F^T Grad phi_j)
+ *                        + Grad phi_i S . Grad phi_j dV,
+ * the material and the geometric (initial-stress) stiffness, D = dS/dE of
+ * the constitutive law (eq. 8).  There are no external loads: the stitches
+ * and supports act through constraints, so the residual is -f.
+ */
+namespace Suture
+{
+  /** What the quadrature points of a displacement field say. */
+  struct StateSummary
+  {
+    /** strain energy [J per m of thickness in 2D, J in 3D] */
+    double energy = 0;
+    /** smallest det F over all quadrature points */
+    double min_det_F = std::numeric_limits<double>::max();
+    /** smallest and largest principal stretch (in-plane in 2D) */
+    double min_stretch = std::numeric_limits<double>::max();
+    double max_stretch = 0;
+    /** largest |principal Green-Lagrange strain| */
+    double max_strain = 0;
+
+    /** det F <= 0 somewhere: the state is not admissible */
+    bool
+    inverted() const
+    {
+      return !(min_det_F > 0);
+    }
+  };
+
+  template <int dim>
+  class EquilibriumSystem
+  {
+  public:
+    EquilibriumSystem(const dealii::DoFHandler<dim> &dof_handler,
+                      const dealii::Quadrature<dim> &quadrature,
+                      const Material<dim>           &material);
+
+    /**
+     * Size the vectors and build the sparsity pattern; @p constraints (closed)
+     * must hold every line any later assembly uses (e.g. all stitches): the
+     * pattern fits every subset of them.
+     */
+    void
+    reinit(const dealii::AffineConstraints<double> &constraints);
+
+    /**
+     * Assemble at displacement @p u.  Always: the internal force vector f
+     * without constraints and the state summary.  The condensed right-hand
+     * side r = -C^T f (or, if @p with_residual is false, only the part the
+     * inhomogeneities of @p constraints put there: the seed paper's
+     * incremental scheme) and, with @p with_tangent, the condensed tangent,
+     * so that K du = r with constraints.distribute(du) is one Newton (or
+     * incremental) step.  Quadrature points with det F <= 0 are skipped
+     * (their material is undefined); the summary reports them.
+     */
+    StateSummary
+    assemble(const dealii::Vector<double>            &u,
+             const dealii::AffineConstraints<double> &constraints,
+             const bool                               with_tangent,
+             const bool                               with_residual = true);
+
+    dealii::SparseMatrix<double> tangent;
+    dealii::Vector<double>       rhs;
+    dealii::Vector<double>       internal_force;
+
+  private:
+    const dealii::DoFHandler<dim> &dof_handler;
+    const dealii::Quadrature<dim> &quadrature;
+    const Material<dim>           &material;
+    /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
+    const dealii::MappingQ1<dim> mapping;
+    dealii::SparsityPattern      sparsity;
+  };
+} // namespace Suture
+
+#endif

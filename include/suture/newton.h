@@ -1,0 +1,103 @@
+#ifndef suture_newton_h
+#define suture_newton_h
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <suture/equilibrium.h>
+#include <suture/parameters.h>
+
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+/**
+ * The equilibrium iterations of one load step: the seed paper's single
+ * incremental solve, or incremental-iterative Newton-Raphson.
+ */
+namespace Suture
+{
+  /**
+   * The linear solver of every step, behind one call: sparse direct
+   * (UMFPACK) for now.
+   */
+  class LinearSolver
+  {
+  public:
+    /** Solve K x = b (x is overwritten). */
+    void
+    solve(const dealii::SparseMatrix<double> &K,
+          dealii::Vector<double>             &x,
+          const dealii::Vector<double>       &b);
+
+  private:
+    dealii::SparseDirectUMFPACK direct;
+  };
+
+  /** A run that cannot go on: the message says where and why. */
+  class SolveFailure : public std::runtime_error
+  {
+  public:
+    explicit SolveFailure(const std::string &message);
+  };
+
+  /** How one load step went. */
+  struct StepReport
+  {
+    bool converged = false;
+    /** why it did not converge, empty if it did */
+    std::string failure;
+    /** linear solves, the incremental (predictor) solve included */
+    unsigned int iterations = 0;
+    /** |r| after each solve [N/m in 2D, N in 3D] */
+    std::vector<double> residuals;
+    /** |du| of each solve [m] */
+    std::vector<double> updates;
+    /**
+     * observed order of convergence log(r_k/r_k-1) / log(r_k-1/r_k-2) of
+     * the last three residuals clear of round-off (above 100 times the
+     * smallest one), 0 if there are fewer
+     */
+    double rate = 0;
+    /**
+     * |f| over the constrained DoFs (support and stitch reactions), the
+     * force scale of the relative tolerance
+     */
+    double reaction_norm = 0;
+    /** the quadrature points of the accepted (or the last) state */
+    StateSummary state;
+
+    /** the out-of-balance force left at the end of the step */
+    double
+    residual() const;
+  };
+
+  /**
+   * One load step from the converged state @p u.  The first solve uses
+   * @p step_constraints, whose inhomogeneities are the increments the step
+   * prescribes (stitch gaps), on the tangent at @p u; in 'incremental' mode
+   * this is all (right-hand side from the inhomogeneities alone, eq. 7) and
+   * the out-of-balance it leaves is measured.  In 'newton' mode the step then
+   * iterates with the homogeneous @p correction_constraints until
+   * |r| <= max(absolute, relative * |reactions|) and |du| <= update
+   * tolerance * |u|.  Every iterate with det F <= 0 at a quadrature point is
+   * rejected (the step fails).  On failure @p u holds the last iterate;
+   * the caller restores the converged state.  Each iteration is printed to
+   * @p log (iteration, residual, update, rate) when it is given.
+   */
+  template <int dim>
+  StepReport
+  solve_load_step(
+    EquilibriumSystem<dim>                  &system,
+    LinearSolver                            &linear_solver,
+    const dealii::AffineConstraints<double> &step_constraints,
+    const dealii::AffineConstraints<double> &correction_constraints,
+    const Parameters::Solver                &parameters,
+    dealii::Vector<double>                  &u,
+    std::ostream                            *log);
+} // namespace Suture
+
+#endif

@@ -1,0 +1,257 @@
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe.h>
+
+#include <suture/diagnostics.h>
+#include <suture/geometry.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  template <int dim>
+  std::vector<StitchForce<dim>>
+  stitch_forces(const std::vector<TieLine>      &lines,
+                const std::vector<unsigned int> &sites,
+                const Vector<double>            &f,
+                const Vector<double>            &u)
+  {
+    std::vector<StitchForce<dim>> out;
+    for (const unsigned int k : sites)
+      {
+        StitchForce<dim>                                           s;
+        std::set<std::pair<unsigned int, types::global_dof_index>> partners;
+        s.site = k;
+        for (const TieLine &line : lines)
+          if (line.site == k)
+            {
+              s.on_left[line.component] += f[line.dof];
+              for (const auto &p : line.partners)
+                partners.emplace(line.component, p.first);
+              s.gap =
+                std::max(s.gap, std::abs(line.offset(u) - line.reference_gap));
+            }
+        for (const auto &[c, j] : partners)
+          s.on_right[c] += f[j];
+        s.tension = s.on_left[0];
+        out.push_back(s);
+      }
+    return out;
+  }
+
+  template <int dim>
+  NodalGeometry<dim>::NodalGeometry(const Mapping<dim>    &mapping,
+                                    const DoFHandler<dim> &dof_handler)
+  {
+    const FiniteElement<dim> &fe = dof_handler.get_fe();
+    std::vector<Point<dim>>   X(dof_handler.n_dofs());
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+
+    double extent = 0;
+    for (const auto &p : X)
+      extent = std::max(extent, p.norm());
+    tolerance = 1e-9 * extent;
+
+    // a node per cell support point: the DoFs of its components
+    std::map<types::global_dof_index, Node> by_first_dof;
+    std::set<types::global_dof_index>       on_left, on_right;
+    std::vector<types::global_dof_index>    dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(dofs);
+        std::map<unsigned int, Node> per_base_index;
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          {
+            const auto [c, b]         = fe.system_to_component_index(i);
+            per_base_index[b].X       = X[dofs[i]];
+            per_base_index[b].dofs[c] = dofs[i];
+          }
+        for (const auto &[b, node] : per_base_index)
+          by_first_dof[node.dofs[0]] = node;
+        for (const auto f : cell->face_indices())
+          if (cell->face(f)->at_boundary() &&
+              (cell->face(f)->boundary_id() == BoundaryIds::left_flank ||
+               cell->face(f)->boundary_id() == BoundaryIds::right_flank))
+            {
+              const bool is_left =
+                cell->face(f)->boundary_id() == BoundaryIds::left_flank;
+              for (unsigned int i = 0; i < fe.n_dofs_per_face(); ++i)
+                if (fe.face_system_to_component_index(i).first == 0)
+                  (is_left ? on_left : on_right)
+                    .insert(dofs[fe.face_to_cell_index(i, f)]);
+            }
+      }
+    for (const auto &[d, node] : by_first_dof)
+      {
+        nodes.push_back(node);
+        if (on_left.count(d))
+          left.push_back(node);
+        if (on_right.count(d))
+          right.push_back(node);
+      }
+    std::sort(nodes.begin(), nodes.end(), [](const Node &a, const Node &b) {
+      return a.X[0] < b.X[0];
+    });
+    const double tol      = tolerance;
+    const auto   by_layer = [tol](const Node &a, const Node &b) {
+      if (dim == 3 && std::abs(a.X[dim - 1] - b.X[dim - 1]) > tol)
+        return a.X[dim - 1] < b.X[dim - 1];
+      return a.X[1] < b.X[1];
+    };
+    std::sort(left.begin(), left.end(), by_layer);
+    std::sort(right.begin(), right.end(), by_layer);
+  }
+
+  template <int dim>
+  const typename NodalGeometry<dim>::Node *
+  NodalGeometry<dim>::find(const Point<dim> &p) const
+  {
+    auto it = std::lower_bound(nodes.begin(),
+                               nodes.end(),
+                               p[0] - tolerance,
+                               [](const Node &n, const double x) {
+                                 return n.X[0] < x;
+                               });
+    for (; it != nodes.end() && it->X[0] <= p[0] + tolerance; ++it)
+      if (it->X.distance(p) <= tolerance)
+        return &*it;
+    return nullptr;
+  }
+
+  template <int dim>
+  Tensor<1, dim>
+  NodalGeometry<dim>::nodal_displacement(const Vector<double> &u,
+                                         const Point<dim>     &p) const
+  {
+    const Node *n = find(p);
+    AssertThrow(n != nullptr, ExcMessage("no node at the requested point"));
+    Tensor<1, dim> d;
+    for (unsigned int c = 0; c < dim; ++c)
+      d[c] = u[n->dofs[c]];
+    return d;
+  }
+
+  template <int dim>
+  double
+  NodalGeometry<dim>::symmetry_defect(const Vector<double> &u,
+                                      const double          x_mirror) const
+  {
+    double defect = 0, scale = 0;
+    for (const Node &n : nodes)
+      {
+        Point<dim> m      = n.X;
+        m[0]              = 2 * x_mirror - n.X[0];
+        const Node *image = find(m);
+        if (image == nullptr)
+          return -1;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            const double sign = c == 0 ? 1.0 : -1.0;
+            defect =
+              std::max(defect,
+                       std::abs(u[n.dofs[c]] + sign * u[image->dofs[c]]));
+            scale = std::max(scale, std::abs(u[n.dofs[c]]));
+          }
+      }
+    return scale > 0 ? defect / scale : 0.0;
+  }
+
+  template <int dim>
+  double
+  NodalGeometry<dim>::flank_overlap(const Vector<double> &u) const
+  {
+    const auto deformed = [&](const Node &n) {
+      Point<dim> x = n.X;
+      for (unsigned int c = 0; c < dim; ++c)
+        x[c] += u[n.dofs[c]];
+      return x;
+    };
+    const double tol        = tolerance;
+    const auto   same_layer = [tol](const Node &a, const Node &b) {
+      return dim == 2 || std::abs(a.X[dim - 1] - b.X[dim - 1]) <= tol;
+    };
+
+    // how far the nodes of `a` reach past the polyline of `b`, where
+    // `sign` = +1 when b's tissue lies at larger x
+    const auto overlap = [&](const std::vector<Node> &a,
+                             const std::vector<Node> &b,
+                             const double             sign) {
+      double worst = 0;
+      for (const Node &na : a)
+        {
+          const Point<dim> p    = deformed(na);
+          double           best = std::numeric_limits<double>::max();
+          for (unsigned int j = 0; j + 1 < b.size(); ++j)
+            {
+              if (!same_layer(na, b[j]) || !same_layer(b[j], b[j + 1]))
+                continue;
+              const Point<dim> q0 = deformed(b[j]), q1 = deformed(b[j + 1]);
+              const double     lo = std::min(q0[1], q1[1]);
+              const double     hi = std::max(q0[1], q1[1]);
+              if (p[1] < lo || p[1] > hi || hi - lo <= 0)
+                continue;
+              const double x =
+                q0[0] + (q1[0] - q0[0]) * (p[1] - q0[1]) / (q1[1] - q0[1]);
+              const double d = sign * (p[0] - x);
+              if (std::abs(d) < std::abs(best))
+                best = d;
+            }
+          if (best != std::numeric_limits<double>::max())
+            worst = std::max(worst, best);
+        }
+      return worst;
+    };
+    return std::max(overlap(left, right, +1.0), overlap(right, left, -1.0));
+  }
+
+  template <int dim>
+  std::pair<Tensor<1, dim>, double>
+  support_reaction(const DoFHandler<dim>           &dof_handler,
+                   const AffineConstraints<double> &supports,
+                   const Vector<double>            &f)
+  {
+    const FiniteElement<dim>            &fe = dof_handler.get_fe();
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    std::vector<bool>                    seen(dof_handler.n_dofs(), false);
+    Tensor<1, dim>                       sum;
+    double                               scale = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(dofs);
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          if (!seen[dofs[i]] && supports.is_constrained(dofs[i]))
+            {
+              seen[dofs[i]] = true;
+              sum[fe.system_to_component_index(i).first] += f[dofs[i]];
+              scale += std::abs(f[dofs[i]]);
+            }
+      }
+    return {sum, scale};
+  }
+
+  template class NodalGeometry<2>;
+  template class NodalGeometry<3>;
+  template std::vector<StitchForce<2>>
+  stitch_forces(const std::vector<TieLine> &,
+                const std::vector<unsigned int> &,
+                const Vector<double> &,
+                const Vector<double> &);
+  template std::vector<StitchForce<3>>
+  stitch_forces(const std::vector<TieLine> &,
+                const std::vector<unsigned int> &,
+                const Vector<double> &,
+                const Vector<double> &);
+  template std::pair<Tensor<1, 2>, double>
+  support_reaction(const DoFHandler<2> &,
+                   const AffineConstraints<double> &,
+                   const Vector<double> &);
+  template std::pair<Tensor<1, 3>, double>
+  support_reaction(const DoFHandler<3> &,
+                   const AffineConstraints<double> &,
+                   const Vector<double> &);
+} // namespace Suture

@@ -1,0 +1,210 @@
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/physics/elasticity/standard_tensors.h>
+
+#include <suture/equilibrium.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /**
+     * Largest and smallest eigenvalue of a symmetric tensor, closed form
+     * (robust at repeated eigenvalues, e.g. C = I).
+     */
+    std::pair<double, double>
+    extreme_eigenvalues(const SymmetricTensor<2, 2> &A)
+    {
+      const double m = 0.5 * (A[0][0] + A[1][1]);
+      const double r = std::hypot(0.5 * (A[0][0] - A[1][1]), A[0][1]);
+      return {m + r, m - r};
+    }
+
+    std::pair<double, double>
+    extreme_eigenvalues(const SymmetricTensor<2, 3> &A)
+    {
+      const double p1 =
+        A[0][1] * A[0][1] + A[0][2] * A[0][2] + A[1][2] * A[1][2];
+      if (p1 == 0)
+        return {std::max({A[0][0], A[1][1], A[2][2]}),
+                std::min({A[0][0], A[1][1], A[2][2]})};
+      const double q  = trace(A) / 3;
+      const double p2 = (A[0][0] - q) * (A[0][0] - q) +
+                        (A[1][1] - q) * (A[1][1] - q) +
+                        (A[2][2] - q) * (A[2][2] - q) + 2 * p1;
+      const double p   = std::sqrt(p2 / 6);
+      const double r   = std::clamp(determinant(SymmetricTensor<2, 3>(
+                                    (A - q * unit_symmetric_tensor<3>()) / p)) /
+                                    2,
+                                  -1.0,
+                                  1.0);
+      const double phi = std::acos(r) / 3;
+      return {q + 2 * p * std::cos(phi),
+              q + 2 * p * std::cos(phi + 2 * M_PI / 3)};
+    }
+  } // namespace
+
+  template <int dim>
+  EquilibriumSystem<dim>::EquilibriumSystem(const DoFHandler<dim> &dof_handler,
+                                            const Quadrature<dim> &quadrature,
+                                            const Material<dim>   &material)
+    : dof_handler(dof_handler)
+    , quadrature(quadrature)
+    , material(material)
+  {}
+
+  template <int dim>
+  void
+  EquilibriumSystem<dim>::reinit(const AffineConstraints<double> &constraints)
+  {
+    tangent.clear();
+    // Any subset of the lines of @p constraints may be active in a step (a
+    // stitch not yet tied leaves its DoF free), so a cell couples every
+    // pair of its DoFs and of the DoFs they are constrained to: the union of
+    // the patterns of all subsets.
+    DynamicSparsityPattern               dsp(dof_handler.n_dofs());
+    std::vector<types::global_dof_index> dofs, coupled;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        dofs.resize(cell->get_fe().n_dofs_per_cell());
+        cell->get_dof_indices(dofs);
+        coupled = dofs;
+        for (const auto d : dofs)
+          if (const auto *entries = constraints.get_constraint_entries(d))
+            for (const auto &e : *entries)
+              coupled.push_back(e.first);
+        std::sort(coupled.begin(), coupled.end());
+        coupled.erase(std::unique(coupled.begin(), coupled.end()),
+                      coupled.end());
+        for (const auto i : coupled)
+          dsp.add_entries(i, coupled.begin(), coupled.end(), true);
+      }
+    sparsity.copy_from(dsp);
+    tangent.reinit(sparsity);
+    rhs.reinit(dof_handler.n_dofs());
+    internal_force.reinit(dof_handler.n_dofs());
+  }
+
+  template <int dim>
+  StateSummary
+  EquilibriumSystem<dim>::assemble(const Vector<double>            &u,
+                                   const AffineConstraints<double> &constraints,
+                                   const bool with_tangent,
+                                   const bool with_residual)
+  {
+    using Std = Physics::Elasticity::StandardTensors<dim>;
+    if (with_tangent)
+      tangent = 0;
+    rhs            = 0;
+    internal_force = 0;
+
+    const FiniteElement<dim>        &fe = dof_handler.get_fe();
+    FEValues<dim>                    fe_values(mapping,
+                            fe,
+                            quadrature,
+                            update_gradients | update_JxW_values);
+    const FEValuesExtractors::Vector displacement(0);
+    const unsigned int               n_dofs = fe.n_dofs_per_cell();
+    const unsigned int               n_q    = quadrature.size();
+
+    FullMatrix<double>                   cell_matrix(n_dofs, n_dofs);
+    Vector<double>                       cell_force(n_dofs), cell_rhs(n_dofs);
+    std::vector<types::global_dof_index> dof_indices(n_dofs);
+    std::vector<Tensor<2, dim>>          grad_u(n_q);
+    // per shape function at one point: Grad phi_i, dE_i, D : dE_i
+    std::vector<Tensor<2, dim>>          grad_phi(n_dofs);
+    std::vector<SymmetricTensor<2, dim>> dE(n_dofs), D_dE(n_dofs);
+    std::vector<unsigned int>            component(n_dofs);
+    for (unsigned int i = 0; i < n_dofs; ++i)
+      component[i] = fe.system_to_component_index(i).first;
+
+    StateSummary summary;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        cell->get_dof_indices(dof_indices);
+        fe_values[displacement].get_function_gradients(u, grad_u);
+        cell_matrix = 0;
+        cell_force  = 0;
+
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            const Tensor<2, dim> F = Std::I + grad_u[q];
+            const double         J = determinant(F);
+            summary.min_det_F      = std::min(summary.min_det_F, J);
+            if (!(J > 0))
+              continue;
+
+            const SymmetricTensor<2, dim> C = symmetrize(transpose(F) * F);
+            const auto [c_max, c_min]       = extreme_eigenvalues(C);
+            summary.min_stretch =
+              std::min(summary.min_stretch, std::sqrt(c_min));
+            summary.max_stretch =
+              std::max(summary.max_stretch, std::sqrt(c_max));
+            summary.max_strain = std::max({summary.max_strain,
+                                           std::abs(0.5 * (c_max - 1)),
+                                           std::abs(0.5 * (c_min - 1))});
+
+            const MaterialState<dim> state = material.evaluate(F);
+            const double             JxW   = fe_values.JxW(q);
+            summary.energy += state.energy * JxW;
+
+            const Tensor<2, dim> FT = transpose(F);
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              {
+                grad_phi[i] = fe_values[displacement].gradient(i, q);
+                dE[i]       = symmetrize(FT * grad_phi[i]);
+                cell_force(i) += (state.S * dE[i]) * JxW;
+              }
+            if (!with_tangent)
+              continue;
+
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              D_dE[i] = state.D * dE[i];
+            const Tensor<2, dim> S(state.S);
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              {
+                // Grad phi_i = e_c (x) grad N_i: the geometric term couples
+                // equal components only
+                const Tensor<1, dim> S_grad_N = S * grad_phi[i][component[i]];
+                for (unsigned int j = 0; j <= i; ++j)
+                  {
+                    double k = D_dE[i] * dE[j];
+                    if (component[i] == component[j])
+                      k += S_grad_N * grad_phi[j][component[j]];
+                    cell_matrix(i, j) += k * JxW;
+                  }
+              }
+          }
+
+        if (with_tangent)
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            for (unsigned int j = i + 1; j < n_dofs; ++j)
+              cell_matrix(i, j) = cell_matrix(j, i);
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          {
+            internal_force(dof_indices[i]) += cell_force(i);
+            cell_rhs(i) = with_residual ? -cell_force(i) : 0.0;
+          }
+
+        if (with_tangent)
+          constraints.distribute_local_to_global(
+            cell_matrix, cell_rhs, dof_indices, tangent, rhs);
+        else
+          constraints.distribute_local_to_global(cell_rhs, dof_indices, rhs);
+      }
+    return summary;
+  }
+
+  template class EquilibriumSystem<2>;
+  template class EquilibriumSystem<3>;
+} // namespace Suture

@@ -1,0 +1,192 @@
+#include <suture/newton.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  void
+  LinearSolver::solve(const SparseMatrix<double> &K,
+                      Vector<double>             &x,
+                      const Vector<double>       &b)
+  {
+    direct.initialize(K);
+    direct.vmult(x, b);
+  }
+
+  SolveFailure::SolveFailure(const std::string &message)
+    : std::runtime_error(message)
+  {}
+
+  double
+  StepReport::residual() const
+  {
+    return residuals.empty() ? 0.0 : residuals.back();
+  }
+
+  namespace
+  {
+    /** |f| over the DoFs @p constraints constrain: the reactions */
+    double
+    reaction_norm(const Vector<double>            &f,
+                  const AffineConstraints<double> &constraints)
+    {
+      double s = 0;
+      for (const auto &line : constraints.get_lines())
+        s += f[line.index] * f[line.index];
+      return std::sqrt(s);
+    }
+
+    /**
+     * log(r_k / r_k-1) / log(r_k-1 / r_k-2) of the last three residuals
+     * above the round-off floor @p floor
+     */
+    double
+    observed_rate(const std::vector<double> &r, const double floor)
+    {
+      for (int k = int(r.size()) - 1; k >= 2; --k)
+        if (r[k] > floor && r[k] < r[k - 1] && r[k - 1] < r[k - 2])
+          return std::log(r[k] / r[k - 1]) / std::log(r[k - 1] / r[k - 2]);
+      return 0;
+    }
+
+    void
+    print_iteration(std::ostream     *log,
+                    const StepReport &report,
+                    const double      floor)
+    {
+      if (log == nullptr)
+        return;
+      const unsigned int k = report.residuals.size();
+      *log << "    iteration " << std::setw(2) << k << "  residual "
+           << std::scientific << std::setprecision(3) << report.residuals.back()
+           << "  update " << report.updates.back() << std::defaultfloat;
+      const double q = observed_rate(report.residuals, floor);
+      if (k >= 3 && q > 0)
+        *log << "  rate " << std::fixed << std::setprecision(2) << q
+             << std::defaultfloat;
+      *log << std::endl;
+    }
+  } // namespace
+
+  template <int dim>
+  StepReport
+  solve_load_step(EquilibriumSystem<dim>          &system,
+                  LinearSolver                    &linear_solver,
+                  const AffineConstraints<double> &step_constraints,
+                  const AffineConstraints<double> &correction_constraints,
+                  const Parameters::Solver        &parameters,
+                  Vector<double>                  &u,
+                  std::ostream                    *log)
+  {
+    const bool     newton = parameters.mode == Parameters::SolutionMode::newton;
+    StepReport     report;
+    Vector<double> du(u.size());
+
+    // The step's prescribed increments, on the tangent at the converged
+    // state; in Newton mode with the (round-off) residual left there.
+    report.state = system.assemble(u, step_constraints, true, newton);
+    if (report.state.inverted())
+      {
+        report.failure = "the start state has det F <= 0";
+        return report;
+      }
+    linear_solver.solve(system.tangent, du, system.rhs);
+    step_constraints.distribute(du);
+    u += du;
+    report.updates.push_back(du.l2_norm());
+    ++report.iterations;
+
+    for (;;)
+      {
+        report.state = system.assemble(u, correction_constraints, newton);
+        report.reaction_norm =
+          reaction_norm(system.internal_force, correction_constraints);
+        report.residuals.push_back(system.rhs.l2_norm());
+        const double floor = 1e-13 * report.reaction_norm;
+        if (newton)
+          print_iteration(log, report, floor);
+        report.rate = observed_rate(report.residuals, floor);
+
+        const double r = report.residuals.back();
+        if (report.state.inverted())
+          {
+            std::ostringstream m;
+            m << "det F = " << report.state.min_det_F
+              << " <= 0 at a quadrature point after iteration "
+              << report.iterations << " (an inverted element)";
+            report.failure = m.str();
+            return report;
+          }
+        if (!std::isfinite(r))
+          {
+            report.failure = "the residual is not finite";
+            return report;
+          }
+        if (!newton)
+          {
+            report.converged = true; // one solve is the whole scheme
+            return report;
+          }
+        const bool residual_ok =
+          r <= std::max(parameters.residual_tolerance_absolute,
+                        parameters.residual_tolerance_relative *
+                          report.reaction_norm);
+        const bool update_ok =
+          report.updates.back() <= parameters.update_tolerance * u.l2_norm();
+        if (residual_ok && update_ok)
+          {
+            report.converged = true;
+            // the rate near convergence, from residuals clear of the
+            // round-off floor the last iterations reach
+            const double r_min = *std::min_element(report.residuals.begin(),
+                                                   report.residuals.end());
+            report.rate =
+              observed_rate(report.residuals, std::max(floor, 1e2 * r_min));
+            return report;
+          }
+        if (report.iterations >= parameters.max_newton_iterations)
+          {
+            std::ostringstream m;
+            m << "Newton did not converge in " << report.iterations
+              << " iterations (residual " << r << ", reactions "
+              << report.reaction_norm << ")";
+            report.failure = m.str();
+            return report;
+          }
+        if (report.residuals.size() > 3 && r > 1e3 * report.residuals.front() &&
+            r > floor)
+          {
+            report.failure = "Newton diverges (residual grew by 1e3)";
+            return report;
+          }
+
+        linear_solver.solve(system.tangent, du, system.rhs);
+        correction_constraints.distribute(du);
+        u += du;
+        report.updates.push_back(du.l2_norm());
+        ++report.iterations;
+      }
+  }
+
+  template StepReport
+  solve_load_step(EquilibriumSystem<2> &,
+                  LinearSolver &,
+                  const AffineConstraints<double> &,
+                  const AffineConstraints<double> &,
+                  const Parameters::Solver &,
+                  Vector<double> &,
+                  std::ostream *);
+  template StepReport
+  solve_load_step(EquilibriumSystem<3> &,
+                  LinearSolver &,
+                  const AffineConstraints<double> &,
+                  const AffineConstraints<double> &,
+                  const Parameters::Solver &,
+                  Vector<double> &,
+                  std::ostream *);
+} // namespace Suture

@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Check a run's table (increments.txt) against conditions on its columns.
+
+  check_run.py <run dir> <condition>...
+
+Each condition is a Python expression over the table's columns as numpy
+arrays (e.g. "max(max_closed_gap) <= 1e-11"); `rows` is the number of rows
+and `final(name)` the last value of a column.  Every condition is printed
+with its values; the check fails if any is false.
+"""
+import os
+import sys
+
+import numpy as np
+
+
+def read_table(path):
+    names, rows = [], []
+    for line in open(path):
+        if line.startswith("#"):
+            names.append(line.split(":", 1)[1].strip())
+        elif line.strip():
+            rows.append([float(v) for v in line.split()])
+    data = np.array(rows, ndmin=2)
+    return {n: data[:, i] for i, n in enumerate(names)}, len(rows)
+
+
+def main():
+    directory, conditions = sys.argv[1], sys.argv[2:]
+    table, n = read_table(os.path.join(directory, "increments.txt"))
+    scope = dict(table)
+    scope.update(rows=n, np=np, final=lambda c: table[c][-1],
+                 max=np.max, min=np.min, all=np.all, abs=np.abs)
+    failed = 0
+    for c in conditions:
+        ok = bool(eval(c, {}, scope))
+        print(("PASS " if ok else "FAIL ") + c)
+        failed += not ok
+    if failed:
+        sys.exit(f"{failed} of {len(conditions)} conditions failed")
+
+
+if __name__ == "__main__":
+    main()
