@@ -68,3 +68,9 @@ add_test(NAME scenes/newton_failure
     runs/newton_failure 0
     "increment 1 of 28 failed at load" "after 1 cuts"
     "Newton did not converge in 3 iterations" "Increments 0..0 converged")
+
+# The seed paper's incremental scheme (no equilibrium correction) drifts
+# from Newton's solution at first order in the increment size.
+add_test(NAME scenes/incremental_drift
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/incremental_drift.py
+    $<TARGET_FILE:suture> ${_scene_dir}/incremental_drift)
