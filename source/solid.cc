@@ -311,6 +311,8 @@ namespace Suture
     table->add("corner_uy", u_corner[1], 8);
     for (const auto &s : forces)
       table->add("tension_" + std::to_string(s.site), s.tension, 8);
+    for (const auto &s : forces)
+      table->add("gap_" + std::to_string(s.site), s.gap, 8);
     table->write();
   }
 

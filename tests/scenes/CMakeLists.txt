@@ -13,7 +13,8 @@ function(suture_scene_run_dir var name)
   set(${var} ${_scene_dir}/${name}.${SUTURE_BUILD_SUFFIX}/runs/${name} PARENT_SCOPE)
 endfunction()
 
-foreach(_scene v_wound_reference v_wound_simultaneous v_wound_bite)
+foreach(_scene v_wound_reference v_wound_simultaneous v_wound_bite
+    v_wound_half_closed)
   set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
     FIXTURES_SETUP scene_${_scene})
 endforeach()
@@ -74,3 +75,13 @@ add_test(NAME scenes/newton_failure
 add_test(NAME scenes/incremental_drift
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/incremental_drift.py
     $<TARGET_FILE:suture> ${_scene_dir}/incremental_drift)
+
+# Half-closed stitches leave half of their reference gap, 0.5 k mm at site k.
+suture_scene_run_dir(_half v_wound_half_closed)
+add_test(NAME scenes/v_wound_half_closed_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_half}
+    "rows == 5" "all(min_det_F > 0)" "max(support_balance) <= 1e-10"
+    "max(tie_balance) <= 1e-10"
+    "max(abs([final(f'gap_{k}') - 0.5e-3 * k for k in range(1, 8)])) <= 1e-12")
+set_tests_properties(scenes/v_wound_half_closed_checks PROPERTIES
+  FIXTURES_REQUIRED scene_v_wound_half_closed)

@@ -33,7 +33,7 @@ def main():
                  max=np.max, min=np.min, all=np.all, abs=np.abs)
     failed = 0
     for c in conditions:
-        ok = bool(eval(c, {}, scope))
+        ok = bool(eval(c, scope))
         print(("PASS " if ok else "FAIL ") + c)
         failed += not ok
     if failed:
