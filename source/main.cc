@@ -3,6 +3,7 @@
 
 #include <suture/newton.h>
 #include <suture/parameters.h>
+#include <suture/sequence_study.h>
 #include <suture/solid.h>
 
 #include <iostream>
@@ -62,6 +63,8 @@ main(int argc, char *argv[])
             Solid<3>(parameters, prm).check();
           std::cout << arg << ": parameters and mesh OK" << std::endl;
         }
+      else if (!parameters.sequence_study.orders.empty())
+        run_sequence_study(parameters, prm);
       else if (parameters.geometry.dimension == 2)
         Solid<2>(parameters, prm).run();
       else

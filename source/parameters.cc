@@ -2,6 +2,7 @@
 
 #include <suture/parameters.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -341,14 +342,98 @@ namespace Suture
               s.push_back(k);
             break;
           case InsertionOrder::top_down:
-            for (unsigned int k = 0; k < n_inserted; ++k)
-              s.push_back(n_sites - k);
+            for (unsigned int k = n_inserted; k >= 1; --k)
+              s.push_back(k);
             break;
+          case InsertionOrder::centre_out:
+            {
+              const int m = n_inserted, mid = (m + 1) / 2;
+              for (int d = 0; int(s.size()) < m; ++d)
+                {
+                  if (d == 0)
+                    s.push_back(mid);
+                  else
+                    {
+                      if (mid + d <= m)
+                        s.push_back(mid + d);
+                      if (mid - d >= 1)
+                        s.push_back(mid - d);
+                    }
+                }
+              break;
+            }
           case InsertionOrder::custom:
             s = custom_order;
             break;
         }
       return s;
+    }
+
+    std::vector<unsigned int>
+    Stitches::sequence_of(const std::string &spec,
+                          const std::string &entry) const
+    {
+      Stitches named = *this;
+      if (spec == "bottom_up")
+        named.order = InsertionOrder::bottom_up;
+      else if (spec == "top_down")
+        named.order = InsertionOrder::top_down;
+      else if (spec == "centre_out")
+        named.order = InsertionOrder::centre_out;
+      else
+        {
+          named.order = InsertionOrder::custom;
+          named.custom_order.clear();
+          for (const auto &item : Utilities::split_string_list(spec, ','))
+            {
+              const bool digits =
+                !item.empty() &&
+                item.find_first_not_of("0123456789") == std::string::npos;
+              const int k = digits ? Utilities::string_to_int(item) : 0;
+              if (!digits || k < 1 || k > int(n_sites))
+                throw InputError("parameter '" + entry + "' has the order '" +
+                                 spec +
+                                 "': use bottom_up, top_down, centre_out or a "
+                                 "comma-separated list of sites in 1.." +
+                                 std::to_string(n_sites));
+              named.custom_order.push_back(k);
+            }
+        }
+      return named.sequence();
+    }
+
+    // ------------------------------------------------------- SequenceStudy
+    void
+    SequenceStudy::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Sequence study");
+      {
+        prm.declare_entry("Orders",
+                          "",
+                          Patterns::Anything(),
+                          "Insertion orders to compare, separated by ';': "
+                          "bottom_up, top_down, centre_out (of the 'Stitches "
+                          "inserted' lowest sites) or comma-separated site "
+                          "lists, e.g. 'bottom_up; top_down; 4, 1, 7, 2, 6, "
+                          "3, 5'. Every order must tie the same stitches. "
+                          "Empty: a single run. Each order runs into "
+                          "<Directory>/<Run name>/<order>/, and "
+                          "<Directory>/<Run name>/sequence_study.txt "
+                          "compares the stitch forces.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    SequenceStudy::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Sequence study");
+      {
+        orders = Utilities::split_string_list(prm.get("Orders"), ';');
+        orders.erase(std::remove(orders.begin(), orders.end(), ""),
+                     orders.end());
+      }
+      prm.leave_subsection();
     }
 
     void
@@ -365,13 +450,18 @@ namespace Suture
         prm.declare_entry("Stitches inserted",
                           "7",
                           Patterns::Integer(0, 100),
-                          "How many stitches are tied (bottom_up: sites "
-                          "1..m; top_down: sites n..n-m+1). Ignored for a "
-                          "custom order.");
+                          "How many stitches are tied: the m lowest sites "
+                          "1..m, in the insertion order. Ignored for a custom "
+                          "order.");
         prm.declare_entry("Insertion order",
                           "bottom_up",
-                          Patterns::Selection("bottom_up|top_down|custom"),
-                          "Order in which the stitches are tied.");
+                          Patterns::Selection(
+                            "bottom_up|top_down|centre_out|custom"),
+                          "Order in which the stitches are tied: of the "
+                          "'Stitches inserted' lowest sites 1..m bottom up, "
+                          "top down, or centre out (the middle one first, "
+                          "then alternately above and below), or the "
+                          "'Custom order'.");
         prm.declare_entry("Custom order",
                           "",
                           Patterns::List(Patterns::Integer(1, 100), 0),
@@ -418,9 +508,10 @@ namespace Suture
         n_sites             = prm.get_integer("Number of sites");
         n_inserted          = prm.get_integer("Stitches inserted");
         const std::string o = prm.get("Insertion order");
-        order               = o == "bottom_up" ? InsertionOrder::bottom_up :
-                              o == "top_down"  ? InsertionOrder::top_down :
-                                                 InsertionOrder::custom;
+        order               = o == "bottom_up"  ? InsertionOrder::bottom_up :
+                              o == "top_down"   ? InsertionOrder::top_down :
+                              o == "centre_out" ? InsertionOrder::centre_out :
+                                                  InsertionOrder::custom;
         custom_order.clear();
         for (const auto &item :
              Utilities::split_string_list(prm.get("Custom order")))
@@ -609,6 +700,7 @@ namespace Suture
       BoundaryConditions::declare_parameters(prm);
       Solver::declare_parameters(prm);
       Output::declare_parameters(prm);
+      SequenceStudy::declare_parameters(prm);
     }
 
     void
@@ -622,6 +714,7 @@ namespace Suture
       boundary_conditions.parse_parameters(prm);
       solver.parse_parameters(prm);
       output.parse_parameters(prm);
+      sequence_study.parse_parameters(prm);
     }
 
     std::string
@@ -783,6 +876,26 @@ namespace Suture
                "use letters, digits, '_', '-' and '.' only");
       if (output.directory.empty())
         reject("Output", "Directory", "''", "must not be empty");
+
+      std::vector<unsigned int> study_set;
+      for (const std::string &o : sequence_study.orders)
+        {
+          auto seq = s.sequence_of(o, "Sequence study/Orders");
+          std::sort(seq.begin(), seq.end());
+          if (std::adjacent_find(seq.begin(), seq.end()) != seq.end())
+            reject("Sequence study",
+                   "Orders",
+                   "'" + o + "'",
+                   "ties a site twice; each site may be tied once only");
+          if (study_set.empty())
+            study_set = seq;
+          else if (seq != study_set)
+            reject("Sequence study",
+                   "Orders",
+                   "'" + o + "'",
+                   "ties other stitches than '" + sequence_study.orders[0] +
+                     "'; every order must tie the same stitches");
+        }
     }
 
     AllParameters

@@ -77,11 +77,21 @@ namespace Suture
     solution.reinit(dof_handler.n_dofs());
     make_constraints();
 
-    ties = make_tie_lines(mapping,
+    // every site, so that the open ones' gaps are measured too; only the
+    // inserted ones are ever constrained
+    std::vector<unsigned int> all_sites;
+    for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+      all_sites.push_back(k);
+    ties            = make_tie_lines(mapping,
                           dof_handler,
                           geometry,
-                          load.sequence(),
+                          all_sites,
                           parameters.stitches.bite_width);
+    const auto &seq = load.sequence();
+    const auto  n_inserted =
+      std::count_if(ties.begin(), ties.end(), [&](const TieLine &l) {
+        return std::find(seq.begin(), seq.end(), l.site) != seq.end();
+      });
     // the pattern must hold every stitch that will be tied
     AffineConstraints<double> all;
     all.copy_from(base_constraints);
@@ -108,7 +118,7 @@ namespace Suture
       pcout << "bite " << b * 1e3 << " mm";
     else
       pcout << "node pairs";
-    pcout << ", " << ties.size() << " tied DoFs" << std::endl;
+    pcout << ", " << n_inserted << " tied DoFs" << std::endl;
   }
 
   template <int dim>
@@ -311,9 +321,27 @@ namespace Suture
     table->add("corner_uy", u_corner[1], 8);
     for (const auto &s : forces)
       table->add("tension_" + std::to_string(s.site), s.tension, 8);
-    for (const auto &s : forces)
+    std::vector<unsigned int> all_sites;
+    for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+      all_sites.push_back(k);
+    const auto gaps =
+      stitch_forces<dim>(ties, all_sites, system->internal_force, solution);
+    for (const auto &s : gaps)
       table->add("gap_" + std::to_string(s.site), s.gap, 8);
     table->write();
+
+    run_history.sites = by_site;
+    run_history.load.push_back(t_now);
+    run_history.tension.emplace_back();
+    run_history.inserted.emplace_back();
+    for (const auto &s : forces)
+      {
+        run_history.tension.back().push_back(s.tension);
+        run_history.inserted.back().push_back(load.progress(s.site, t_now) > 0);
+      }
+    run_history.gap.emplace_back();
+    for (const auto &s : gaps)
+      run_history.gap.back().push_back(s.gap);
   }
 
   template <int dim>
@@ -424,6 +452,13 @@ namespace Suture
                "0.2): it softens in compression. 'Constitutive law = "
                "neo_hookean' is the remedy."
             << std::endl;
+  }
+
+  template <int dim>
+  const RunHistory &
+  Solid<dim>::history() const
+  {
+    return run_history;
   }
 
   template <int dim>

@@ -146,6 +146,8 @@ namespace Suture
     {
       bottom_up,
       top_down,
+      /** the middle stitch of 1..m first, then alternately above and below */
+      centre_out,
       custom
     };
 
@@ -178,6 +180,29 @@ namespace Suture
        */
       std::vector<unsigned int>
       sequence() const;
+
+      /**
+       * The sequence an order given by name (bottom_up, top_down,
+       * centre_out, for the stitches inserted) or as a comma-separated list
+       * of sites would tie.  Throws InputError naming @p entry otherwise.
+       */
+      std::vector<unsigned int>
+      sequence_of(const std::string &order, const std::string &entry) const;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /**
+     * A suture-sequence study: the same scene run once per insertion order,
+     * with a report of the stitch forces per order.
+     */
+    struct SequenceStudy
+    {
+      /** order specifications as given (empty: no study) */
+      std::vector<std::string> orders;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -271,6 +296,7 @@ namespace Suture
       BoundaryConditions boundary_conditions;
       Solver             solver;
       Output             output;
+      SequenceStudy      sequence_study;
 
       /** Folder of the parameter file; relative file entries refer to it. */
       std::string input_directory;

@@ -27,6 +27,23 @@
 namespace Suture
 {
   /**
+   * What a run reports per increment: the load, the tension of every
+   * inserted stitch and the deformed gap of every site (open ones too).
+   */
+  struct RunHistory
+  {
+    /** the inserted sites, ascending */
+    std::vector<unsigned int> sites;
+    std::vector<double>       load;
+    /** tension[i][j]: stitch sites[j] after increment i [N/m or N] */
+    std::vector<std::vector<double>> tension;
+    /** inserted[i][j]: stitch sites[j] is tied after increment i */
+    std::vector<std::vector<bool>> inserted;
+    /** gap[i][k - 1]: site k after increment i [m] */
+    std::vector<std::vector<double>> gap;
+  };
+
+  /**
    * The tissue section being sutured: mesh, finite element space, supports
    * and stitch constraints, the load sequence, the equilibrium iterations
    * of every increment and what each converged increment writes.  Shaped
@@ -57,6 +74,10 @@ namespace Suture
      */
     void
     check();
+
+    /** The increments run so far. */
+    const RunHistory &
+    history() const;
 
   private:
     void
@@ -130,6 +151,7 @@ namespace Suture
     unsigned int total_iterations = 0;
     double       max_overlap      = 0;
 
+    RunHistory                    run_history;
     std::string                   run_directory;
     std::unique_ptr<OutputSeries> series;
     std::unique_ptr<RunTable>     table;

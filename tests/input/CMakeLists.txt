@@ -27,3 +27,7 @@ suture_input_test(missing_geo ${_dir}/missing_geo.prm
 suture_input_test(unwritable_output ${_dir}/unwritable_output.prm
   "not_a_folder/runs/v_wound" "Output/Directory" "cannot be created"
   -- "echo a regular file > not_a_folder")
+suture_input_test(study_orders ${_dir}/study_orders.prm
+  "Sequence study/Orders" "'2, 3'" "every order must tie the same stitches")
+suture_input_test(study_bad_order ${_dir}/study_bad_order.prm
+  "Sequence study/Orders" "sideways" "bottom_up, top_down, centre_out")
