@@ -3,7 +3,7 @@
 # Sourced by scripts/run.sh and scripts/test.sh.  Installs what is missing when
 # run as root; otherwise prints the exact apt-get line and stops.
 SUTURE_PACKAGES=(libdeal.ii-dev libeigen3-dev gmsh numdiff cmake g++ ccache
-                 python3-meshio clang-format)
+                 python3-meshio python3-matplotlib clang-format)
 
 suture_ensure_dependencies()
 {

@@ -19,3 +19,12 @@ add_test(NAME output/run_series_readback
     run ${CMAKE_BINARY_DIR}/tests/scenes/v_wound_reference.${SUTURE_BUILD_SUFFIX}/runs/v_wound_reference 29)
 set_tests_properties(output/run_series_readback PROPERTIES
   FIXTURES_REQUIRED scene_v_wound_reference)
+
+# The figure command on the same run: PNGs of the declared sizes, and the
+# values it reports read back from the VTU equal the run's table.
+add_test(NAME output/figures
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py
+    ${CMAKE_SOURCE_DIR}/scripts
+    ${CMAKE_BINARY_DIR}/tests/scenes/v_wound_reference.${SUTURE_BUILD_SUFFIX}/runs/v_wound_reference)
+set_tests_properties(output/figures PROPERTIES
+  FIXTURES_REQUIRED scene_v_wound_reference)
