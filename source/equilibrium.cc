@@ -95,6 +95,14 @@ namespace Suture
   }
 
   template <int dim>
+  void
+  EquilibriumSystem<dim>::set_body_force(
+    const TensorFunction<1, dim> *body_force)
+  {
+    this->body_force = body_force;
+  }
+
+  template <int dim>
   StateSummary
   EquilibriumSystem<dim>::assemble(const Vector<double>            &u,
                                    const AffineConstraints<double> &constraints,
@@ -111,7 +119,10 @@ namespace Suture
     FEValues<dim>                    fe_values(mapping,
                             fe,
                             quadrature,
-                            update_gradients | update_JxW_values);
+                            update_gradients | update_JxW_values |
+                              (body_force != nullptr ?
+                                                    update_values | update_quadrature_points :
+                                                    update_default));
     const FEValuesExtractors::Vector displacement(0);
     const unsigned int               n_dofs = fe.n_dofs_per_cell();
     const unsigned int               n_q    = quadrature.size();
@@ -164,6 +175,14 @@ namespace Suture
                 grad_phi[i] = fe_values[displacement].gradient(i, q);
                 dE[i]       = symmetrize(FT * grad_phi[i]);
                 cell_force(i) += (state.S * dE[i]) * JxW;
+              }
+            if (body_force != nullptr)
+              {
+                const Tensor<1, dim> b =
+                  body_force->value(fe_values.quadrature_point(q));
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  cell_force(i) -=
+                    b * fe_values[displacement].value(i, q) * JxW;
               }
             if (!with_tangent)
               continue;

@@ -2,6 +2,7 @@
 #define suture_equilibrium_h
 
 #include <deal.II/base/quadrature.h>
+#include <deal.II/base/tensor_function.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/affine_constraints.h>
@@ -66,8 +67,17 @@ namespace Suture
     reinit(const dealii::AffineConstraints<double> &constraints);
 
     /**
-     * Assemble at displacement @p u.  Always: the internal force vector f
-     * without constraints and the state summary.  The condensed right-hand
+     * A body force b0 per reference volume [N/m^3] (nullptr: none, the
+     * suture scenes); it enters as the external force int b0 . phi_i dV.
+     * Used by the manufactured-solution verification.
+     */
+    void
+    set_body_force(const dealii::TensorFunction<1, dim> *body_force);
+
+    /**
+     * Assemble at displacement @p u.  Always: the out-of-balance force
+     * f = f_int - f_ext without constraints (its entries at constrained DoFs
+     * are the reactions) and the state summary.  The condensed right-hand
      * side r = -C^T f (or, if @p with_residual is false, only the part the
      * inhomogeneities of @p constraints put there: the seed paper's
      * incremental scheme) and, with @p with_tangent, the condensed tangent,
@@ -86,9 +96,10 @@ namespace Suture
     dealii::Vector<double>       internal_force;
 
   private:
-    const dealii::DoFHandler<dim> &dof_handler;
-    const dealii::Quadrature<dim> &quadrature;
-    const Material<dim>           &material;
+    const dealii::DoFHandler<dim>        &dof_handler;
+    const dealii::Quadrature<dim>        &quadrature;
+    const Material<dim>                  &material;
+    const dealii::TensorFunction<1, dim> *body_force = nullptr;
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;
