@@ -86,6 +86,14 @@ namespace Suture
     const bool     newton = parameters.mode == Parameters::SolutionMode::newton;
     StepReport     report;
     Vector<double> du(u.size());
+    // one linear solve on the assembled system, constrained by `c`
+    const auto solve_and_update = [&](const AffineConstraints<double> &c) {
+      linear_solver.solve(system.tangent, du, system.rhs);
+      c.distribute(du);
+      u += du;
+      report.updates.push_back(du.l2_norm());
+      ++report.iterations;
+    };
 
     // The step's prescribed increments, on the tangent at the converged
     // state; in Newton mode with the (round-off) residual left there.
@@ -95,11 +103,7 @@ namespace Suture
         report.failure = "the start state has det F <= 0";
         return report;
       }
-    linear_solver.solve(system.tangent, du, system.rhs);
-    step_constraints.distribute(du);
-    u += du;
-    report.updates.push_back(du.l2_norm());
-    ++report.iterations;
+    solve_and_update(step_constraints);
 
     for (;;)
       {
@@ -165,11 +169,7 @@ namespace Suture
             return report;
           }
 
-        linear_solver.solve(system.tangent, du, system.rhs);
-        correction_constraints.distribute(du);
-        u += du;
-        report.updates.push_back(du.l2_norm());
-        ++report.iterations;
+        solve_and_update(correction_constraints);
       }
   }
 

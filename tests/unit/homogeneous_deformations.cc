@@ -44,16 +44,14 @@
 #include <iostream>
 #include <set>
 
+#include "common.h"
+
 using namespace dealii;
 using namespace Suture;
+using suture_tests::yes;
 
 namespace
 {
-  const char *
-  yes(const bool b)
-  {
-    return b ? "yes" : "NO";
-  }
 
   // boundary ids of the colorized rectangle
   constexpr types::boundary_id left = 0, right = 1, bottom = 2, top = 3;
@@ -256,13 +254,7 @@ namespace
   std::unique_ptr<Material<2>>
   law(const bool svk)
   {
-    Parameters::Material p;
-    p.law            = svk ? Parameters::ConstitutiveLaw::st_venant_kirchhoff :
-                             Parameters::ConstitutiveLaw::neo_hookean;
-    p.youngs_modulus = E;
-    p.poissons_ratio = nu;
-    p.plane_model    = Parameters::PlaneModel::plane_strain;
-    return create_material<2>(p);
+    return suture_tests::plane_strain_law(svk, E, nu);
   }
 
   const std::vector<bool> x_only = {true, false}, y_only = {false, true},

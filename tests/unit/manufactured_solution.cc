@@ -29,27 +29,19 @@
 #include <cmath>
 #include <iostream>
 
+#include "common.h"
+
 using namespace dealii;
 using namespace Suture;
+using suture_tests::yes;
 
 namespace
 {
-  const char *
-  yes(const bool b)
-  {
-    return b ? "yes" : "NO";
-  }
 
   std::unique_ptr<Material<2>>
   law(const bool svk)
   {
-    Parameters::Material p;
-    p.law            = svk ? Parameters::ConstitutiveLaw::st_venant_kirchhoff :
-                             Parameters::ConstitutiveLaw::neo_hookean;
-    p.youngs_modulus = 1e6;
-    p.poissons_ratio = 0.4;
-    p.plane_model    = Parameters::PlaneModel::plane_strain;
-    return create_material<2>(p);
+    return suture_tests::plane_strain_law(svk);
   }
 
   Tensor<2, 2>

@@ -21,16 +21,14 @@
 #include <cmath>
 #include <iostream>
 
+#include "common.h"
+
 using namespace dealii;
 using namespace Suture;
+using suture_tests::yes;
 
 namespace
 {
-  const char *
-  yes(const bool b)
-  {
-    return b ? "yes" : "NO";
-  }
 
   /** F with F^T F = I + 2 E: the symmetric square root (eigenvalues). */
   template <int dim>

@@ -36,17 +36,14 @@
 #include <map>
 #include <random>
 
+#include "common.h"
+
 using namespace dealii;
 using namespace Suture;
+using suture_tests::yes;
 
 namespace
-{
-  const char *
-  yes(const bool b)
-  {
-    return b ? "yes" : "NO";
-  }
-} // namespace
+{} // namespace
 
 int
 main()
