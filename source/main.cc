@@ -5,6 +5,7 @@
 #include <suture/parameters.h>
 #include <suture/sequence_study.h>
 #include <suture/solid.h>
+#include <suture/verification.h>
 
 #include <iostream>
 #include <string>
@@ -63,6 +64,9 @@ main(int argc, char *argv[])
             Solid<3>(parameters, prm).check();
           std::cout << arg << ": parameters and mesh OK" << std::endl;
         }
+      else if (parameters.verification.domain !=
+               Parameters::ManufacturedDomain::none)
+        run_manufactured_study(parameters, prm);
       else if (!parameters.sequence_study.orders.empty())
         run_sequence_study(parameters, prm);
       else if (parameters.geometry.dimension == 2)

@@ -31,6 +31,12 @@ namespace Suture
   class ManufacturedDisplacement
   {
   public:
+    /**
+     * The field of the unit square stretched to length scale @p length:
+     * u(X) = length ubar(X / length), so Grad u keeps its size.
+     */
+    explicit ManufacturedDisplacement(const double length = 1);
+
     dealii::Tensor<1, 2>
     value(const dealii::Point<2> &X, const double s = 1) const;
     /** Grad u: [k][L] = du_k / dX_L */
@@ -45,6 +51,9 @@ namespace Suture
     body_force(const Material<2>      &material,
                const dealii::Point<2> &X,
                const double            s = 1) const;
+
+  private:
+    double length;
   };
 
   /**
@@ -54,7 +63,7 @@ namespace Suture
   class ManufacturedFunction : public dealii::Function<2>
   {
   public:
-    explicit ManufacturedFunction(const double s = 1);
+    explicit ManufacturedFunction(const double s = 1, const double length = 1);
 
     double
     value(const dealii::Point<2> &p, const unsigned int c) const override;
@@ -62,7 +71,7 @@ namespace Suture
     gradient(const dealii::Point<2> &p, const unsigned int c) const override;
 
   private:
-    const ManufacturedDisplacement u{};
+    const ManufacturedDisplacement u;
     const double                   s;
   };
 
@@ -70,16 +79,41 @@ namespace Suture
   class ManufacturedBodyForce : public dealii::TensorFunction<1, 2>
   {
   public:
-    ManufacturedBodyForce(const Material<2> &material, const double s);
+    ManufacturedBodyForce(const Material<2> &material,
+                          const double       s,
+                          const double       length = 1);
 
     dealii::Tensor<1, 2>
     value(const dealii::Point<2> &p) const override;
 
   private:
     const Material<2>             &material;
-    const ManufacturedDisplacement u{};
+    const ManufacturedDisplacement u;
     const double                   s;
   };
+
+  /** Errors and cost of one manufactured-solution solve. */
+  struct ManufacturedResult
+  {
+    unsigned int n_cells, n_dofs, newton_iterations;
+    double       l2_error, h1_error;
+    /** |u|_L2 and |Grad u|_L2 of the exact field, for relative errors */
+    double l2_norm, h1_norm;
+  };
+
+  /**
+   * Solve for the manufactured field at length scale @p length on
+   * @p triangulation (every boundary face gets the exact displacement) with
+   * Q(@p degree) elements, @p n_steps load steps of Newton, and measure the
+   * L2 and H1-seminorm errors.  Throws SolveFailure if a step fails.
+   */
+  ManufacturedResult
+  solve_manufactured(const dealii::Triangulation<2> &triangulation,
+                     const unsigned int              degree,
+                     const unsigned int              quadrature_points,
+                     const Material<2>              &material,
+                     const unsigned int              n_steps,
+                     const double                    length);
 } // namespace Suture
 
 #endif

@@ -210,6 +210,32 @@ namespace Suture
       parse_parameters(dealii::ParameterHandler &prm);
     };
 
+    /** Which manufactured-solution study to run instead of the scene. */
+    enum class ManufacturedDomain
+    {
+      none,
+      /** the square [0, H] x [0, H] */
+      square,
+      /** the V-wound section of the Geometry and Mesh sections */
+      v_wound
+    };
+
+    /**
+     * Verification by a manufactured solution: a convergence study of the
+     * solver under uniform refinement against a known large deformation.
+     */
+    struct Verification
+    {
+      ManufacturedDomain domain;
+      unsigned int       levels;
+      unsigned int       load_steps;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
     /** What the outer boundaries are held by. */
     enum class SideSupport
     {
@@ -297,6 +323,7 @@ namespace Suture
       Solver             solver;
       Output             output;
       SequenceStudy      sequence_study;
+      Verification       verification;
 
       /** Folder of the parameter file; relative file entries refer to it. */
       std::string input_directory;

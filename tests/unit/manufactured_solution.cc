@@ -59,74 +59,9 @@ namespace
     Triangulation<2> tria;
     GridGenerator::hyper_cube(tria, 0, 1);
     tria.refine_global(r);
-    const FESystem<2> fe(FE_Q<2>(degree), 2);
-    DoFHandler<2>     dof_handler(tria);
-    dof_handler.distribute_dofs(fe);
-    const QGauss<2>    quadrature(degree + 1);
-    const MappingQ1<2> mapping;
-
-    Parameters::Solver p;
-    p.mode                        = Parameters::SolutionMode::newton;
-    p.residual_tolerance_relative = 1e-12;
-    p.residual_tolerance_absolute = 1e-12;
-    p.update_tolerance            = 1e-12;
-    p.max_newton_iterations       = 25;
-    p.max_increment_cuts          = 0;
-
-    EquilibriumSystem<2> system(dof_handler, quadrature, material);
-    {
-      AffineConstraints<double> c;
-      VectorTools::interpolate_boundary_values(
-        mapping, dof_handler, 0, Functions::ZeroFunction<2>(2), c);
-      c.close();
-      system.reinit(c);
-    }
-    LinearSolver       solver;
-    Vector<double>     u(dof_handler.n_dofs());
-    const unsigned int n_steps = 4;
-    for (unsigned int i = 1; i <= n_steps; ++i)
-      {
-        const double s_a = double(i - 1) / n_steps, s_b = double(i) / n_steps;
-        // the boundary increment u(s_b) - u(s_a): the manufactured field is
-        // linear in s
-        AffineConstraints<double> step, correction;
-        VectorTools::interpolate_boundary_values(
-          mapping, dof_handler, 0, ManufacturedFunction(s_b - s_a), step);
-        step.close();
-        VectorTools::interpolate_boundary_values(
-          mapping, dof_handler, 0, Functions::ZeroFunction<2>(2), correction);
-        correction.close();
-        const ManufacturedBodyForce b0(material, s_b);
-        system.set_body_force(&b0);
-        const StepReport report =
-          solve_load_step(system, solver, step, correction, p, u, nullptr);
-        AssertThrow(report.converged, ExcMessage(report.failure));
-      }
-
-    Vector<float>              cellwise(tria.n_active_cells());
-    const QGauss<2>            error_quadrature(degree + 3);
-    const ManufacturedFunction exact(1);
-    VectorTools::integrate_difference(mapping,
-                                      dof_handler,
-                                      u,
-                                      exact,
-                                      cellwise,
-                                      error_quadrature,
-                                      VectorTools::L2_norm);
-    const double l2 =
-      VectorTools::compute_global_error(tria, cellwise, VectorTools::L2_norm);
-    VectorTools::integrate_difference(mapping,
-                                      dof_handler,
-                                      u,
-                                      exact,
-                                      cellwise,
-                                      error_quadrature,
-                                      VectorTools::H1_seminorm);
-    const double h1 =
-      VectorTools::compute_global_error(tria,
-                                        cellwise,
-                                        VectorTools::H1_seminorm);
-    return {l2, h1};
+    const ManufacturedResult m =
+      solve_manufactured(tria, degree, degree + 1, material, 4, 1.0);
+    return {m.l2_error, m.h1_error};
   }
 } // namespace
 
