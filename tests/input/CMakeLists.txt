@@ -31,3 +31,5 @@ suture_input_test(study_orders ${_dir}/study_orders.prm
   "Sequence study/Orders" "'2, 3'" "every order must tie the same stitches")
 suture_input_test(study_bad_order ${_dir}/study_bad_order.prm
   "Sequence study/Orders" "sideways" "bottom_up, top_down, centre_out")
+suture_input_test(verification_3d ${_dir}/verification_3d.prm
+  "Verification/Manufactured solution" "v_wound" "2D only")
