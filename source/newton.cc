@@ -1,3 +1,5 @@
+#include <deal.II/base/timer.h>
+
 #include <suture/newton.h>
 
 #include <algorithm>
@@ -87,8 +89,17 @@ namespace Suture
     StepReport     report;
     Vector<double> du(u.size());
     // one linear solve on the assembled system, constrained by `c`
+    const auto assemble = [&](const AffineConstraints<double> &c,
+                              const bool                       with_tangent,
+                              const bool                       with_residual) {
+      Timer t;
+      report.state = system.assemble(u, c, with_tangent, with_residual);
+      report.assembly_time += t.wall_time();
+    };
     const auto solve_and_update = [&](const AffineConstraints<double> &c) {
+      Timer t;
       linear_solver.solve(system.tangent, du, system.rhs);
+      report.solve_time += t.wall_time();
       c.distribute(du);
       u += du;
       report.updates.push_back(du.l2_norm());
@@ -97,7 +108,7 @@ namespace Suture
 
     // The step's prescribed increments, on the tangent at the converged
     // state; in Newton mode with the (round-off) residual left there.
-    report.state = system.assemble(u, step_constraints, true, newton);
+    assemble(step_constraints, true, newton);
     if (report.state.inverted())
       {
         report.failure = "the start state has det F <= 0";
@@ -107,7 +118,7 @@ namespace Suture
 
     for (;;)
       {
-        report.state = system.assemble(u, correction_constraints, newton);
+        assemble(correction_constraints, newton, true);
         report.reaction_norm =
           reaction_norm(system.internal_force, correction_constraints);
         report.residuals.push_back(system.rhs.l2_norm());

@@ -216,6 +216,8 @@ namespace Suture
                                log);
     }
     increment_iterations += report.iterations;
+    assembly_time += report.assembly_time;
+    solve_time += report.solve_time;
     if (report.converged)
       {
         last_step = report;
@@ -522,6 +524,11 @@ namespace Suture
         print_progress(i);
       }
     print_summary();
+    if (!test_mode)
+      pcout << "Newton: " << total_iterations << " linear solves; "
+            << "assembly " << std::setprecision(3) << assembly_time
+            << " s, linear solves (UMFPACK) " << solve_time << " s"
+            << std::endl;
   }
 
   template class Solid<2>;

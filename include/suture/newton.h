@@ -69,6 +69,8 @@ namespace Suture
     double reaction_norm = 0;
     /** the quadrature points of the accepted (or the last) state */
     StateSummary state;
+    /** wall time spent in assembly and in linear solves [s] */
+    double assembly_time = 0, solve_time = 0;
 
     /** the out-of-balance force left at the end of the step */
     double

@@ -150,6 +150,7 @@ namespace Suture
     /** over the run */
     unsigned int total_iterations = 0;
     double       max_overlap      = 0;
+    double       assembly_time = 0, solve_time = 0;
 
     RunHistory                    run_history;
     std::string                   run_directory;
