@@ -35,11 +35,19 @@ namespace Suture
     /** |f| over the DoFs @p constraints constrain: the reactions */
     double
     reaction_norm(const Vector<double>            &f,
-                  const AffineConstraints<double> &constraints)
+                  const AffineConstraints<double> &constraints,
+                  const std::vector<bool>         *reaction_dofs)
     {
       double s = 0;
-      for (const auto &line : constraints.get_lines())
-        s += f[line.index] * f[line.index];
+      if (reaction_dofs != nullptr)
+        {
+          for (unsigned int i = 0; i < f.size(); ++i)
+            if ((*reaction_dofs)[i])
+              s += f[i] * f[i];
+        }
+      else
+        for (const auto &line : constraints.get_lines())
+          s += f[line.index] * f[line.index];
       return std::sqrt(s);
     }
 
@@ -83,7 +91,8 @@ namespace Suture
                   const AffineConstraints<double> &correction_constraints,
                   const Parameters::Solver        &parameters,
                   Vector<double>                  &u,
-                  std::ostream                    *log)
+                  std::ostream                    *log,
+                  const std::vector<bool>         *reaction_dofs)
   {
     const bool     newton = parameters.mode == Parameters::SolutionMode::newton;
     StepReport     report;
@@ -119,8 +128,9 @@ namespace Suture
     for (;;)
       {
         assemble(correction_constraints, newton, true);
-        report.reaction_norm =
-          reaction_norm(system.internal_force, correction_constraints);
+        report.reaction_norm = reaction_norm(system.internal_force,
+                                             correction_constraints,
+                                             reaction_dofs);
         report.residuals.push_back(system.rhs.l2_norm());
         const double floor = 1e-13 * report.reaction_norm;
         if (newton)
@@ -191,7 +201,8 @@ namespace Suture
                   const AffineConstraints<double> &,
                   const Parameters::Solver &,
                   Vector<double> &,
-                  std::ostream *);
+                  std::ostream *,
+                  const std::vector<bool> *);
   template StepReport
   solve_load_step(EquilibriumSystem<3> &,
                   LinearSolver &,
@@ -199,5 +210,6 @@ namespace Suture
                   const AffineConstraints<double> &,
                   const Parameters::Solver &,
                   Vector<double> &,
-                  std::ostream *);
+                  std::ostream *,
+                  const std::vector<bool> *);
 } // namespace Suture

@@ -402,6 +402,77 @@ namespace Suture
       return named.sequence();
     }
 
+    // ----------------------------------------------------------- Adaptivity
+    void
+    Adaptivity::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Adaptivity");
+      {
+        prm.declare_entry("Refinement",
+                          "none",
+                          Patterns::Selection(
+                            "none|between_increments|final_state"),
+                          "'between_increments': refine after every "
+                          "converged increment and re-equilibrate on the new "
+                          "mesh before going on; 'final_state': refine the "
+                          "last state 'Cycles' times, re-equilibrating after "
+                          "each.");
+        prm.declare_entry("Indicator",
+                          "kelly",
+                          Patterns::Selection("kelly|stitch_weighted"),
+                          "'kelly': the jump of the displacement gradient "
+                          "across faces; 'stitch_weighted': Kelly times "
+                          "1 + 9 exp(-(r / s)^2), r the distance to the "
+                          "nearest tied site, s the site spacing along y.");
+        prm.declare_entry("Refine fraction",
+                          "0.3",
+                          Patterns::Double(0, 1),
+                          "Share of the estimated error whose cells are "
+                          "refined (fixed fraction).");
+        prm.declare_entry("Coarsen fraction",
+                          "0",
+                          Patterns::Double(0, 1),
+                          "Share of the estimated error whose cells are "
+                          "coarsened (never below the initial mesh).");
+        prm.declare_entry("Max level",
+                          "3",
+                          Patterns::Integer(0, 20),
+                          "No cell is refined beyond this many levels above "
+                          "the initial mesh.");
+        prm.declare_entry("Max cells",
+                          "200000",
+                          Patterns::Integer(1),
+                          "No refinement once the mesh has this many cells.");
+        prm.declare_entry("Cycles",
+                          "2",
+                          Patterns::Integer(1, 100),
+                          "Refinement cycles of 'final_state'.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Adaptivity::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Adaptivity");
+      {
+        const std::string m = prm.get("Refinement");
+        mode                = m == "none" ? AdaptiveRefinement::none :
+                              m == "between_increments" ?
+                                            AdaptiveRefinement::between_increments :
+                                            AdaptiveRefinement::final_state;
+        indicator           = prm.get("Indicator") == "kelly" ?
+                                RefinementIndicator::kelly :
+                                RefinementIndicator::stitch_weighted;
+        refine_fraction     = prm.get_double("Refine fraction");
+        coarsen_fraction    = prm.get_double("Coarsen fraction");
+        max_level           = prm.get_integer("Max level");
+        max_cells           = prm.get_integer("Max cells");
+        cycles              = prm.get_integer("Cycles");
+      }
+      prm.leave_subsection();
+    }
+
     // --------------------------------------------------------- Verification
     void
     Verification::declare_parameters(ParameterHandler &prm)
@@ -748,6 +819,7 @@ namespace Suture
       Output::declare_parameters(prm);
       SequenceStudy::declare_parameters(prm);
       Verification::declare_parameters(prm);
+      Adaptivity::declare_parameters(prm);
     }
 
     void
@@ -763,6 +835,7 @@ namespace Suture
       output.parse_parameters(prm);
       sequence_study.parse_parameters(prm);
       verification.parse_parameters(prm);
+      adaptivity.parse_parameters(prm);
     }
 
     std::string
@@ -939,6 +1012,16 @@ namespace Suture
                "'" + sequence_study.orders[0] + "'",
                "cannot be combined with a manufactured-solution study; "
                "leave one of them empty / none");
+
+      if (adaptivity.mode != AdaptiveRefinement::none &&
+          solver.mode != SolutionMode::newton)
+        reject("Adaptivity",
+               "Refinement",
+               adaptivity.mode == AdaptiveRefinement::final_state ?
+                 "final_state" :
+                 "between_increments",
+               "needs 'Solver/Solution mode = newton' (the state is "
+               "re-equilibrated on the new mesh)");
 
       std::vector<unsigned int> study_set;
       for (const std::string &o : sequence_study.orders)

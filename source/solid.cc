@@ -4,6 +4,9 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/grid/grid_refinement.h>
+#include <deal.II/numerics/error_estimator.h>
+#include <deal.II/numerics/solution_transfer.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <suture/postprocess.h>
@@ -13,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace Suture
@@ -101,6 +105,13 @@ namespace Suture
       [](const TieLine &) { return 0.0; },
       all);
     all.close();
+    // the DoFs whose force is a reaction: supports and tied stitch nodes
+    // (not hanging nodes, whose force the condensation passes on)
+    reaction_dofs.assign(dof_handler.n_dofs(), false);
+    for (const auto &line : support_constraints.get_lines())
+      reaction_dofs[line.index] = true;
+    for (const TieLine &line : ties)
+      reaction_dofs[line.dof] = true;
     system = std::make_unique<EquilibriumSystem<dim>>(dof_handler,
                                                       quadrature,
                                                       *material);
@@ -168,7 +179,12 @@ namespace Suture
     for (TieLine &line : ties)
       if (load.progress(line.site, t_a) == 0 &&
           load.progress(line.site, t_b) > 0)
-        line.insertion_offset = line.offset(solution); // inserted now
+        {
+          line.insertion_offset = line.offset(solution); // inserted now
+          if (parameters.adaptivity.mode !=
+              Parameters::AdaptiveRefinement::none)
+            insertion_states[line.site] = solution;
+        }
     const auto active = [&](const TieLine &line) {
       return load.progress(line.site, t_b) > 0;
     };
@@ -193,6 +209,145 @@ namespace Suture
 
   template <int dim>
   void
+  Solid<dim>::make_state_constraints(
+    const double               t,
+    AffineConstraints<double> &constraints) const
+  {
+    const double f = parameters.stitches.closure_fraction;
+    constraints.clear();
+    constraints.copy_from(base_constraints);
+    add_tie_constraints(
+      ties,
+      [&](const TieLine &line) { return load.progress(line.site, t) > 0; },
+      [&](const TieLine &line) {
+        return line.insertion_offset +
+               f * load.progress(line.site, t) *
+                 (line.reference_gap - line.insertion_offset);
+      },
+      constraints);
+    constraints.close();
+  }
+
+  template <int dim>
+  void
+  Solid<dim>::refine_mesh(const double t)
+  {
+    const auto &a = parameters.adaptivity;
+    {
+      TimerOutput::Scope timer_scope(timer, "refinement");
+      Vector<float>      indicator(triangulation.n_active_cells());
+      KellyErrorEstimator<dim>::estimate(mapping,
+                                         dof_handler,
+                                         QGauss<dim - 1>(fe.degree + 1),
+                                         {},
+                                         solution,
+                                         indicator);
+      if (a.indicator == Parameters::RefinementIndicator::stitch_weighted)
+        {
+          std::vector<Point<dim>> tied;
+          for (const StitchSite &site : sites)
+            if (load.progress(site.k, t) > 0)
+              for (const auto &p : {site.left_position, site.right_position})
+                {
+                  Point<dim> q;
+                  q[0] = p[0];
+                  q[1] = p[1];
+                  tied.push_back(q);
+                }
+          const double spacing = geometry.depth / geometry.n_sites;
+          for (const auto &cell : triangulation.active_cell_iterators())
+            {
+              double r = std::numeric_limits<double>::max();
+              for (const auto &q : tied)
+                {
+                  Point<dim> c = cell->center();
+                  if (dim == 3)
+                    c[dim - 1] = q[dim - 1];
+                  r = std::min(r, c.distance(q));
+                }
+              if (!tied.empty())
+                indicator[cell->active_cell_index()] *=
+                  1 + 9 * std::exp(-(r / spacing) * (r / spacing));
+            }
+        }
+      GridRefinement::refine_and_coarsen_fixed_fraction(triangulation,
+                                                        indicator,
+                                                        a.refine_fraction,
+                                                        a.coarsen_fraction);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->level() >= int(a.max_level))
+          cell->clear_refine_flag();
+      if (triangulation.n_active_cells() >= a.max_cells)
+        for (const auto &cell : triangulation.active_cell_iterators())
+          cell->clear_refine_flag();
+
+      // the displacement and every stitch's insertion state move along
+      std::vector<Vector<double>> in = {solution};
+      std::vector<unsigned int>   inserted;
+      for (const auto &[k, v] : insertion_states)
+        {
+          in.push_back(v);
+          inserted.push_back(k);
+        }
+      SolutionTransfer<dim, Vector<double>> transfer(dof_handler);
+      triangulation.prepare_coarsening_and_refinement();
+      transfer.prepare_for_coarsening_and_refinement(in);
+      triangulation.execute_coarsening_and_refinement();
+      setup_system();
+      std::vector<Vector<double>> out(in.size(),
+                                      Vector<double>(dof_handler.n_dofs()));
+      transfer.interpolate(in, out);
+      solution = out[0];
+      for (unsigned int j = 0; j < inserted.size(); ++j)
+        insertion_states[inserted[j]] = out[j + 1];
+      for (TieLine &line : ties)
+        if (insertion_states.count(line.site))
+          line.insertion_offset = line.offset(insertion_states[line.site]);
+    }
+
+    // Re-equilibrate on the new mesh.  Ties the transferred field does not
+    // meet (nodes that refinement brought into a bite) are closed by the
+    // first solve, through the tangent, not by moving single nodes.
+    const double              f = parameters.stitches.closure_fraction;
+    AffineConstraints<double> step, unused, correction;
+    step.copy_from(base_constraints);
+    add_tie_constraints(
+      ties,
+      [&](const TieLine &line) { return load.progress(line.site, t) > 0; },
+      [&](const TieLine &line) {
+        const double target = line.insertion_offset +
+                              f * load.progress(line.site, t) *
+                                (line.reference_gap - line.insertion_offset);
+        return target - line.offset(solution);
+      },
+      step);
+    step.close();
+    make_step_constraints(t, t, unused, correction);
+    std::ostream *log =
+      (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
+    StepReport report;
+    {
+      TimerOutput::Scope timer_scope(timer, "equilibrium iterations");
+      report = solve_load_step(*system,
+                               linear_solver,
+                               step,
+                               correction,
+                               parameters.solver,
+                               solution,
+                               log,
+                               &reaction_dofs);
+    }
+    increment_iterations += report.iterations;
+    assembly_time += report.assembly_time;
+    solve_time += report.solve_time;
+    if (!report.converged)
+      throw SolveFailure("re-equilibration after mesh refinement at load " +
+                         std::to_string(t) + " failed: " + report.failure);
+    last_step = report;
+  }
+
+  template <int dim>
+  void
   Solid<dim>::advance(const unsigned int increment,
                       const double       t_a,
                       const double       t_b,
@@ -213,7 +368,8 @@ namespace Suture
                                correction,
                                parameters.solver,
                                solution,
-                               log);
+                               log,
+                               &reaction_dofs);
     }
     increment_iterations += report.iterations;
     assembly_time += report.assembly_time;
@@ -519,6 +675,15 @@ namespace Suture
         increment_iterations = 0;
         increment_cuts       = 0;
         advance(i, load.time(i - 1), load.time(i), 0);
+        if (parameters.adaptivity.mode ==
+              Parameters::AdaptiveRefinement::between_increments &&
+            i < load.n_increments())
+          refine_mesh(load.time(i));
+        if (parameters.adaptivity.mode ==
+              Parameters::AdaptiveRefinement::final_state &&
+            i == load.n_increments())
+          for (unsigned int c = 0; c < parameters.adaptivity.cycles; ++c)
+            refine_mesh(load.time(i));
         total_iterations += increment_iterations;
         output_results(i);
         print_progress(i);

@@ -88,7 +88,9 @@ namespace Suture
    * tolerance * |u|.  Every iterate with det F <= 0 at a quadrature point is
    * rejected (the step fails).  On failure @p u holds the last iterate;
    * the caller restores the converged state.  Each iteration is printed to
-   * @p log (iteration, residual, update, rate) when it is given.
+   * @p log (iteration, residual, update, rate) when it is given.  The force
+   * scale |reactions| is |f| over @p reaction_dofs when given, else over
+   * every constrained DoF (right without hanging nodes).
    */
   template <int dim>
   StepReport
@@ -99,7 +101,8 @@ namespace Suture
     const dealii::AffineConstraints<double> &correction_constraints,
     const Parameters::Solver                &parameters,
     dealii::Vector<double>                  &u,
-    std::ostream                            *log);
+    std::ostream                            *log,
+    const std::vector<bool>                 *reaction_dofs = nullptr);
 } // namespace Suture
 
 #endif

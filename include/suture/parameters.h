@@ -292,6 +292,42 @@ namespace Suture
       verbose
     };
 
+    /** When the mesh is refined adaptively. */
+    enum class AdaptiveRefinement
+    {
+      none,
+      /** after every converged increment, then re-equilibrated */
+      between_increments,
+      /** after the last increment, a number of cycles */
+      final_state
+    };
+
+    /** Refinement indicator. */
+    enum class RefinementIndicator
+    {
+      /** Kelly's jump of the displacement gradient across faces */
+      kelly,
+      /** Kelly weighted toward the tied stitch sites */
+      stitch_weighted
+    };
+
+    /** Adaptive mesh refinement. */
+    struct Adaptivity
+    {
+      AdaptiveRefinement  mode;
+      RefinementIndicator indicator;
+      double              refine_fraction;
+      double              coarsen_fraction;
+      unsigned int        max_level;
+      unsigned int        max_cells;
+      unsigned int        cycles;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
     /** Where and what the program writes. */
     struct Output
     {
@@ -324,6 +360,7 @@ namespace Suture
       Output             output;
       SequenceStudy      sequence_study;
       Verification       verification;
+      Adaptivity         adaptivity;
 
       /** Folder of the parameter file; relative file entries refer to it. */
       std::string input_directory;

@@ -21,6 +21,7 @@
 #include <suture/parameters.h>
 #include <suture/stitches.h>
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -106,6 +107,19 @@ namespace Suture
             const double       t_a,
             const double       t_b,
             const unsigned int depth);
+    /**
+     * Estimate, mark and refine (and coarsen) the mesh at load @p t,
+     * transfer the displacement and the stitches' insertion states, and
+     * re-equilibrate on the new mesh.
+     */
+    void
+    refine_mesh(const double t);
+    /** The constraints of the state at load @p t, with the stitch offsets as
+     * inhomogeneities (a full state, not an increment). */
+    void
+    make_state_constraints(
+      const double                       t,
+      dealii::AffineConstraints<double> &constraints) const;
     void
     output_results(const unsigned int increment);
     void
@@ -138,6 +152,7 @@ namespace Suture
     dealii::Vector<double>            solution;
     std::vector<StitchSite>           sites;
     std::vector<TieLine>              ties;
+    std::vector<bool>                 reaction_dofs;
 
     std::unique_ptr<EquilibriumSystem<dim>> system;
     LinearSolver                            linear_solver;
@@ -152,10 +167,12 @@ namespace Suture
     double       max_overlap      = 0;
     double       assembly_time = 0, solve_time = 0;
 
-    RunHistory                    run_history;
-    std::string                   run_directory;
-    std::unique_ptr<OutputSeries> series;
-    std::unique_ptr<RunTable>     table;
+    /** the displacement when each stitch was inserted (adaptivity) */
+    std::map<unsigned int, dealii::Vector<double>> insertion_states;
+    RunHistory                                     run_history;
+    std::string                                    run_directory;
+    std::unique_ptr<OutputSeries>                  series;
+    std::unique_ptr<RunTable>                      table;
   };
 } // namespace Suture
 
