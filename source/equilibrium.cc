@@ -64,7 +64,8 @@ namespace Suture
 
   template <int dim>
   void
-  EquilibriumSystem<dim>::reinit(const AffineConstraints<double> &constraints)
+  EquilibriumSystem<dim>::reinit(const AffineConstraints<double> &constraints,
+                                 const AffineConstraints<double> *without_ties)
   {
     tangent.clear();
     // Any subset of the lines of @p constraints may be active in a step (a
@@ -78,10 +79,12 @@ namespace Suture
         dofs.resize(cell->get_fe().n_dofs_per_cell());
         cell->get_dof_indices(dofs);
         coupled = dofs;
-        for (const auto d : dofs)
-          if (const auto *entries = constraints.get_constraint_entries(d))
-            for (const auto &e : *entries)
-              coupled.push_back(e.first);
+        for (const auto *c : {&constraints, without_ties})
+          if (c != nullptr)
+            for (const auto d : dofs)
+              if (const auto *entries = c->get_constraint_entries(d))
+                for (const auto &e : *entries)
+                  coupled.push_back(e.first);
         std::sort(coupled.begin(), coupled.end());
         coupled.erase(std::unique(coupled.begin(), coupled.end()),
                       coupled.end());

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -115,7 +116,10 @@ namespace Suture
     system = std::make_unique<EquilibriumSystem<dim>>(dof_handler,
                                                       quadrature,
                                                       *material);
-    system->reinit(all);
+    AffineConstraints<double> without_ties;
+    without_ties.copy_from(base_constraints);
+    without_ties.close();
+    system->reinit(all, &without_ties);
     nodes = std::make_unique<NodalGeometry<dim>>(mapping, dof_handler);
 
     pcout << "Finite element: " << fe.get_name() << ", " << dof_handler.n_dofs()
@@ -166,6 +170,9 @@ namespace Suture
       if (!base_constraints.is_constrained(line.index))
         base_constraints.add_line(line.index);
     support_constraints.close();
+    hanging_constraints.clear();
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging_constraints);
+    hanging_constraints.close();
   }
 
   template <int dim>
@@ -306,44 +313,75 @@ namespace Suture
     }
 
     // Re-equilibrate on the new mesh.  Ties the transferred field does not
-    // meet (nodes that refinement brought into a bite) are closed by the
-    // first solve, through the tangent, not by moving single nodes.
-    const double              f = parameters.stitches.closure_fraction;
-    AffineConstraints<double> step, unused, correction;
-    step.copy_from(base_constraints);
-    add_tie_constraints(
-      ties,
-      [&](const TieLine &line) { return load.progress(line.site, t) > 0; },
-      [&](const TieLine &line) {
-        const double target = line.insertion_offset +
-                              f * load.progress(line.site, t) *
-                                (line.reference_gap - line.insertion_offset);
-        return target - line.offset(solution);
-      },
-      step);
-    step.close();
+    // meet (nodes that refinement brought into a bite) are pulled to their
+    // target through the tangent, along a pseudo load path that is halved
+    // when Newton fails, never by moving single nodes.
+    const double        f = parameters.stitches.closure_fraction;
+    std::vector<double> start(ties.size()), target(ties.size());
+    for (unsigned int i = 0; i < ties.size(); ++i)
+      {
+        const TieLine &line = ties[i];
+        start[i]            = line.offset(solution);
+        target[i]           = line.insertion_offset +
+                    f * load.progress(line.site, t) *
+                      (line.reference_gap - line.insertion_offset);
+      }
+    const auto active = [&](const TieLine &line) {
+      return load.progress(line.site, t) > 0;
+    };
+    AffineConstraints<double> unused, correction;
     make_step_constraints(t, t, unused, correction);
     std::ostream *log =
       (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
-    StepReport report;
-    {
-      TimerOutput::Scope timer_scope(timer, "equilibrium iterations");
-      report = solve_load_step(*system,
-                               linear_solver,
-                               step,
-                               correction,
-                               parameters.solver,
-                               solution,
-                               log,
-                               &reaction_dofs);
-    }
-    increment_iterations += report.iterations;
-    assembly_time += report.assembly_time;
-    solve_time += report.solve_time;
-    if (!report.converged)
-      throw SolveFailure("re-equilibration after mesh refinement at load " +
-                         std::to_string(t) + " failed: " + report.failure);
-    last_step = report;
+
+    std::function<void(double, double, unsigned int)> close =
+      [&](const double a, const double b, const unsigned int depth) {
+        AffineConstraints<double> step;
+        step.copy_from(base_constraints);
+        add_tie_constraints(
+          ties,
+          active,
+          [&](const TieLine &line) {
+            const unsigned int i = &line - ties.data();
+            return (b - a) * (target[i] - start[i]);
+          },
+          step);
+        step.close();
+        const Vector<double> saved = solution;
+        StepReport           report;
+        {
+          TimerOutput::Scope timer_scope(timer, "equilibrium iterations");
+          report = solve_load_step(*system,
+                                   linear_solver,
+                                   step,
+                                   correction,
+                                   parameters.solver,
+                                   solution,
+                                   log,
+                                   &reaction_dofs);
+        }
+        increment_iterations += report.iterations;
+        assembly_time += report.assembly_time;
+        solve_time += report.solve_time;
+        if (report.converged)
+          {
+            last_step = report;
+            return;
+          }
+        solution = saved;
+        if (depth >= parameters.solver.max_increment_cuts)
+          throw SolveFailure("re-equilibration after mesh refinement at "
+                             "load " +
+                             std::to_string(t) + " failed after " +
+                             std::to_string(depth) +
+                             " cuts: " + report.failure);
+        ++increment_cuts;
+        pcout << "  re-equilibration after refinement: " << report.failure
+              << "; halving the closure step " << a << " .. " << b << std::endl;
+        close(a, 0.5 * (a + b), depth + 1);
+        close(0.5 * (a + b), b, depth + 1);
+      };
+    close(0, 1, 0);
   }
 
   template <int dim>
@@ -432,9 +470,11 @@ namespace Suture
     const double              t_now   = load.time(increment);
     std::vector<unsigned int> by_site = load.sequence();
     std::sort(by_site.begin(), by_site.end());
-    const auto forces =
-      stitch_forces<dim>(ties, by_site, system->internal_force, solution);
-    double max_gap = 0, tie_balance = 0;
+    // forces at hanging nodes belong to their parents
+    Vector<double> force = system->internal_force;
+    hanging_constraints.condense(force);
+    const auto forces  = stitch_forces<dim>(ties, by_site, force, solution);
+    double     max_gap = 0, tie_balance = 0;
     for (const auto &s : forces)
       {
         if (load.progress(s.site, t_now) == 1 &&
@@ -458,6 +498,8 @@ namespace Suture
     const StateSummary &q = last_step.state;
     table->add("increment", increment);
     table->add("load", t_now, 6);
+    table->add("cells", triangulation.n_active_cells());
+    table->add("dofs", dof_handler.n_dofs());
     table->add("iterations", increment_iterations);
     table->add("cuts", increment_cuts);
     table->add("residual", last_step.residual(), 4);
@@ -482,8 +524,7 @@ namespace Suture
     std::vector<unsigned int> all_sites;
     for (unsigned int k = 1; k <= geometry.n_sites; ++k)
       all_sites.push_back(k);
-    const auto gaps =
-      stitch_forces<dim>(ties, all_sites, system->internal_force, solution);
+    const auto gaps = stitch_forces<dim>(ties, all_sites, force, solution);
     for (const auto &s : gaps)
       table->add("gap_" + std::to_string(s.site), s.gap, 8);
     table->write();
@@ -541,9 +582,10 @@ namespace Suture
     const double              t_end   = load.time(load.n_increments());
     std::vector<unsigned int> by_site = load.sequence();
     std::sort(by_site.begin(), by_site.end());
-    const auto forces =
-      stitch_forces<dim>(ties, by_site, system->internal_force, solution);
-    const char *unit = dim == 2 ? " N/m" : " N";
+    Vector<double> force = system->internal_force;
+    hanging_constraints.condense(force);
+    const auto  forces = stitch_forces<dim>(ties, by_site, force, solution);
+    const char *unit   = dim == 2 ? " N/m" : " N";
     pcout << "Final state (load " << t_end << "):" << std::endl;
     std::vector<unsigned int> pushing;
     for (const auto &s : forces)

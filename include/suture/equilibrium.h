@@ -61,10 +61,14 @@ namespace Suture
     /**
      * Size the vectors and build the sparsity pattern; @p constraints (closed)
      * must hold every line any later assembly uses (e.g. all stitches): the
-     * pattern fits every subset of them.
+     * pattern fits every subset of them.  With hanging nodes, pass also the
+     * closed constraints without the stitches, @p without_ties: a hanging
+     * node whose parent is tied resolves to other DoFs with the tie than
+     * without it.
      */
     void
-    reinit(const dealii::AffineConstraints<double> &constraints);
+    reinit(const dealii::AffineConstraints<double> &constraints,
+           const dealii::AffineConstraints<double> *without_ties = nullptr);
 
     /**
      * A body force b0 per reference volume [N/m^3] (nullptr: none, the

@@ -147,6 +147,8 @@ namespace Suture
     const dealii::QGauss<dim>    quadrature;
     /** hanging nodes and supports, not closed (the stitches are added) */
     dealii::AffineConstraints<double> base_constraints;
+    /** the hanging nodes alone (closed), to condense forces */
+    dealii::AffineConstraints<double> hanging_constraints;
     /** the supports alone, for their reactions */
     dealii::AffineConstraints<double> support_constraints;
     dealii::Vector<double>            solution;

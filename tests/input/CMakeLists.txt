@@ -33,3 +33,5 @@ suture_input_test(study_bad_order ${_dir}/study_bad_order.prm
   "Sequence study/Orders" "sideways" "bottom_up, top_down, centre_out")
 suture_input_test(verification_3d ${_dir}/verification_3d.prm
   "Verification/Manufactured solution" "v_wound" "2D only")
+suture_input_test(adaptive_incremental ${_dir}/adaptive_incremental.prm
+  "Adaptivity/Refinement" "between_increments" "Solution mode = newton")

@@ -14,7 +14,7 @@ function(suture_scene_run_dir var name)
 endfunction()
 
 foreach(_scene v_wound_reference v_wound_simultaneous v_wound_bite
-    v_wound_half_closed)
+    v_wound_half_closed v_wound_adaptive)
   set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
     FIXTURES_SETUP scene_${_scene})
 endforeach()
@@ -85,3 +85,12 @@ add_test(NAME scenes/v_wound_half_closed_checks
     "max(abs([final(f'gap_{k}') - 0.5e-3 * k for k in range(1, 8)])) <= 1e-12")
 set_tests_properties(scenes/v_wound_half_closed_checks PROPERTIES
   FIXTURES_REQUIRED scene_v_wound_half_closed)
+
+# Adaptive refinement between increments keeps equilibrium and the ties.
+suture_scene_run_dir(_adaptive v_wound_adaptive)
+add_test(NAME scenes/v_wound_adaptive_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_adaptive}
+    "rows == 15" "final('cells') > cells[0]" "all(np.diff(cells) >= 0)"
+    ${_equilibrium} "all(newton_rate[1:] >= 1.7)")
+set_tests_properties(scenes/v_wound_adaptive_checks PROPERTIES
+  FIXTURES_REQUIRED scene_v_wound_adaptive)
