@@ -331,8 +331,6 @@ namespace Suture
     };
     AffineConstraints<double> unused, correction;
     make_step_constraints(t, t, unused, correction);
-    std::ostream *log =
-      (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
 
     std::function<void(double, double, unsigned int)> close =
       [&](const double a, const double b, const unsigned int depth) {
@@ -347,27 +345,10 @@ namespace Suture
           },
           step);
         step.close();
-        const Vector<double> saved = solution;
-        StepReport           report;
-        {
-          TimerOutput::Scope timer_scope(timer, "equilibrium iterations");
-          report = solve_load_step(*system,
-                                   linear_solver,
-                                   step,
-                                   correction,
-                                   parameters.solver,
-                                   solution,
-                                   log,
-                                   &reaction_dofs);
-        }
-        increment_iterations += report.iterations;
-        assembly_time += report.assembly_time;
-        solve_time += report.solve_time;
+        const Vector<double> saved  = solution;
+        const StepReport     report = solve_step(step, correction);
         if (report.converged)
-          {
-            last_step = report;
-            return;
-          }
+          return;
         solution = saved;
         if (depth >= parameters.solver.max_increment_cuts)
           throw SolveFailure("re-equilibration after mesh refinement at "
@@ -385,17 +366,11 @@ namespace Suture
   }
 
   template <int dim>
-  void
-  Solid<dim>::advance(const unsigned int increment,
-                      const double       t_a,
-                      const double       t_b,
-                      const unsigned int depth)
+  StepReport
+  Solid<dim>::solve_step(const AffineConstraints<double> &step,
+                         const AffineConstraints<double> &correction)
   {
-    AffineConstraints<double> step, correction;
-    make_step_constraints(t_a, t_b, step, correction);
-
-    const Vector<double> converged = solution;
-    std::ostream        *log =
+    std::ostream *log =
       (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
     StepReport report;
     {
@@ -413,10 +388,24 @@ namespace Suture
     assembly_time += report.assembly_time;
     solve_time += report.solve_time;
     if (report.converged)
-      {
-        last_step = report;
-        return;
-      }
+      last_step = report;
+    return report;
+  }
+
+  template <int dim>
+  void
+  Solid<dim>::advance(const unsigned int increment,
+                      const double       t_a,
+                      const double       t_b,
+                      const unsigned int depth)
+  {
+    AffineConstraints<double> step, correction;
+    make_step_constraints(t_a, t_b, step, correction);
+
+    const Vector<double> converged = solution;
+    const StepReport     report    = solve_step(step, correction);
+    if (report.converged)
+      return;
 
     solution = converged; // never keep a state that did not converge
     std::ostringstream history;

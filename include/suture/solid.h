@@ -99,6 +99,14 @@ namespace Suture
                           dealii::AffineConstraints<double> &step,
                           dealii::AffineConstraints<double> &correction);
     /**
+     * One load step from the current solution with solve_load_step(): the
+     * iterations and times are counted, and a converged report becomes
+     * the state's.  On failure the solution holds the last iterate.
+     */
+    StepReport
+    solve_step(const dealii::AffineConstraints<double> &step,
+               const dealii::AffineConstraints<double> &correction);
+    /**
      * Solve the load step [t_a, t_b] of @p increment, halving it when
      * Newton fails, at most 'Max increment cuts' times in a row.
      */
