@@ -140,9 +140,12 @@ namespace Suture
   void
   Solid<dim>::make_constraints()
   {
+    hanging_constraints.clear();
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging_constraints);
     base_constraints.clear();
+    base_constraints.copy_from(hanging_constraints); // still open
+    hanging_constraints.close();
     support_constraints.clear();
-    DoFTools::make_hanging_node_constraints(dof_handler, base_constraints);
 
     const FEValuesExtractors::Scalar ux(0), uy(1);
     const auto                       support = [&](const types::boundary_id         id,
@@ -170,9 +173,6 @@ namespace Suture
       if (!base_constraints.is_constrained(line.index))
         base_constraints.add_line(line.index);
     support_constraints.close();
-    hanging_constraints.clear();
-    DoFTools::make_hanging_node_constraints(dof_handler, hanging_constraints);
-    hanging_constraints.close();
   }
 
   template <int dim>
@@ -215,24 +215,31 @@ namespace Suture
   }
 
   template <int dim>
-  void
-  Solid<dim>::make_state_constraints(
-    const double               t,
-    AffineConstraints<double> &constraints) const
+  double
+  Solid<dim>::tie_target(const TieLine &line, const double t) const
   {
-    const double f = parameters.stitches.closure_fraction;
-    constraints.clear();
-    constraints.copy_from(base_constraints);
-    add_tie_constraints(
-      ties,
-      [&](const TieLine &line) { return load.progress(line.site, t) > 0; },
-      [&](const TieLine &line) {
-        return line.insertion_offset +
-               f * load.progress(line.site, t) *
-                 (line.reference_gap - line.insertion_offset);
-      },
-      constraints);
-    constraints.close();
+    return line.insertion_offset +
+           parameters.stitches.closure_fraction * load.progress(line.site, t) *
+             (line.reference_gap - line.insertion_offset);
+  }
+
+  template <int dim>
+  Vector<double>
+  Solid<dim>::condensed_force() const
+  {
+    Vector<double> force = system->internal_force;
+    hanging_constraints.condense(force);
+    return force;
+  }
+
+  template <int dim>
+  Point<dim>
+  Solid<dim>::left_flank_corner() const
+  {
+    Point<dim> corner;
+    corner[0] = geometry.centre - geometry.left_half_width;
+    corner[1] = geometry.height;
+    return corner;
   }
 
   template <int dim>
@@ -316,15 +323,11 @@ namespace Suture
     // meet (nodes that refinement brought into a bite) are pulled to their
     // target through the tangent, along a pseudo load path that is halved
     // when Newton fails, never by moving single nodes.
-    const double        f = parameters.stitches.closure_fraction;
     std::vector<double> start(ties.size()), target(ties.size());
     for (unsigned int i = 0; i < ties.size(); ++i)
       {
-        const TieLine &line = ties[i];
-        start[i]            = line.offset(solution);
-        target[i]           = line.insertion_offset +
-                    f * load.progress(line.site, t) *
-                      (line.reference_gap - line.insertion_offset);
+        start[i]  = ties[i].offset(solution);
+        target[i] = tie_target(ties[i], t);
       }
     const auto active = [&](const TieLine &line) {
       return load.progress(line.site, t) > 0;
@@ -460,8 +463,7 @@ namespace Suture
     std::vector<unsigned int> by_site = load.sequence();
     std::sort(by_site.begin(), by_site.end());
     // forces at hanging nodes belong to their parents
-    Vector<double> force = system->internal_force;
-    hanging_constraints.condense(force);
+    const Vector<double> force = condensed_force();
     const auto forces  = stitch_forces<dim>(ties, by_site, force, solution);
     double     max_gap = 0, tie_balance = 0;
     for (const auto &s : forces)
@@ -474,15 +476,12 @@ namespace Suture
             std::max(tie_balance,
                      (s.on_left + s.on_right).norm() / s.on_left.norm());
       }
-    const auto [net, scale] = support_reaction(dof_handler,
-                                               support_constraints,
-                                               system->internal_force);
-    const double overlap    = nodes->flank_overlap(solution);
-    max_overlap             = std::max(max_overlap, overlap);
-    Point<dim> corner;
-    corner[0]                     = geometry.centre - geometry.left_half_width;
-    corner[1]                     = geometry.height;
-    const Tensor<1, dim> u_corner = nodes->nodal_displacement(solution, corner);
+    const auto [net, scale] =
+      support_reaction(dof_handler, support_constraints, force);
+    const double overlap = nodes->flank_overlap(solution);
+    max_overlap          = std::max(max_overlap, overlap);
+    const Tensor<1, dim> u_corner =
+      nodes->nodal_displacement(solution, left_flank_corner());
 
     const StateSummary &q = last_step.state;
     table->add("increment", increment);
@@ -571,10 +570,9 @@ namespace Suture
     const double              t_end   = load.time(load.n_increments());
     std::vector<unsigned int> by_site = load.sequence();
     std::sort(by_site.begin(), by_site.end());
-    Vector<double> force = system->internal_force;
-    hanging_constraints.condense(force);
-    const auto  forces = stitch_forces<dim>(ties, by_site, force, solution);
-    const char *unit   = dim == 2 ? " N/m" : " N";
+    const auto forces =
+      stitch_forces<dim>(ties, by_site, condensed_force(), solution);
+    const char *unit = dim == 2 ? " N/m" : " N";
     pcout << "Final state (load " << t_end << "):" << std::endl;
     std::vector<unsigned int> pushing;
     for (const auto &s : forces)
@@ -584,10 +582,8 @@ namespace Suture
         if (s.tension < 0)
           pushing.push_back(s.site);
       }
-    Point<dim> corner;
-    corner[0]              = geometry.centre - geometry.left_half_width;
-    corner[1]              = geometry.height;
-    const Tensor<1, dim> u = nodes->nodal_displacement(solution, corner);
+    const Tensor<1, dim> u =
+      nodes->nodal_displacement(solution, left_flank_corner());
     pcout << "  strain energy " << std::setprecision(6)
           << last_step.state.energy << (dim == 2 ? " J/m" : " J") << std::endl
           << "  top corner of the left flank moved by (" << u[0] << ", " << u[1]

@@ -122,12 +122,20 @@ namespace Suture
      */
     void
     refine_mesh(const double t);
-    /** The constraints of the state at load @p t, with the stitch offsets as
-     * inhomogeneities (a full state, not an increment). */
-    void
-    make_state_constraints(
-      const double                       t,
-      dealii::AffineConstraints<double> &constraints) const;
+    /**
+     * The value u_dof - sum w u_j a tie line prescribes at load @p t: from
+     * its insertion offset toward the reference gap, by the closure
+     * fraction times the stitch's progress.
+     */
+    double
+    tie_target(const TieLine &line, const double t) const;
+    /** The internal force with the hanging nodes' share moved to their
+     * parents: its entries at supports and ties are the reactions. */
+    dealii::Vector<double>
+    condensed_force() const;
+    /** Reference position of the top corner of the left flank. */
+    dealii::Point<dim>
+    left_flank_corner() const;
     void
     output_results(const unsigned int increment);
     void
