@@ -9,6 +9,7 @@
 #include <gmsh.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -183,20 +184,61 @@ namespace Suture
     }
   } // namespace
 
+  std::vector<double>
+  flank_rows(const VWound &g, const unsigned int m, const double bite_width)
+  {
+    const double y_apex  = g.height - g.depth;
+    const double spacing = g.depth / m;
+    // (y, is a stitch site)
+    std::vector<std::pair<double, bool>> rows;
+    for (unsigned int k = 1; k <= m; ++k)
+      rows.emplace_back(y_apex + k * spacing, k % (m / g.n_sites) == 0);
+    if (bite_width > 0)
+      {
+        // half the bite along the left flank, in y (as make_tie_lines)
+        const double reach =
+          0.5 * bite_width * g.depth / std::hypot(g.depth, g.left_half_width);
+        for (unsigned int k = 1; k <= g.n_sites; ++k)
+          for (const double e : {y_apex + k * g.depth / g.n_sites - reach,
+                                 y_apex + k * g.depth / g.n_sites + reach})
+            {
+              if (e >= g.height)
+                continue;
+              auto nearest = std::min_element(
+                rows.begin(), rows.end(), [e](const auto &a, const auto &b) {
+                  return std::abs(a.first - e) < std::abs(b.first - e);
+                });
+              if (!nearest->second &&
+                  std::abs(nearest->first - e) < 0.25 * spacing)
+                nearest->first = e; // move a plain row, no sliver
+              else
+                rows.emplace_back(e, false);
+            }
+        std::sort(rows.begin(), rows.end());
+      }
+    std::vector<double> y;
+    for (const auto &r : rows)
+      y.push_back(r.first);
+    return y;
+  }
+
   void
   make_builtin_mesh(const VWound           &g,
                     const Parameters::Mesh &mesh,
-                    Triangulation<2>       &tria)
+                    Triangulation<2>       &tria,
+                    const double            bite_width)
   {
     const unsigned int nx = mesh.elements_along_half_length;
-    const unsigned int m  = mesh.elements_along_flank;
     const unsigned int nb = mesh.elements_below_apex;
-    AssertThrow(m % g.n_sites == 0,
+    AssertThrow(mesh.elements_along_flank % g.n_sites == 0,
                 ExcMessage("Elements along flank must be a multiple of the "
                            "number of stitch sites"));
 
     const std::vector<double> t      = graded_columns(nx, mesh.grading);
     const double              y_apex = g.height - g.depth;
+    const std::vector<double> rows =
+      flank_rows(g, mesh.elements_along_flank, bite_width);
+    const unsigned int m = rows.size();
 
     std::vector<Point<2>> vertices;
     // lower block: rows j = 0..nb, columns c = 0..2 nx (c = nx: below apex)
@@ -227,7 +269,7 @@ namespace Suture
     for (const Flank f : {Flank::left, Flank::right})
       for (unsigned int k = 1; k <= m; ++k)
         {
-          const double y  = y_apex + k * g.depth / m;
+          const double y  = rows[k - 1];
           const double xf = g.flank_x(f, y);
           for (unsigned int i = 0; i <= nx; ++i)
             {
@@ -344,7 +386,7 @@ namespace Suture
     {
       const VWound g(p.geometry, p.stitches.n_sites);
       if (p.mesh.generator == Parameters::MeshGenerator::builtin)
-        make_builtin_mesh(g, p.mesh, tria);
+        make_builtin_mesh(g, p.mesh, tria, p.stitches.bite_width);
       else
         make_gmsh_mesh(g, p.mesh, p.resolve_path(p.mesh.gmsh_file), tria);
     }

@@ -3,6 +3,7 @@
 
 #include <suture/newton.h>
 #include <suture/parameters.h>
+#include <suture/refinement_study.h>
 #include <suture/sequence_study.h>
 #include <suture/solid.h>
 #include <suture/verification.h>
@@ -18,6 +19,8 @@ namespace
     out << "Usage: suture <file.prm>     run the scene of a parameter file\n"
            "       suture --check <file.prm>  read and check the file, build "
            "the mesh, write nothing\n"
+           "       suture --run-directory <file.prm>  print the folder the "
+           "file's run writes to\n"
            "       suture --defaults     print every parameter with its "
            "default and documentation\n"
            "Exit codes: 0 done, 2 bad input (nothing written), 3 an "
@@ -35,7 +38,9 @@ main(int argc, char *argv[])
       dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
 
       const bool check_only = argc == 3 && std::string(argv[1]) == "--check";
-      if (argc != 2 && !check_only)
+      const bool where_only =
+        argc == 3 && std::string(argv[1]) == "--run-directory";
+      if (argc != 2 && !check_only && !where_only)
         {
           print_usage(std::cerr);
           return 2;
@@ -56,7 +61,9 @@ main(int argc, char *argv[])
 
       dealii::ParameterHandler        prm;
       const Parameters::AllParameters parameters = Parameters::read(arg, prm);
-      if (check_only)
+      if (where_only)
+        std::cout << parameters.output.run_directory() << std::endl;
+      else if (check_only)
         {
           if (parameters.geometry.dimension == 2)
             Solid<2>(parameters, prm).check();
@@ -67,6 +74,8 @@ main(int argc, char *argv[])
       else if (parameters.verification.domain !=
                Parameters::ManufacturedDomain::none)
         run_manufactured_study(parameters, prm);
+      else if (!parameters.refinement_study.discretisations.empty())
+        run_refinement_study(parameters, prm);
       else if (!parameters.sequence_study.orders.empty())
         run_sequence_study(parameters, prm);
       else if (parameters.geometry.dimension == 2)

@@ -105,14 +105,41 @@ namespace Suture
       report.state = system.assemble(u, c, with_tangent, with_residual);
       report.assembly_time += t.wall_time();
     };
+    // the last update: the state before it and its constraints
+    Vector<double>                   u_before(u.size());
+    const AffineConstraints<double> *du_constraints = nullptr;
     const auto solve_and_update = [&](const AffineConstraints<double> &c) {
       Timer t;
       linear_solver.solve(system.tangent, du, system.rhs);
       report.solve_time += t.wall_time();
       c.distribute(du);
+      u_before = u;
       u += du;
+      du_constraints = &c;
       report.updates.push_back(du.l2_norm());
       ++report.iterations;
+    };
+    // Shorten the last update until no quadrature point is inverted: its
+    // free part scaled by 1/2, 1/4, ..., the constrained DoFs recomputed
+    // (so prescribed increments stay whole).  Returns the factor, or 0.
+    const auto backtrack = [&](const bool with_tangent) {
+      Vector<double> trial(u.size());
+      double         alpha = 1;
+      for (unsigned int k = 0; k < 10 && report.state.inverted(); ++k)
+        {
+          alpha *= 0.5;
+          trial = du;
+          trial *= alpha;
+          du_constraints->distribute(trial);
+          u = u_before;
+          u += trial;
+          assemble(correction_constraints, with_tangent, true);
+        }
+      if (report.state.inverted())
+        return 0.0;
+      report.updates.back() = trial.l2_norm();
+      ++report.backtracks;
+      return alpha;
     };
 
     // The step's prescribed increments, on the tangent at the converged
@@ -128,6 +155,12 @@ namespace Suture
     for (;;)
       {
         assemble(correction_constraints, newton, true);
+        if (newton && report.state.inverted())
+          if (const double alpha = backtrack(newton);
+              alpha > 0 && log != nullptr)
+            *log << "    update " << report.iterations
+                 << " inverted elements: backtracked to " << alpha << " of it"
+                 << std::endl;
         report.reaction_norm = reaction_norm(system.internal_force,
                                              correction_constraints,
                                              reaction_dofs);

@@ -160,7 +160,11 @@ namespace Suture
                           Patterns::Integer(1),
                           "Element layers from the apex to the top surface "
                           "(builtin). Must be a multiple of 'Stitches/Number "
-                          "of sites' so that every stitch site is a vertex.");
+                          "of sites' so that every stitch site is a vertex. "
+                          "With 'Stitches/Bite width' > 0 a layer boundary "
+                          "is also put at both ends of every bite (a plain "
+                          "one within a quarter spacing is moved there), so "
+                          "that every mesh ties exactly the bite width.");
         prm.declare_entry("Elements below apex",
                           "4",
                           Patterns::Integer(1),
@@ -805,6 +809,130 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    // ---------------------------------------------------- RefinementStudy
+    std::string
+    Discretisation::label() const
+    {
+      return "q" + std::to_string(degree) +
+             (refinement == StudyRefinement::uniform ? "_uniform" :
+                                                       "_adaptive");
+    }
+
+    Discretisation
+    Discretisation::parse(const std::string &spec, const std::string &entry)
+    {
+      const std::string allowed =
+        "write 'Q<degree> uniform <first>..<last>' or 'Q<degree> adaptive "
+        "<level> cycles <n>', e.g. 'Q1 uniform 0..3' or 'Q2 adaptive 0 "
+        "cycles 4' (degree 1..4, levels 0..8, cycles 1..12)";
+      const auto       slash   = entry.find('/');
+      const auto       section = entry.substr(0, slash);
+      const auto       name    = entry.substr(slash + 1);
+      std::smatch      m;
+      const auto       quoted = "'" + spec + "'";
+      const std::regex uniform(
+        R"(\s*[Qq]([1-4])\s+uniform\s+([0-9]+)\s*\.\.\s*([0-9]+)\s*)");
+      const std::regex adaptive(
+        R"(\s*[Qq]([1-4])\s+adaptive\s+([0-9]+)\s+cycles\s+([0-9]+)\s*)");
+      Discretisation d;
+      if (std::regex_match(spec, m, uniform))
+        {
+          d.refinement  = StudyRefinement::uniform;
+          d.first_level = std::stoi(m[2]);
+          d.last_level  = std::stoi(m[3]);
+          d.cycles      = 0;
+          if (d.last_level < d.first_level || d.last_level > 8)
+            reject(section,
+                   name,
+                   quoted,
+                   "the levels must satisfy first <= last <= 8");
+        }
+      else if (std::regex_match(spec, m, adaptive))
+        {
+          d.refinement  = StudyRefinement::adaptive;
+          d.first_level = std::stoi(m[2]);
+          d.last_level  = d.first_level;
+          d.cycles      = std::stoi(m[3]);
+          if (d.first_level > 8 || d.cycles < 1 || d.cycles > 12)
+            reject(section, name, quoted, allowed);
+        }
+      else
+        reject(section, name, quoted, allowed);
+      d.degree = std::stoi(m[1]);
+      return d;
+    }
+
+    void
+    RefinementStudy::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Refinement study");
+      {
+        prm.declare_entry(
+          "Discretisations",
+          "",
+          Patterns::Anything(),
+          "Discretisations to compare, separated by ';': 'Q<degree> uniform "
+          "<first>..<last>' runs the scene once per level of 'Mesh/Global "
+          "refinements'; 'Q<degree> adaptive <level> cycles <n>' runs it at "
+          "that level and then refines the final state n times (indicator, "
+          "fractions and limits from the Adaptivity section), each cycle a "
+          "run of the study. Empty: no study. Runs go to <Directory>/<Run "
+          "name>/<q2_uniform_3 ...>/, the table to refinement_study.csv and "
+          "the report to refinement_study.txt there.");
+        prm.declare_entry("Reference degree",
+                          "0",
+                          Patterns::Integer(0, 4),
+                          "The reference values are extrapolated from the "
+                          "uniform discretisation of this degree (0: the "
+                          "highest degree among the uniform ones).");
+        prm.declare_entry("Richardson levels",
+                          "3",
+                          Patterns::Integer(3, 9),
+                          "How many of the reference's finest levels the "
+                          "extrapolation Q(h) = Q* + C h^p is fitted to.");
+        prm.declare_entry("Surface points",
+                          "0.025, 0.04",
+                          Patterns::List(Patterns::Double(), 0, 20),
+                          "x of the points on the top surface whose "
+                          "displacement is a quantity of interest [m].");
+        prm.declare_entry("Stress exclusion radius",
+                          "0.002",
+                          Patterns::Double(0.0),
+                          "The largest first principal Cauchy stress is "
+                          "taken over the quadrature points farther than "
+                          "this from the notch apex and from every tied "
+                          "stitch site, where the stress is singular [m].");
+        prm.declare_entry("Error tolerances",
+                          "0.01, 0.001",
+                          Patterns::List(Patterns::Double(0.0, 1.0), 1, 10),
+                          "Relative errors of the stitch-force sum for which "
+                          "the report names the cheapest discretisation.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    RefinementStudy::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Refinement study");
+      {
+        discretisations.clear();
+        for (const std::string &spec :
+             Utilities::split_string_list(prm.get("Discretisations"), ';'))
+          if (!spec.empty())
+            discretisations.push_back(
+              Discretisation::parse(spec, "Refinement study/Discretisations"));
+        reference_degree  = prm.get_integer("Reference degree");
+        richardson_levels = prm.get_integer("Richardson levels");
+        surface_points    = Utilities::string_to_double(
+          Utilities::split_string_list(prm.get("Surface points")));
+        exclusion_radius = prm.get_double("Stress exclusion radius");
+        tolerances       = Utilities::string_to_double(
+          Utilities::split_string_list(prm.get("Error tolerances")));
+      }
+      prm.leave_subsection();
+    }
+
     // ------------------------------------------------------- AllParameters
     void
     AllParameters::declare_parameters(ParameterHandler &prm)
@@ -820,6 +948,7 @@ namespace Suture
       SequenceStudy::declare_parameters(prm);
       Verification::declare_parameters(prm);
       Adaptivity::declare_parameters(prm);
+      RefinementStudy::declare_parameters(prm);
     }
 
     void
@@ -836,6 +965,7 @@ namespace Suture
       sequence_study.parse_parameters(prm);
       verification.parse_parameters(prm);
       adaptivity.parse_parameters(prm);
+      refinement_study.parse_parameters(prm);
     }
 
     std::string
@@ -1022,6 +1152,69 @@ namespace Suture
                  "between_increments",
                "needs 'Solver/Solution mode = newton' (the state is "
                "re-equilibrated on the new mesh)");
+
+      const RefinementStudy &rs = refinement_study;
+      if (!rs.discretisations.empty())
+        {
+          const std::string spec = "'" + rs.discretisations[0].label() + "'";
+          if (verification.domain != ManufacturedDomain::none ||
+              !sequence_study.orders.empty())
+            reject("Refinement study",
+                   "Discretisations",
+                   spec,
+                   "cannot be combined with a manufactured-solution or a "
+                   "sequence study; leave the others empty / none");
+          if (solver.mode != SolutionMode::newton)
+            reject("Refinement study",
+                   "Discretisations",
+                   spec,
+                   "needs 'Solver/Solution mode = newton' (a study compares "
+                   "converged equilibria)");
+          if (adaptivity.mode != AdaptiveRefinement::none)
+            reject("Adaptivity",
+                   "Refinement",
+                   adaptivity.mode == AdaptiveRefinement::final_state ?
+                     "final_state" :
+                     "between_increments",
+                   "must be none in a refinement study: the study sets it "
+                   "per discretisation");
+          unsigned int best = 0, levels = 0;
+          for (const Discretisation &d : rs.discretisations)
+            if (d.refinement == StudyRefinement::uniform &&
+                (rs.reference_degree == 0 ? d.degree >= best :
+                                            d.degree == rs.reference_degree))
+              {
+                best   = d.degree;
+                levels = d.last_level - d.first_level + 1;
+              }
+          if (best == 0)
+            reject("Refinement study",
+                   "Reference degree",
+                   to_string(rs.reference_degree),
+                   "no uniform discretisation of " +
+                     std::string(rs.reference_degree == 0 ? "any degree" :
+                                                            "this degree") +
+                     " is listed in 'Discretisations' to extrapolate the "
+                     "reference from");
+          if (levels < rs.richardson_levels)
+            reject("Refinement study",
+                   "Discretisations",
+                   "'Q" + to_string(best) + " uniform' with " +
+                     to_string(levels) + " levels",
+                   "the reference discretisation needs at least 'Richardson "
+                   "levels' = " +
+                     to_string(rs.richardson_levels) + " levels");
+          for (const double x : rs.surface_points)
+            if (!(x >= 0 && x <= g.length) ||
+                (x > g.wound_centre - wl && x < g.wound_centre + wr))
+              reject("Refinement study",
+                     "Surface points",
+                     to_string(x),
+                     "must lie on the top surface: in [0, Length] outside "
+                     "the opening (" +
+                       to_string(g.wound_centre - wl) + ", " +
+                       to_string(g.wound_centre + wr) + ")");
+        }
 
       std::vector<unsigned int> study_set;
       for (const std::string &o : sequence_study.orders)

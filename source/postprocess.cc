@@ -1,8 +1,10 @@
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
 #include <suture/postprocess.h>
 
 #include <cmath>
+#include <limits>
 
 namespace Suture
 {
@@ -107,6 +109,64 @@ namespace Suture
       }
   }
 
+  template <int dim>
+  double
+  max_first_principal_stress(const Mapping<dim>            &mapping,
+                             const DoFHandler<dim>         &dof_handler,
+                             const Quadrature<dim>         &quadrature,
+                             const Material<dim>           &material,
+                             const Vector<double>          &u,
+                             const std::vector<Point<dim>> &excluded,
+                             const double                   radius)
+  {
+    FEValues<dim>                    fe_values(mapping,
+                            dof_handler.get_fe(),
+                            quadrature,
+                            update_gradients | update_quadrature_points);
+    const FEValuesExtractors::Vector displacement(0);
+    std::vector<Tensor<2, dim>>      grad(quadrature.size());
+    double max_stress = -std::numeric_limits<double>::infinity();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        fe_values[displacement].get_function_gradients(u, grad);
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            const Point<dim> &X    = fe_values.quadrature_point(q);
+            bool              near = false;
+            for (const Point<dim> &p : excluded) // in the x-y plane
+              near = near || std::hypot(X[0] - p[0], X[1] - p[1]) <= radius;
+            const Tensor<2, dim> F =
+              Physics::Elasticity::StandardTensors<dim>::I + grad[q];
+            const double J = determinant(F);
+            if (near || J <= 0)
+              continue;
+            const SymmetricTensor<2, dim> sigma =
+              symmetrize(F * Tensor<2, dim>(material.evaluate(F).S) *
+                         transpose(F)) /
+              J;
+            max_stress = std::max(max_stress, eigenvalues(sigma)[0]);
+          }
+      }
+    return max_stress;
+  }
+
+  template double
+  max_first_principal_stress(const Mapping<2> &,
+                             const DoFHandler<2> &,
+                             const Quadrature<2> &,
+                             const Material<2> &,
+                             const Vector<double> &,
+                             const std::vector<Point<2>> &,
+                             double);
+  template double
+  max_first_principal_stress(const Mapping<3> &,
+                             const DoFHandler<3> &,
+                             const Quadrature<3> &,
+                             const Material<3> &,
+                             const Vector<double> &,
+                             const std::vector<Point<3>> &,
+                             double);
   template class StressPostprocessor<2>;
   template class StressPostprocessor<3>;
 } // namespace Suture

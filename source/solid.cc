@@ -648,6 +648,90 @@ namespace Suture
 
   template <int dim>
   void
+  Solid<dim>::sample_final_states(const std::vector<double> &surface_x,
+                                  const double               exclusion_radius)
+  {
+    sampling                = true;
+    sample_surface_x        = surface_x;
+    sample_exclusion_radius = exclusion_radius;
+  }
+
+  template <int dim>
+  const std::vector<StudySample> &
+  Solid<dim>::samples() const
+  {
+    return study_samples;
+  }
+
+  template <int dim>
+  void
+  Solid<dim>::record_sample(const double t, const unsigned int cycle)
+  {
+    StudySample s;
+    s.cycle             = cycle;
+    s.cells             = triangulation.n_active_cells();
+    s.dofs              = dof_handler.n_dofs();
+    s.newton_iterations = total_iterations + increment_iterations;
+    s.wall_time         = wall_clock.wall_time();
+    s.assembly_time     = assembly_time;
+    s.solve_time        = solve_time;
+    const auto times    = timer.get_summary_data(TimerOutput::total_wall_time);
+    s.output_time       = times.count("output") ? times.at("output") : 0.0;
+
+    std::vector<unsigned int> by_site = load.sequence();
+    std::sort(by_site.begin(), by_site.end());
+    double tension_sum = 0;
+    for (const auto &f :
+         stitch_forces<dim>(ties, by_site, condensed_force(), solution))
+      {
+        s.quantities.emplace_back("tension_" + std::to_string(f.site),
+                                  f.tension);
+        tension_sum += f.tension;
+      }
+    s.quantities.emplace_back("tension_sum", tension_sum);
+    s.quantities.emplace_back("energy", last_step.state.energy);
+    for (const double x : sample_surface_x)
+      {
+        Point<dim> p;
+        p[0] = x;
+        p[1] = geometry.height;
+        if (dim == 3)
+          p[dim - 1] = 0.5 * parameters.geometry.wound_length;
+        Vector<double> u(dim);
+        VectorTools::point_value(mapping, dof_handler, solution, p, u);
+        std::ostringstream name;
+        name << "(" << x << ")";
+        s.quantities.emplace_back("ux" + name.str(), u[0]);
+        s.quantities.emplace_back("uy" + name.str(), u[1]);
+      }
+    std::vector<Point<dim>> singular;
+    Point<dim>              apex;
+    apex[0] = geometry.centre;
+    apex[1] = geometry.height - geometry.depth;
+    singular.push_back(apex);
+    for (const StitchSite &site : sites)
+      if (load.progress(site.k, t) > 0)
+        for (const Point<2> &x : {site.left_position, site.right_position})
+          {
+            Point<dim> q;
+            q[0] = x[0];
+            q[1] = x[1];
+            singular.push_back(q);
+          }
+    s.quantities.emplace_back(
+      "max_principal_stress",
+      max_first_principal_stress(mapping,
+                                 dof_handler,
+                                 quadrature,
+                                 *material,
+                                 solution,
+                                 singular,
+                                 sample_exclusion_radius));
+    study_samples.push_back(s);
+  }
+
+  template <int dim>
+  void
   Solid<dim>::check()
   {
     make_grid();
@@ -706,11 +790,17 @@ namespace Suture
               Parameters::AdaptiveRefinement::between_increments &&
             i < load.n_increments())
           refine_mesh(load.time(i));
+        if (sampling && i == load.n_increments())
+          record_sample(load.time(i), 0);
         if (parameters.adaptivity.mode ==
               Parameters::AdaptiveRefinement::final_state &&
             i == load.n_increments())
           for (unsigned int c = 0; c < parameters.adaptivity.cycles; ++c)
-            refine_mesh(load.time(i));
+            {
+              refine_mesh(load.time(i));
+              if (sampling)
+                record_sample(load.time(i), c + 1);
+            }
         total_iterations += increment_iterations;
         output_results(i);
         print_progress(i);

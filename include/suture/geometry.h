@@ -9,6 +9,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 /**
  * The V-wound: its reference geometry, its boundary ids, and the two ways
@@ -96,14 +97,29 @@ namespace Suture
   };
 
   /**
+   * Heights of the mesh rows through the flanks, above the apex: @p m
+   * equal rows (every stitch site on one), and with a bite width b > 0 a
+   * row at both ends of every bite (b / 2 along the left flank from the
+   * site), so that every refinement of the mesh ties a segment of exactly
+   * b.  A plain row closer than a quarter of the spacing to a bite end is
+   * moved onto it rather than leaving a sliver.
+   */
+  std::vector<double>
+  flank_rows(const VWound      &geometry,
+             const unsigned int m,
+             const double       bite_width);
+
+  /**
    * Structured coarse mesh of mapped blocks: below the apex one block over
-   * the whole length, above it one block on each side with horizontal rows
-   * through every stitch site.  Columns are graded toward the wound.
+   * the whole length, above it one block on each side with the rows of
+   * flank_rows() (through every stitch site and, for a bite width > 0,
+   * every bite end).  Columns are graded toward the wound.
    */
   void
   make_builtin_mesh(const VWound                &geometry,
                     const Parameters::Mesh      &mesh,
-                    dealii::Triangulation<2, 2> &triangulation);
+                    dealii::Triangulation<2, 2> &triangulation,
+                    const double                 bite_width = 0);
 
   /**
    * Coarse mesh of a gmsh .geo file meshed through the gmsh API; the

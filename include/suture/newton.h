@@ -71,6 +71,8 @@ namespace Suture
     StateSummary state;
     /** wall time spent in assembly and in linear solves [s] */
     double assembly_time = 0, solve_time = 0;
+    /** Newton updates shortened because the full one inverted elements */
+    unsigned int backtracks = 0;
 
     /** the out-of-balance force left at the end of the step */
     double
@@ -85,8 +87,13 @@ namespace Suture
    * the out-of-balance it leaves is measured.  In 'newton' mode the step then
    * iterates with the homogeneous @p correction_constraints until
    * |r| <= max(absolute, relative * |reactions|) and |du| <= update
-   * tolerance * |u|.  Every iterate with det F <= 0 at a quadrature point is
-   * rejected (the step fails).  On failure @p u holds the last iterate;
+   * tolerance * |u|.  In 'newton' mode an update that leaves det F <= 0 at a
+   * quadrature point is backtracked: its unconstrained part is halved (the
+   * constrained DoFs still take the prescribed increments), at most 10
+   * times, and the iteration goes on from the first admissible state; an
+   * iterate that stays inverted is rejected (the step fails), as is every
+   * inverted iterate of 'incremental' mode.  On failure @p u holds the last
+   * iterate;
    * the caller restores the converged state.  Each iteration is printed to
    * @p log (iteration, residual, update, rate) when it is given.  The force
    * scale |reactions| is |f| over @p reaction_dofs when given, else over

@@ -1,6 +1,10 @@
 #ifndef suture_postprocess_h
 #define suture_postprocess_h
 
+#include <deal.II/base/quadrature.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <suture/material.h>
@@ -48,6 +52,24 @@ namespace Suture
   private:
     const Material<dim> &material;
   };
+
+  /**
+   * The largest first principal Cauchy stress [Pa] over the quadrature
+   * points of @p quadrature whose reference position lies farther than
+   * @p radius, in the x-y plane (lines along z in 3D), from every point of
+   * @p excluded (the stress singularities:
+   * the notch apex, the ends of the tied segments), or -inf if there is
+   * none.  Inverted points (det F <= 0) are skipped.
+   */
+  template <int dim>
+  double
+  max_first_principal_stress(const dealii::Mapping<dim>            &mapping,
+                             const dealii::DoFHandler<dim>         &dof_handler,
+                             const dealii::Quadrature<dim>         &quadrature,
+                             const Material<dim>                   &material,
+                             const dealii::Vector<double>          &u,
+                             const std::vector<dealii::Point<dim>> &excluded,
+                             const double                           radius);
 } // namespace Suture
 
 #endif

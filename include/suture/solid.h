@@ -45,6 +45,25 @@ namespace Suture
   };
 
   /**
+   * A final state as a refinement study sees it: the resolution, what the
+   * run has cost up to it and its quantities of interest.
+   */
+  struct StudySample
+  {
+    /** 0: the final increment; c: after c cycles of final-state refinement */
+    unsigned int cycle;
+    unsigned int cells;
+    unsigned int dofs;
+    /** linear solves so far */
+    unsigned int newton_iterations;
+    /** wall times so far [s]: all, assembly, linear solves, output */
+    double wall_time, assembly_time, solve_time, output_time;
+    /** name, value: tension_k, tension_sum, energy, ux/uy at surface
+     * points, max_principal_stress */
+    std::vector<std::pair<std::string, double>> quantities;
+  };
+
+  /**
    * The tissue section being sutured: mesh, finite element space, supports
    * and stitch constraints, the load sequence, the equilibrium iterations
    * of every increment and what each converged increment writes.  Shaped
@@ -79,6 +98,20 @@ namespace Suture
     /** The increments run so far. */
     const RunHistory &
     history() const;
+
+    /**
+     * Record a StudySample of the final state, and of every cycle of
+     * final-state refinement: displacements at the top-surface points of
+     * abscissae @p surface_x, and the largest first principal stress
+     * farther than @p exclusion_radius from the apex and the tied sites.
+     */
+    void
+    sample_final_states(const std::vector<double> &surface_x,
+                        const double               exclusion_radius);
+
+    /** The samples recorded so far. */
+    const std::vector<StudySample> &
+    samples() const;
 
   private:
     void
@@ -137,6 +170,8 @@ namespace Suture
     dealii::Point<dim>
     left_flank_corner() const;
     void
+    record_sample(const double t, const unsigned int cycle);
+    void
     output_results(const unsigned int increment);
     void
     print_progress(const unsigned int increment) const;
@@ -188,9 +223,14 @@ namespace Suture
     /** the displacement when each stitch was inserted (adaptivity) */
     std::map<unsigned int, dealii::Vector<double>> insertion_states;
     RunHistory                                     run_history;
-    std::string                                    run_directory;
-    std::unique_ptr<OutputSeries>                  series;
-    std::unique_ptr<RunTable>                      table;
+    /** of a study: where to sample, and the samples */
+    bool                          sampling = false;
+    std::vector<double>           sample_surface_x;
+    double                        sample_exclusion_radius = 0;
+    std::vector<StudySample>      study_samples;
+    std::string                   run_directory;
+    std::unique_ptr<OutputSeries> series;
+    std::unique_ptr<RunTable>     table;
   };
 } // namespace Suture
 

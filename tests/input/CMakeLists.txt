@@ -35,3 +35,10 @@ suture_input_test(verification_3d ${_dir}/verification_3d.prm
   "Verification/Manufactured solution" "v_wound" "2D only")
 suture_input_test(adaptive_incremental ${_dir}/adaptive_incremental.prm
   "Adaptivity/Refinement" "between_increments" "Solution mode = newton")
+suture_input_test(study_bad_discretisation ${_dir}/study_bad_discretisation.prm
+  "Refinement study/Discretisations" "'Q2 uniform 3..1'" "first <= last")
+suture_input_test(study_few_levels ${_dir}/study_few_levels.prm
+  "Refinement study/Discretisations" "'Q1 uniform' with 2 levels"
+  "at least 'Richardson levels' = 3")
+suture_input_test(study_surface_point ${_dir}/study_surface_point.prm
+  "Refinement study/Surface points" "0.05" "outside the opening")

@@ -14,7 +14,7 @@ function(suture_scene_run_dir var name)
 endfunction()
 
 foreach(_scene v_wound_reference v_wound_simultaneous v_wound_bite
-    v_wound_half_closed v_wound_adaptive)
+    v_wound_half_closed v_wound_adaptive refinement_study)
   set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
     FIXTURES_SETUP scene_${_scene})
 endforeach()
@@ -91,6 +91,22 @@ suture_scene_run_dir(_adaptive v_wound_adaptive)
 add_test(NAME scenes/v_wound_adaptive_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_adaptive}
     "rows == 15" "final('cells') > cells[0]" "all(np.diff(cells) >= 0)"
-    ${_equilibrium} "all(newton_rate[1:] >= 1.7)")
+    ${_equilibrium}
+    # the rate of the last solve of each increment (the re-equilibration);
+    # after increment 1 it converges in two iterations, too few for a rate
+    "all(newton_rate[2:] >= 1.7)")
 set_tests_properties(scenes/v_wound_adaptive_checks PROPERTIES
   FIXTURES_REQUIRED scene_v_wound_adaptive)
+
+# A refinement study end to end: every run balanced, monotone convergence of
+# the stitch-force sum, a reference order in the range of the bite-end
+# singularity (measured 0.70; the corner of a rigid tie limits it below the
+# smooth-solution orders 2 and 3), Q1 and Q2 extrapolate to the same limit
+# (measured 0.13% apart), and adaptive Q2 reaches uniform Q1's finest error
+# with at most a quarter of its DoFs (measured about a tenth).
+suture_scene_run_dir(_study refinement_study)
+add_test(NAME scenes/refinement_study_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_study.py ${_study}
+    16 0.4 1.5 0.005 0.25)
+set_tests_properties(scenes/refinement_study_checks PROPERTIES
+  FIXTURES_REQUIRED scene_refinement_study)
