@@ -9,7 +9,8 @@ a 'Refinement study' section) and writes <study folder>/error_vs_cost.png
 (or FILE): the relative error of the quantity against the study's
 reference, log-log, against the wall time so far (left) and against the
 DoFs (right), one curve per discretisation, with the tolerances of the
-study's report as horizontal lines.  Runs whose error is 0 (the reference
+study's report as horizontal lines and, shaded, the band below the
+reference's own relative uncertainty (errors there are not resolved).  Runs whose error is 0 (the reference
 itself, when it could not be extrapolated) are left out of the log axes.
 Needs Debian's python3-matplotlib (system python3).
 """
@@ -31,6 +32,17 @@ TOLERANCES = (0.01, 0.001)
 def read_study(folder):
     with open(os.path.join(folder, "refinement_study.csv")) as f:
         return list(csv.DictReader(f))
+
+
+def reference_uncertainty(folder, quantity):
+    """relative uncertainty of the reference value, 0 if unknown"""
+    path = os.path.join(folder, "reference.csv")
+    if not os.path.exists(path):
+        return 0.0
+    for r in csv.DictReader(open(path)):
+        if r["quantity"] == quantity and float(r["value"]) != 0:
+            return float(r["uncertainty"]) / abs(float(r["value"]))
+    return 0.0
 
 
 def curves(rows, quantity):
@@ -62,9 +74,13 @@ def main():
                        label=label)
         axes[1].loglog([p[1] for p in pts], [p[2] for p in pts], style,
                        label=label)
+    band = reference_uncertainty(a.folder, a.quantity)
     for ax, xlabel in zip(axes, ("wall time so far [s]", "DoFs")):
         for t in TOLERANCES:
             ax.axhline(t, color="grey", lw=0.8, ls=":")
+        if band > 0:
+            ax.axhspan(ax.get_ylim()[0], band, color="grey", alpha=0.15,
+                       label=f"reference uncertainty {100 * band:.2g}%")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(f"relative error of {a.quantity}")
         ax.grid(True, which="both", lw=0.3)

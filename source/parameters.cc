@@ -451,6 +451,16 @@ namespace Suture
                           "2",
                           Patterns::Integer(1, 100),
                           "Refinement cycles of 'final_state'.");
+        prm.declare_entry("Compare with a fresh solve",
+                          "false",
+                          Patterns::Bool(),
+                          "After an adaptive run, solve the whole stitch "
+                          "sequence again from the undeformed state on the "
+                          "final mesh and print how far the transferred, "
+                          "re-equilibrated state lies from it (displacement, "
+                          "stitch tensions, residual). For hyperelastic laws "
+                          "with every stitch fully closed they must agree to "
+                          "solver tolerance.");
       }
       prm.leave_subsection();
     }
@@ -473,6 +483,7 @@ namespace Suture
         max_level           = prm.get_integer("Max level");
         max_cells           = prm.get_integer("Max cells");
         cycles              = prm.get_integer("Cycles");
+        compare_fresh_solve = prm.get_bool("Compare with a fresh solve");
       }
       prm.leave_subsection();
     }

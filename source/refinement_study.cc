@@ -338,6 +338,13 @@ namespace Suture
           if (ref_uncertainty > tol)
             out << " (NOT resolved: the reference itself is uncertain by "
                 << std::setprecision(2) << 100 * ref_uncertainty << "%)";
+          if (extrapolated && !reference[sum_index].converged)
+            {
+              out << ": not assessable, the sum has no mesh limit in this "
+                     "study (see the reference above)."
+                  << std::endl;
+              continue;
+            }
           out << ":" << std::endl;
           const StudyRow *fastest = nullptr, *smallest = nullptr;
           for (const Discretisation &d : rs.discretisations)

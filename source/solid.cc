@@ -640,6 +640,71 @@ namespace Suture
   }
 
   template <int dim>
+  void
+  Solid<dim>::compare_with_fresh_solve()
+  {
+    std::vector<unsigned int> by_site = load.sequence();
+    std::sort(by_site.begin(), by_site.end());
+    const Vector<double> transferred = solution;
+    const auto           tensions_of = [&]() {
+      std::vector<double> t;
+      for (const auto &f :
+           stitch_forces<dim>(ties, by_site, condensed_force(), solution))
+        t.push_back(f.tension);
+      return t;
+    };
+    const auto   transferred_tensions = tensions_of();
+    const double reactions            = last_step.reaction_norm;
+
+    // the same sequence from the undeformed state, on this mesh
+    solution = 0;
+    insertion_states.clear();
+    for (unsigned int i = 1; i <= load.n_increments(); ++i)
+      {
+        increment_iterations = 0;
+        advance(i, load.time(i - 1), load.time(i), 0);
+      }
+    const auto fresh_tensions = tensions_of();
+    // the residual of the transferred state in the fresh solve's system
+    const Vector<double> fresh = solution;
+    solution                   = transferred;
+    AffineConstraints<double> unused, correction;
+    make_step_constraints(load.time(load.n_increments()),
+                          load.time(load.n_increments()),
+                          unused,
+                          correction);
+    system->assemble(solution, correction, false, true);
+    const double residual = system->rhs.l2_norm();
+
+    Vector<double> difference = fresh;
+    difference -= transferred;
+    const double du = difference.l2_norm() / transferred.l2_norm();
+    double       dt = 0, scale = 0;
+    for (unsigned int j = 0; j < fresh_tensions.size(); ++j)
+      {
+        dt =
+          std::max(dt, std::abs(fresh_tensions[j] - transferred_tensions[j]));
+        scale = std::max(scale, std::abs(fresh_tensions[j]));
+      }
+    const auto shown = [&](const double x, const double bound) {
+      std::ostringstream s;
+      if (test_mode)
+        s << (x < bound ? "below " : "ABOVE ") << bound;
+      else
+        s << std::setprecision(2) << std::scientific << x;
+      return s.str();
+    };
+    pcout << "Fresh solve on the final mesh (" << dof_handler.n_dofs()
+          << " DoFs) against the transferred, re-equilibrated state: "
+          << "displacement differs by " << shown(du, 1e-8)
+          << " (relative), tensions by " << shown(dt / scale, 1e-8)
+          << " of the largest; residual of the transferred state "
+          << shown(residual / reactions, 1e-7) << " of the reactions "
+          << "(fresh solve " << shown(last_step.residual() / reactions, 1e-7)
+          << ")" << std::endl;
+  }
+
+  template <int dim>
   const RunHistory &
   Solid<dim>::history() const
   {
@@ -806,6 +871,9 @@ namespace Suture
         print_progress(i);
       }
     print_summary();
+    if (parameters.adaptivity.compare_fresh_solve &&
+        parameters.adaptivity.mode != Parameters::AdaptiveRefinement::none)
+      compare_with_fresh_solve();
     if (!test_mode)
       pcout << "Newton: " << total_iterations << " linear solves; "
             << "assembly " << std::setprecision(3) << assembly_time

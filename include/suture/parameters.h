@@ -321,6 +321,9 @@ namespace Suture
       unsigned int        max_level;
       unsigned int        max_cells;
       unsigned int        cycles;
+      /** after the run, solve the whole sequence again from u = 0 on the
+       * final mesh and compare (a check of the transfer) */
+      bool compare_fresh_solve;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

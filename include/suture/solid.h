@@ -177,6 +177,12 @@ namespace Suture
     print_progress(const unsigned int increment) const;
     void
     print_summary() const;
+    /**
+     * Solve the whole sequence again from u = 0 on the current mesh and
+     * print how far the current state lies from that fresh solve.
+     */
+    void
+    compare_with_fresh_solve();
 
     const Parameters::AllParameters &parameters;
     const dealii::ParameterHandler  &prm;
