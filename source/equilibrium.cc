@@ -106,6 +106,13 @@ namespace Suture
   }
 
   template <int dim>
+  void
+  EquilibriumSystem<dim>::set_small_strain(const bool small_strain)
+  {
+    this->small_strain = small_strain;
+  }
+
+  template <int dim>
   StateSummary
   EquilibriumSystem<dim>::assemble(const Vector<double>            &u,
                                    const AffineConstraints<double> &constraints,
@@ -141,6 +148,10 @@ namespace Suture
     for (unsigned int i = 0; i < n_dofs; ++i)
       component[i] = fe.system_to_component_index(i).first;
 
+    // small strain: the law's tangent at the reference state
+    const SymmetricTensor<4, dim> C0 =
+      material.evaluate(Tensor<2, dim>(Std::I)).D;
+
     StateSummary summary;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
@@ -168,11 +179,22 @@ namespace Suture
                                            std::abs(0.5 * (c_max - 1)),
                                            std::abs(0.5 * (c_min - 1))});
 
-            const MaterialState<dim> state = material.evaluate(F);
-            const double             JxW   = fe_values.JxW(q);
+            MaterialState<dim> state;
+            if (small_strain)
+              {
+                const SymmetricTensor<2, dim> eps = symmetrize(grad_u[q]);
+                state.D                           = C0;
+                state.S                           = C0 * eps;
+                state.energy                      = 0.5 * (state.S * eps);
+              }
+            else
+              state = material.evaluate(F);
+            const double JxW = fe_values.JxW(q);
             summary.energy += state.energy * JxW;
 
-            const Tensor<2, dim> FT = transpose(F);
+            // small strain: the strain variation of the reference state
+            const Tensor<2, dim> FT =
+              small_strain ? Tensor<2, dim>(Std::I) : transpose(F);
             for (unsigned int i = 0; i < n_dofs; ++i)
               {
                 grad_phi[i] = fe_values[displacement].gradient(i, q);
@@ -201,7 +223,7 @@ namespace Suture
                 for (unsigned int j = 0; j <= i; ++j)
                   {
                     double k = D_dE[i] * dE[j];
-                    if (component[i] == component[j])
+                    if (component[i] == component[j] && !small_strain)
                       k += S_grad_N * grad_phi[j][component[j]];
                     cell_matrix(i, j) += k * JxW;
                   }

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <suture/model_reductions.h>
 #include <suture/newton.h>
 #include <suture/parameters.h>
 #include <suture/refinement_study.h>
@@ -74,6 +75,8 @@ main(int argc, char *argv[])
       else if (parameters.verification.domain !=
                Parameters::ManufacturedDomain::none)
         run_manufactured_study(parameters, prm);
+      else if (!parameters.model_reductions.reductions.empty())
+        run_model_reductions(parameters, prm);
       else if (!parameters.refinement_study.discretisations.empty())
         run_refinement_study(parameters, prm);
       else if (!parameters.sequence_study.orders.empty())

@@ -313,6 +313,16 @@ namespace Suture
                           Patterns::Selection("plane_strain|plane_stress"),
                           "2D assumption: plane strain (E33 = 0) or plane "
                           "stress (S33 = 0).");
+        prm.declare_entry("Kinematics",
+                          "finite_strain",
+                          Patterns::Selection("finite_strain|small_strain"),
+                          "'finite_strain': the total-Lagrangian model "
+                          "(Green-Lagrange strain, the law above). "
+                          "'small_strain': a model reduction, linear "
+                          "elasticity with the law's tangent at F = I "
+                          "(sigma = C : sym grad u, no geometric stiffness); "
+                          "valid only while strains and rotations stay "
+                          "small, which the run's max_strain shows.");
       }
       prm.leave_subsection();
     }
@@ -330,6 +340,7 @@ namespace Suture
         plane_model    = prm.get("Plane model") == "plane_strain" ?
                            PlaneModel::plane_strain :
                            PlaneModel::plane_stress;
+        small_strain   = prm.get("Kinematics") == "small_strain";
       }
       prm.leave_subsection();
     }
@@ -944,6 +955,47 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    // ---------------------------------------------------- ModelReductions
+    void
+    ModelReductions::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Model reductions");
+      {
+        prm.declare_entry(
+          "Reductions",
+          "",
+          Patterns::MultipleSelection("small_strain|incremental"),
+          "Cheaper models to compare with the full one (Newton, finite "
+          "strain) on this scene: 'small_strain' (linear elasticity, "
+          "'Material/Kinematics = small_strain'), 'incremental' (the seed "
+          "paper's scheme without equilibrium iterations, with as many "
+          "increments as Newton needs linear solves: equal cost). Empty: "
+          "a single run. Runs go to <Directory>/<Run name>/<full, ...>/ and "
+          "the comparison to model_reductions.txt there.");
+        prm.declare_entry("Tolerance",
+                          "0.05",
+                          Patterns::Double(0.0, 1.0),
+                          "A reduction is adequate for the scene when its "
+                          "error on every stitch tension (relative to the "
+                          "largest), on their sum and on the strain energy "
+                          "(relative) is at most this.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    ModelReductions::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Model reductions");
+      {
+        reductions = Utilities::split_string_list(prm.get("Reductions"));
+        reductions.erase(std::remove(reductions.begin(), reductions.end(), ""),
+                         reductions.end());
+        tolerance = prm.get_double("Tolerance");
+      }
+      prm.leave_subsection();
+    }
+
     // ------------------------------------------------------- AllParameters
     void
     AllParameters::declare_parameters(ParameterHandler &prm)
@@ -960,6 +1012,7 @@ namespace Suture
       Verification::declare_parameters(prm);
       Adaptivity::declare_parameters(prm);
       RefinementStudy::declare_parameters(prm);
+      ModelReductions::declare_parameters(prm);
     }
 
     void
@@ -977,6 +1030,7 @@ namespace Suture
       verification.parse_parameters(prm);
       adaptivity.parse_parameters(prm);
       refinement_study.parse_parameters(prm);
+      model_reductions.parse_parameters(prm);
     }
 
     std::string
@@ -1225,6 +1279,27 @@ namespace Suture
                      "the opening (" +
                        to_string(g.wound_centre - wl) + ", " +
                        to_string(g.wound_centre + wr) + ")");
+        }
+
+      if (!model_reductions.reductions.empty())
+        {
+          const std::string first = "'" + model_reductions.reductions[0] + "'";
+          if (!rs.discretisations.empty() || !sequence_study.orders.empty() ||
+              verification.domain != ManufacturedDomain::none)
+            reject("Model reductions",
+                   "Reductions",
+                   first,
+                   "cannot be combined with a refinement, sequence or "
+                   "manufactured-solution study; leave the others empty / "
+                   "none");
+          if (solver.mode != SolutionMode::newton || material.small_strain ||
+              adaptivity.mode != AdaptiveRefinement::none)
+            reject("Model reductions",
+                   "Reductions",
+                   first,
+                   "are compared with the full model: set 'Solver/Solution "
+                   "mode = newton', 'Material/Kinematics = finite_strain' "
+                   "and 'Adaptivity/Refinement = none'");
         }
 
       std::vector<unsigned int> study_set;

@@ -116,6 +116,7 @@ namespace Suture
     system = std::make_unique<EquilibriumSystem<dim>>(dof_handler,
                                                       quadrature,
                                                       *material);
+    system->set_small_strain(parameters.material.small_strain);
     AffineConstraints<double> without_ties;
     without_ties.copy_from(base_constraints);
     without_ties.close();
@@ -726,6 +727,13 @@ namespace Suture
   Solid<dim>::samples() const
   {
     return study_samples;
+  }
+
+  template <int dim>
+  double
+  Solid<dim>::max_strain() const
+  {
+    return last_step.state.max_strain;
   }
 
   template <int dim>

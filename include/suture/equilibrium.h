@@ -79,6 +79,14 @@ namespace Suture
     set_body_force(const dealii::TensorFunction<1, dim> *body_force);
 
     /**
+     * Small-strain linear elasticity instead of the finite-strain model:
+     * stress C : eps(u) with the law's tangent C at F = I, strain
+     * eps = sym Grad u, no geometric stiffness (a model reduction).
+     */
+    void
+    set_small_strain(const bool small_strain);
+
+    /**
      * Assemble at displacement @p u.  Always: the out-of-balance force
      * f = f_int - f_ext without constraints (its entries at constrained DoFs
      * are the reactions) and the state summary.  The condensed right-hand
@@ -103,7 +111,8 @@ namespace Suture
     const dealii::DoFHandler<dim>        &dof_handler;
     const dealii::Quadrature<dim>        &quadrature;
     const Material<dim>                  &material;
-    const dealii::TensorFunction<1, dim> *body_force = nullptr;
+    const dealii::TensorFunction<1, dim> *body_force   = nullptr;
+    bool                                  small_strain = false;
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;

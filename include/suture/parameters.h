@@ -127,6 +127,9 @@ namespace Suture
       double          youngs_modulus;
       double          poissons_ratio;
       PlaneModel      plane_model;
+      /** small-strain linear elasticity instead of the geometrically
+       * non-linear model (a model reduction) */
+      bool small_strain;
 
       /** First Lame constant lambda = E nu / ((1 + nu)(1 - 2 nu)) [Pa]. */
       double
@@ -393,6 +396,24 @@ namespace Suture
       parse_parameters(dealii::ParameterHandler &prm);
     };
 
+    /**
+     * Model reductions compared with the full model on the scene: the
+     * error each makes on the quantities of interest and the time it saves.
+     */
+    struct ModelReductions
+    {
+      /** small_strain, incremental (empty: none) */
+      std::vector<std::string> reductions;
+      /** largest relative error on the stitch forces and the energy that
+       * makes a reduction adequate */
+      double tolerance;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
     /** Where and what the program writes. */
     struct Output
     {
@@ -427,6 +448,7 @@ namespace Suture
       Verification       verification;
       Adaptivity         adaptivity;
       RefinementStudy    refinement_study;
+      ModelReductions    model_reductions;
 
       /** Folder of the parameter file; relative file entries refer to it. */
       std::string input_directory;

@@ -113,6 +113,10 @@ namespace Suture
     const std::vector<StudySample> &
     samples() const;
 
+    /** Largest |principal Green-Lagrange strain| of the last state. */
+    double
+    max_strain() const;
+
   private:
     void
     make_grid();

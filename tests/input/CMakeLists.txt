@@ -42,3 +42,5 @@ suture_input_test(study_few_levels ${_dir}/study_few_levels.prm
   "at least 'Richardson levels' = 3")
 suture_input_test(study_surface_point ${_dir}/study_surface_point.prm
   "Refinement study/Surface points" "0.05" "outside the opening")
+suture_input_test(reductions_incremental ${_dir}/reductions_incremental.prm
+  "Model reductions/Reductions" "'small_strain'" "Solution mode = newton")

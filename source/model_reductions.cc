@@ -1,0 +1,209 @@
+#include <suture/model_reductions.h>
+#include <suture/newton.h>
+#include <suture/output.h>
+#include <suture/solid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    struct ModelRun
+    {
+      std::string name;
+      StudySample sample;
+      double      max_strain = 0;
+      std::string failure;
+    };
+
+    template <int dim>
+    void
+    run_model(const Parameters::AllParameters &p,
+              ParameterHandler                &prm,
+              ModelRun                        &run)
+    {
+      Solid<dim> solid(p, prm);
+      solid.sample_final_states(p.refinement_study.surface_points,
+                                p.refinement_study.exclusion_radius);
+      try
+        {
+          solid.run();
+        }
+      catch (const SolveFailure &e)
+        {
+          run.failure = e.what();
+        }
+      if (!solid.samples().empty())
+        run.sample = solid.samples().back();
+      run.max_strain = solid.max_strain();
+    }
+
+    double
+    value(const StudySample &s, const std::string &name)
+    {
+      for (const auto &[n, v] : s.quantities)
+        if (n == name)
+          return v;
+      return 0;
+    }
+  } // namespace
+
+  void
+  run_model_reductions(const Parameters::AllParameters &parameters,
+                       ParameterHandler                &prm)
+  {
+    namespace fs = std::filesystem;
+    const bool quiet =
+      parameters.output.verbosity == Parameters::Verbosity::quiet;
+    const bool        test   = parameters.output.test_mode;
+    const std::string folder = parameters.output.run_directory();
+    prepare_run_directory(folder);
+
+    const auto set = [&](const char *section, const char *entry, auto v) {
+      prm.enter_subsection(section);
+      prm.set(entry, v);
+      prm.leave_subsection();
+    };
+    std::vector<ModelRun> runs;
+    const auto            run = [&](const std::string         &name,
+                         Parameters::AllParameters &p) {
+      p.output.directory = folder;
+      p.output.run_name  = name;
+      p.model_reductions.reductions.clear();
+      set("Output", "Directory", folder);
+      set("Output", "Run name", name);
+      set("Model reductions", "Reductions", "");
+      if (!quiet)
+        std::cout << "=== Model reductions: " << name << std::endl;
+      ModelRun r;
+      r.name = name;
+      if (parameters.geometry.dimension == 2)
+        run_model<2>(p, prm, r);
+      else
+        run_model<3>(p, prm, r);
+      runs.push_back(r);
+    };
+
+    Parameters::AllParameters full = parameters;
+    run("full", full);
+    for (const std::string &name : parameters.model_reductions.reductions)
+      {
+        Parameters::AllParameters p = parameters;
+        set("Material", "Kinematics", "finite_strain");
+        set("Solver", "Solution mode", "newton");
+        set("Stitches",
+            "Increments per stitch",
+            std::to_string(parameters.stitches.increments_per_stitch));
+        if (name == "small_strain")
+          {
+            p.material.small_strain = true;
+            set("Material", "Kinematics", "small_strain");
+          }
+        else
+          {
+            // as many increments as Newton needed linear solves: equal cost
+            const unsigned int solves = runs.front().sample.newton_iterations;
+            const unsigned int n_increments =
+              LoadSequence(parameters.stitches).n_increments();
+            p.solver.mode = Parameters::SolutionMode::incremental;
+            p.stitches.increments_per_stitch = std::max<unsigned int>(
+              1,
+              std::lround(double(parameters.stitches.increments_per_stitch) *
+                          solves / n_increments));
+            set("Solver", "Solution mode", "incremental");
+            set("Stitches",
+                "Increments per stitch",
+                std::to_string(p.stitches.increments_per_stitch));
+          }
+        run(name, p);
+      }
+
+    // ---- the comparison
+    const ModelRun    &ref = runs.front();
+    std::ostringstream out;
+    const double       tol = parameters.model_reductions.tolerance;
+    out << "Model reductions against the full model (Newton, finite strain; "
+        << ref.sample.dofs << " DoFs), tolerance " << tol
+        << " on the stitch forces and the energy:" << std::endl;
+    if (!ref.failure.empty())
+      {
+        out << "  the full model FAILED: " << ref.failure << std::endl;
+      }
+    double t_max = 0;
+    for (const auto &[n, v] : ref.sample.quantities)
+      if (n.rfind("tension_", 0) == 0 && n != "tension_sum")
+        t_max = std::max(t_max, std::abs(v));
+    out << "  full model: max |Green-Lagrange strain| " << std::setprecision(3)
+        << ref.max_strain << ", stitch-force sum " << std::setprecision(7)
+        << value(ref.sample, "tension_sum") << ", energy "
+        << value(ref.sample, "energy") << std::endl;
+    bool any_failed = !ref.failure.empty();
+    for (unsigned int i = 1; i < runs.size() && ref.failure.empty(); ++i)
+      {
+        const ModelRun &r = runs[i];
+        out << "  " << r.name << ":";
+        if (!r.failure.empty())
+          {
+            out << " FAILED: " << r.failure << std::endl;
+            any_failed = true;
+            continue;
+          }
+        double worst_tension = 0;
+        for (const auto &[n, v] : ref.sample.quantities)
+          if (n.rfind("tension_", 0) == 0 && n != "tension_sum")
+            worst_tension =
+              std::max(worst_tension, std::abs(value(r.sample, n) - v) / t_max);
+        const auto rel = [&](const std::string &n) {
+          const double q = value(ref.sample, n);
+          return std::abs(value(r.sample, n) - q) / std::abs(q);
+        };
+        const double e_sum = rel("tension_sum"), e_energy = rel("energy");
+        double       e_u = 0, u_scale = 0;
+        for (const auto &[n, v] : ref.sample.quantities)
+          if (n.rfind("ux(", 0) == 0 || n.rfind("uy(", 0) == 0)
+            {
+              e_u     = std::max(e_u, std::abs(value(r.sample, n) - v));
+              u_scale = std::max(u_scale, std::abs(v));
+            }
+        const double worst = std::max({worst_tension, e_sum, e_energy});
+        out << std::endl
+            << std::setprecision(3) << "    error: stitch tensions "
+            << worst_tension << " of the largest, their sum " << e_sum
+            << ", energy " << e_energy << ", surface displacements "
+            << (u_scale > 0 ? e_u / u_scale : 0.0) << " of the largest"
+            << std::endl;
+        out << "    linear solves " << r.sample.newton_iterations
+            << " (full model " << ref.sample.newton_iterations << ")";
+        if (!test)
+          out << ", wall time " << std::setprecision(3) << r.sample.wall_time
+              << " s against " << ref.sample.wall_time << " s (ratio "
+              << r.sample.wall_time / ref.sample.wall_time << ")";
+        out << std::endl
+            << "    " << (worst <= tol ? "ADEQUATE" : "NOT ADEQUATE")
+            << " for this scene: largest error " << std::setprecision(3)
+            << worst << (worst <= tol ? " <= " : " > ") << tol << std::endl;
+      }
+
+    const fs::path report = fs::path(folder) / "model_reductions.txt";
+    {
+      std::ofstream f(report);
+      f << out.str();
+      AssertThrow(f, ExcIO());
+    }
+    if (!quiet)
+      std::cout << out.str()
+                << (test ? std::string() :
+                           "Written to " + report.string() + "\n");
+    if (any_failed)
+      throw SolveFailure("a model of the comparison failed (see above)");
+  }
+} // namespace Suture
