@@ -34,26 +34,17 @@ namespace Suture
       Solid<dim> solid(p, prm);
       solid.sample_final_states(p.refinement_study.surface_points,
                                 p.refinement_study.exclusion_radius);
-      try
-        {
-          solid.run();
-        }
-      catch (const SolveFailure &e)
-        {
-          run.failure = e.what();
-        }
+      run.failure = solid.run_reporting_failure();
       if (!solid.samples().empty())
         run.sample = solid.samples().back();
       run.max_strain = solid.max_strain();
     }
 
-    double
-    value(const StudySample &s, const std::string &name)
+    /** a stitch tension, not their sum */
+    bool
+    is_tension(const std::string &name)
     {
-      for (const auto &[n, v] : s.quantities)
-        if (n == name)
-          return v;
-      return 0;
+      return name.rfind("tension_", 0) == 0 && name != "tension_sum";
     }
   } // namespace
 
@@ -68,11 +59,10 @@ namespace Suture
     const std::string folder = parameters.output.run_directory();
     prepare_run_directory(folder);
 
-    const auto set = [&](const char *section, const char *entry, auto v) {
-      prm.enter_subsection(section);
-      prm.set(entry, v);
-      prm.leave_subsection();
-    };
+    const auto set =
+      [&](const char *section, const char *entry, const std::string &v) {
+        Parameters::set_entry(prm, section, entry, v);
+      };
     std::vector<ModelRun> runs;
     const auto            run = [&](const std::string         &name,
                          Parameters::AllParameters &p) {
@@ -140,12 +130,12 @@ namespace Suture
       }
     double t_max = 0;
     for (const auto &[n, v] : ref.sample.quantities)
-      if (n.rfind("tension_", 0) == 0 && n != "tension_sum")
+      if (is_tension(n))
         t_max = std::max(t_max, std::abs(v));
     out << "  full model: max |Green-Lagrange strain| " << std::setprecision(3)
         << ref.max_strain << ", stitch-force sum " << std::setprecision(7)
-        << value(ref.sample, "tension_sum") << ", energy "
-        << value(ref.sample, "energy") << std::endl;
+        << ref.sample.quantity("tension_sum") << ", energy "
+        << ref.sample.quantity("energy") << std::endl;
     bool any_failed = !ref.failure.empty();
     for (unsigned int i = 1; i < runs.size() && ref.failure.empty(); ++i)
       {
@@ -159,19 +149,20 @@ namespace Suture
           }
         double worst_tension = 0;
         for (const auto &[n, v] : ref.sample.quantities)
-          if (n.rfind("tension_", 0) == 0 && n != "tension_sum")
+          if (is_tension(n))
             worst_tension =
-              std::max(worst_tension, std::abs(value(r.sample, n) - v) / t_max);
+              std::max(worst_tension,
+                       std::abs(r.sample.quantity(n) - v) / t_max);
         const auto rel = [&](const std::string &n) {
-          const double q = value(ref.sample, n);
-          return std::abs(value(r.sample, n) - q) / std::abs(q);
+          const double q = ref.sample.quantity(n);
+          return std::abs(r.sample.quantity(n) - q) / std::abs(q);
         };
         const double e_sum = rel("tension_sum"), e_energy = rel("energy");
         double       e_u = 0, u_scale = 0;
         for (const auto &[n, v] : ref.sample.quantities)
           if (n.rfind("ux(", 0) == 0 || n.rfind("uy(", 0) == 0)
             {
-              e_u     = std::max(e_u, std::abs(value(r.sample, n) - v));
+              e_u     = std::max(e_u, std::abs(r.sample.quantity(n) - v));
               u_scale = std::max(u_scale, std::abs(v));
             }
         const double worst = std::max({worst_tension, e_sum, e_energy});

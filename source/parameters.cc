@@ -1323,6 +1323,17 @@ namespace Suture
         }
     }
 
+    void
+    set_entry(ParameterHandler  &prm,
+              const std::string &section,
+              const std::string &entry,
+              const std::string &value)
+    {
+      prm.enter_subsection(section);
+      prm.set(entry, value);
+      prm.leave_subsection();
+    }
+
     AllParameters
     read(const std::string &filename, ParameterHandler &prm)
     {

@@ -30,15 +30,6 @@ namespace Suture
       StudySample           sample;
       /** relative error of every quantity against the reference */
       std::vector<double> error;
-
-      double
-      quantity(const std::string &name) const
-      {
-        for (const auto &[n, v] : sample.quantities)
-          if (n == name)
-            return v;
-        return std::numeric_limits<double>::quiet_NaN();
-      }
     };
 
     struct FailedRun
@@ -57,16 +48,8 @@ namespace Suture
       Solid<dim> solid(p, prm);
       solid.sample_final_states(p.refinement_study.surface_points,
                                 p.refinement_study.exclusion_radius);
-      std::string failure;
-      try
-        {
-          solid.run();
-        }
-      catch (const SolveFailure &e)
-        {
-          failure = e.what();
-        }
-      samples = solid.samples();
+      const std::string failure = solid.run_reporting_failure();
+      samples                   = solid.samples();
       return failure;
     }
 
@@ -91,11 +74,10 @@ namespace Suture
       p.output.run_name                  = name;
       p.refinement_study.discretisations.clear();
 
-      const auto set = [&](const char *section, const char *entry, auto v) {
-        prm.enter_subsection(section);
-        prm.set(entry, v);
-        prm.leave_subsection();
-      };
+      const auto set =
+        [&](const char *section, const char *entry, const std::string &v) {
+          Parameters::set_entry(prm, section, entry, v);
+        };
       set("Finite element", "Polynomial degree", std::to_string(d.degree));
       set("Finite element", "Quadrature order", "0");
       set("Mesh", "Global refinements", std::to_string(level));
@@ -220,7 +202,7 @@ namespace Suture
             for (const StudyRow *r : ref_rows)
               {
                 h.push_back(std::pow(0.5, r->level));
-                q.push_back(r->quantity(names[i]));
+                q.push_back(r->sample.quantity(names[i]));
               }
             reference[i] = richardson_extrapolation(h, q);
           }
@@ -234,7 +216,7 @@ namespace Suture
             << std::endl;
         for (unsigned int i = 0; i < names.size(); ++i)
           if (!ref_rows.empty())
-            reference[i].value = ref_rows.back()->quantity(names[i]);
+            reference[i].value = ref_rows.back()->sample.quantity(names[i]);
       }
     out << "  quantity                    Q*            uncertainty  order  "
            "note"
@@ -257,7 +239,8 @@ namespace Suture
     for (StudyRow &r : rows)
       for (unsigned int i = 0; i < names.size(); ++i)
         {
-          const double q = r.quantity(names[i]), q_ref = reference[i].value;
+          const double q     = r.sample.quantity(names[i]),
+                       q_ref = reference[i].value;
           r.error.push_back(q_ref != 0 ? std::abs(q - q_ref) / std::abs(q_ref) :
                                          std::abs(q));
         }
@@ -281,7 +264,7 @@ namespace Suture
             << std::right << std::setw(7) << r.level << std::setw(6) << s.cycle
             << std::setw(8) << s.cells << std::setw(9) << s.dofs << std::setw(8)
             << s.newton_iterations << std::setw(13) << std::setprecision(7)
-            << r.quantity("tension_sum") << std::setw(11)
+            << r.sample.quantity("tension_sum") << std::setw(11)
             << std::setprecision(3)
             << (sum_index < long(names.size()) ? r.error[sum_index] : 0.0);
         if (!test_mode)

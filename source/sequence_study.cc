@@ -46,16 +46,10 @@ namespace Suture
               OrderRun                        &run)
     {
       Solid<dim> solid(p, prm);
-      try
-        {
-          solid.run();
-        }
-      catch (const SolveFailure &e)
-        {
-          run.failure = e.what();
-          std::cerr << "Solve failed (order " << run.label << "): " << e.what()
-                    << std::endl;
-        }
+      run.failure = solid.run_reporting_failure();
+      if (!run.failure.empty())
+        std::cerr << "Solve failed (order " << run.label << "): " << run.failure
+                  << std::endl;
       run.history = solid.history();
     }
   } // namespace
@@ -87,17 +81,11 @@ namespace Suture
         std::string order_list;
         for (const unsigned int k : run.sequence)
           order_list += (order_list.empty() ? "" : ", ") + std::to_string(k);
-        prm.enter_subsection("Stitches");
-        prm.set("Insertion order", "custom");
-        prm.set("Custom order", order_list);
-        prm.leave_subsection();
-        prm.enter_subsection("Output");
-        prm.set("Directory", study_directory);
-        prm.set("Run name", run.label);
-        prm.leave_subsection();
-        prm.enter_subsection("Sequence study");
-        prm.set("Orders", "");
-        prm.leave_subsection();
+        Parameters::set_entry(prm, "Stitches", "Insertion order", "custom");
+        Parameters::set_entry(prm, "Stitches", "Custom order", order_list);
+        Parameters::set_entry(prm, "Output", "Directory", study_directory);
+        Parameters::set_entry(prm, "Output", "Run name", run.label);
+        Parameters::set_entry(prm, "Sequence study", "Orders", "");
 
         if (parameters.output.verbosity != Parameters::Verbosity::quiet)
           std::cout << "=== Sequence study: order " << run.label << " ("

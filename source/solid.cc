@@ -460,9 +460,8 @@ namespace Suture
                            load.time(increment),
                            parameters.finite_element.polynomial_degree);
       }
-    const double              t_now   = load.time(increment);
-    std::vector<unsigned int> by_site = load.sequence();
-    std::sort(by_site.begin(), by_site.end());
+    const double                    t_now   = load.time(increment);
+    const std::vector<unsigned int> by_site = tied_sites();
     // forces at hanging nodes belong to their parents
     const Vector<double> force = condensed_force();
     const auto forces  = stitch_forces<dim>(ties, by_site, force, solution);
@@ -568,10 +567,9 @@ namespace Suture
   void
   Solid<dim>::print_summary() const
   {
-    const double              t_end   = load.time(load.n_increments());
-    std::vector<unsigned int> by_site = load.sequence();
-    std::sort(by_site.begin(), by_site.end());
-    const auto forces =
+    const double                    t_end   = load.time(load.n_increments());
+    const std::vector<unsigned int> by_site = tied_sites();
+    const auto                      forces =
       stitch_forces<dim>(ties, by_site, condensed_force(), solution);
     const char *unit = dim == 2 ? " N/m" : " N";
     pcout << "Final state (load " << t_end << "):" << std::endl;
@@ -644,10 +642,9 @@ namespace Suture
   void
   Solid<dim>::compare_with_fresh_solve()
   {
-    std::vector<unsigned int> by_site = load.sequence();
-    std::sort(by_site.begin(), by_site.end());
-    const Vector<double> transferred = solution;
-    const auto           tensions_of = [&]() {
+    const std::vector<unsigned int> by_site     = tied_sites();
+    const Vector<double>            transferred = solution;
+    const auto                      tensions_of = [&]() {
       std::vector<double> t;
       for (const auto &f :
            stitch_forces<dim>(ties, by_site, condensed_force(), solution))
@@ -712,6 +709,24 @@ namespace Suture
     return run_history;
   }
 
+  double
+  StudySample::quantity(const std::string &name) const
+  {
+    for (const auto &[n, v] : quantities)
+      if (n == name)
+        return v;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  template <int dim>
+  std::vector<unsigned int>
+  Solid<dim>::tied_sites() const
+  {
+    std::vector<unsigned int> sites = load.sequence();
+    std::sort(sites.begin(), sites.end());
+    return sites;
+  }
+
   template <int dim>
   void
   Solid<dim>::sample_final_states(const std::vector<double> &surface_x,
@@ -751,9 +766,8 @@ namespace Suture
     const auto times    = timer.get_summary_data(TimerOutput::total_wall_time);
     s.output_time       = times.count("output") ? times.at("output") : 0.0;
 
-    std::vector<unsigned int> by_site = load.sequence();
-    std::sort(by_site.begin(), by_site.end());
-    double tension_sum = 0;
+    const std::vector<unsigned int> by_site     = tied_sites();
+    double                          tension_sum = 0;
     for (const auto &f :
          stitch_forces<dim>(ties, by_site, condensed_force(), solution))
       {
@@ -887,6 +901,21 @@ namespace Suture
             << "assembly " << std::setprecision(3) << assembly_time
             << " s, linear solves (UMFPACK) " << solve_time << " s"
             << std::endl;
+  }
+
+  template <int dim>
+  std::string
+  Solid<dim>::run_reporting_failure()
+  {
+    try
+      {
+        run();
+      }
+    catch (const SolveFailure &e)
+      {
+        return e.what();
+      }
+    return "";
   }
 
   template class Solid<2>;

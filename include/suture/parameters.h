@@ -479,6 +479,16 @@ namespace Suture
      */
     AllParameters
     read(const std::string &filename, dealii::ParameterHandler &prm);
+
+    /**
+     * Set entry @p entry of subsection @p section of @p prm to @p value: a
+     * study records in each run's parameters what that run used.
+     */
+    void
+    set_entry(dealii::ParameterHandler &prm,
+              const std::string        &section,
+              const std::string        &entry,
+              const std::string        &value);
   } // namespace Parameters
 } // namespace Suture
 

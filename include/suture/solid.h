@@ -61,6 +61,10 @@ namespace Suture
     /** name, value: tension_k, tension_sum, energy, ux/uy at surface
      * points, max_principal_stress */
     std::vector<std::pair<std::string, double>> quantities;
+
+    /** The value of quantity @p name, NaN if there is none. */
+    double
+    quantity(const std::string &name) const;
   };
 
   /**
@@ -87,6 +91,13 @@ namespace Suture
      */
     void
     run();
+
+    /**
+     * run(), but a SolveFailure is returned as its message (empty when the
+     * run converged), for studies that go on with their other runs.
+     */
+    std::string
+    run_reporting_failure();
 
     /**
      * Build the mesh, locate the stitch sites and set up the system, as
@@ -173,6 +184,9 @@ namespace Suture
     /** Reference position of the top corner of the left flank. */
     dealii::Point<dim>
     left_flank_corner() const;
+    /** The sites the sequence ties, ascending. */
+    std::vector<unsigned int>
+    tied_sites() const;
     void
     record_sample(const double t, const unsigned int cycle);
     void
