@@ -210,6 +210,17 @@ namespace Suture
   }
 
   template <int dim>
+  double
+  NodalGeometry<dim>::mirror_overlap(const Vector<double> &u,
+                                     const double          x_mirror) const
+  {
+    double worst = 0;
+    for (const Node &n : left)
+      worst = std::max(worst, 2 * (n.X[0] + u[n.dofs[0]] - x_mirror));
+    return worst;
+  }
+
+  template <int dim>
   std::pair<Tensor<1, dim>, double>
   support_reaction(const DoFHandler<dim>           &dof_handler,
                    const AffineConstraints<double> &supports,

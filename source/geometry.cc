@@ -15,6 +15,8 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <set>
+#include <sstream>
 
 namespace Suture
 {
@@ -43,6 +45,8 @@ namespace Suture
           return "front";
         case back:
           return "back";
+        case centre_line:
+          return "centre line";
         default:
           return "unassigned (" + std::to_string(id) + ")";
       }
@@ -115,6 +119,8 @@ namespace Suture
           return std::hypot(left_half_width, depth);
         case BoundaryIds::right_flank:
           return std::hypot(right_half_width, depth);
+        case BoundaryIds::centre_line:
+          return height - depth;
         default:
           return 0;
       }
@@ -348,9 +354,20 @@ namespace Suture
       }
     catch (...)
       {
+        std::string why;
+        try
+          {
+            gmsh::logger::getLastError(why);
+          }
+        catch (...)
+          {}
         gmsh::finalize();
         std::filesystem::remove(msh);
-        throw ExcMessage("gmsh failed to mesh '" + geo_file + "'");
+        throw InputError("parameter 'Mesh/Gmsh geometry file' = " + geo_file +
+                         " is not allowed: gmsh cannot mesh it" +
+                         (why.empty() ? std::string() : " (" + why + ")") +
+                         "; it must be a gmsh .geo script with the physical "
+                         "curves of parameters/v_wound.geo");
       }
     gmsh::finalize();
 
@@ -381,14 +398,49 @@ namespace Suture
   // ------------------------------------------------------------ make_mesh
   namespace
   {
+    /** The coarse mesh of the whole section. */
     void
-    make_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
+    make_full_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
     {
       const VWound g(p.geometry, p.stitches.n_sites);
       if (p.mesh.generator == Parameters::MeshGenerator::builtin)
         make_builtin_mesh(g, p.mesh, tria, p.stitches.bite_width);
       else
         make_gmsh_mesh(g, p.mesh, p.resolve_path(p.mesh.gmsh_file), tria);
+    }
+
+    void
+    make_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
+    {
+      if (p.geometry.domain == Parameters::Domain::full)
+        {
+          make_full_coarse(p, tria);
+          return;
+        }
+      const std::string defect = mirror_symmetry_defect(p);
+      if (!defect.empty())
+        throw InputError("parameter 'Geometry/Domain' = left_half needs a "
+                         "mirror-symmetric scene, but " +
+                         defect + "; use 'Domain = full'");
+      const VWound     g(p.geometry, p.stitches.n_sites);
+      Triangulation<2> full;
+      make_full_coarse(p, full);
+      std::set<Triangulation<2>::active_cell_iterator> right;
+      for (const auto &cell : full.active_cell_iterators())
+        if (cell->center()[0] > g.centre)
+          right.insert(cell);
+      GridGenerator::create_triangulation_with_removed_cells(full, right, tria);
+      const double tol = 1e-9 * g.length;
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary())
+            {
+              const Point<2> c = face->center();
+              if (std::abs(c[0] - g.centre) < tol)
+                face->set_boundary_id(BoundaryIds::centre_line);
+              else
+                face->set_boundary_id(g.classify(c));
+            }
     }
 
     void
@@ -415,6 +467,75 @@ namespace Suture
             }
     }
   } // namespace
+
+  // ------------------------------------------------------- mirror symmetry
+  std::string
+  mirror_symmetry_defect(const Parameters::AllParameters &p)
+  {
+    const VWound       g(p.geometry, p.stitches.n_sites);
+    const double       tol = 1e-9 * g.length;
+    std::ostringstream why;
+    why << std::setprecision(6);
+    if (std::abs(g.centre - 0.5 * g.length) > tol)
+      why << "the wound centre x_c = " << g.centre
+          << " m is not L / 2 = " << 0.5 * g.length << " m";
+    else if (std::abs(g.left_half_width - g.right_half_width) > tol)
+      why << "the flanks open by " << g.left_half_width << " m (left) and "
+          << g.right_half_width << " m (right)";
+    if (!why.str().empty())
+      return why.str();
+    const auto mirror = [&](const Point<2> &x) {
+      return Point<2>(2 * g.centre - x[0], x[1]);
+    };
+    for (unsigned int k = 1; k <= g.n_sites; ++k)
+      if (mirror(g.stitch_site(Flank::left, k))
+            .distance(g.stitch_site(Flank::right, k)) > tol)
+        return "stitch site " + std::to_string(k) +
+               " is not the mirror image of its partner";
+
+    Triangulation<2> full;
+    make_full_coarse(p, full);
+    // every vertex has a mirror image, and no cell crosses the centre line
+    std::vector<Point<2>> sorted = full.get_vertices();
+    const auto            by_x   = [](const Point<2> &a, const Point<2> &b) {
+      return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]);
+    };
+    std::sort(sorted.begin(), sorted.end(), by_x);
+    for (const Point<2> &v : sorted)
+      {
+        const Point<2> m     = mirror(v);
+        auto           it    = std::lower_bound(sorted.begin(),
+                                   sorted.end(),
+                                   Point<2>(m[0] - tol, -1e300),
+                                   by_x);
+        bool           found = false;
+        for (; it != sorted.end() && (*it)[0] <= m[0] + tol && !found; ++it)
+          found = it->distance(m) <= tol;
+        if (!found)
+          {
+            why << "the mesh vertex (" << v[0] << ", " << v[1]
+                << ") has no mirror image";
+            return why.str();
+          }
+      }
+    for (const auto &cell : full.active_cell_iterators())
+      {
+        bool left = false, right = false;
+        for (const unsigned int v : cell->vertex_indices())
+          {
+            left  = left || cell->vertex(v)[0] < g.centre - tol;
+            right = right || cell->vertex(v)[0] > g.centre + tol;
+          }
+        if (left && right)
+          {
+            why << "the mesh cell at (" << cell->center()[0] << ", "
+                << cell->center()[1] << ") crosses the centre line";
+            return why.str();
+          }
+      }
+    return "";
+  }
+
 
   template <int dim>
   void

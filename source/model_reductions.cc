@@ -1,3 +1,4 @@
+#include <suture/geometry.h>
 #include <suture/model_reductions.h>
 #include <suture/newton.h>
 #include <suture/output.h>
@@ -23,6 +24,8 @@ namespace Suture
       StudySample sample;
       double      max_strain = 0;
       std::string failure;
+      /** why the reduction does not apply to the scene, empty if it does */
+      std::string not_applicable;
     };
 
     template <int dim>
@@ -69,6 +72,9 @@ namespace Suture
       p.output.directory = folder;
       p.output.run_name  = name;
       p.model_reductions.reductions.clear();
+      set("Geometry",
+          "Domain",
+          p.geometry.domain == Parameters::Domain::full ? "full" : "left_half");
       set("Output", "Directory", folder);
       set("Output", "Run name", name);
       set("Model reductions", "Reductions", "");
@@ -84,10 +90,11 @@ namespace Suture
     };
 
     Parameters::AllParameters full = parameters;
+    full.geometry.domain           = Parameters::Domain::full;
     run("full", full);
     for (const std::string &name : parameters.model_reductions.reductions)
       {
-        Parameters::AllParameters p = parameters;
+        Parameters::AllParameters p = full;
         set("Material", "Kinematics", "finite_strain");
         set("Solver", "Solution mode", "newton");
         set("Stitches",
@@ -97,6 +104,19 @@ namespace Suture
           {
             p.material.small_strain = true;
             set("Material", "Kinematics", "small_strain");
+          }
+        else if (name == "half_domain")
+          {
+            const std::string defect = mirror_symmetry_defect(full);
+            if (!defect.empty())
+              {
+                ModelRun r;
+                r.name           = name;
+                r.not_applicable = defect;
+                runs.push_back(r);
+                continue;
+              }
+            p.geometry.domain = Parameters::Domain::left_half;
           }
         else
           {
@@ -141,6 +161,12 @@ namespace Suture
       {
         const ModelRun &r = runs[i];
         out << "  " << r.name << ":";
+        if (!r.not_applicable.empty())
+          {
+            out << " not applicable: the scene is not mirror-symmetric ("
+                << r.not_applicable << ")" << std::endl;
+            continue;
+          }
         if (!r.failure.empty())
           {
             out << " FAILED: " << r.failure << std::endl;
@@ -166,12 +192,34 @@ namespace Suture
               u_scale = std::max(u_scale, std::abs(v));
             }
         const double worst = std::max({worst_tension, e_sum, e_energy});
+        // errors at round-off level differ between machines: a test run
+        // states the bound they stay below
+        const double round_off = 1e-8;
+        const auto   shown     = [&](const double e) {
+          std::ostringstream s;
+          if (test && e < round_off)
+            s << "below " << round_off;
+          else
+            s << std::setprecision(3) << e;
+          return s.str();
+        };
         out << std::endl
-            << std::setprecision(3) << "    error: stitch tensions "
-            << worst_tension << " of the largest, their sum " << e_sum
-            << ", energy " << e_energy << ", surface displacements "
-            << (u_scale > 0 ? e_u / u_scale : 0.0) << " of the largest"
+            << "    error: stitch tensions " << shown(worst_tension)
+            << " of the largest, their sum " << shown(e_sum) << ", energy "
+            << shown(e_energy) << ", surface displacements "
+            << shown(u_scale > 0 ? e_u / u_scale : 0.0) << " of the largest"
             << std::endl;
+        if (r.name == "half_domain")
+          out << "    the half model "
+              << (worst < round_off ? "reproduces" : "does NOT reproduce")
+              << " the full model's stitch forces and energy to solver "
+                 "tolerance (largest error "
+              << shown(worst)
+              << (test && worst < round_off ? "" :
+                  worst < round_off         ? " < 1e-08" :
+                                              " >= 1e-08")
+              << "), on " << r.sample.dofs << " DoFs against "
+              << ref.sample.dofs << std::endl;
         out << "    linear solves " << r.sample.newton_iterations
             << " (full model " << ref.sample.newton_iterations << ")";
         if (!test)
@@ -180,8 +228,8 @@ namespace Suture
               << r.sample.wall_time / ref.sample.wall_time << ")";
         out << std::endl
             << "    " << (worst <= tol ? "ADEQUATE" : "NOT ADEQUATE")
-            << " for this scene: largest error " << std::setprecision(3)
-            << worst << (worst <= tol ? " <= " : " > ") << tol << std::endl;
+            << " for this scene: largest error " << shown(worst)
+            << (worst <= tol ? " <= " : " > ") << tol << std::endl;
       }
 
     const fs::path report = fs::path(folder) / "model_reductions.txt";

@@ -11,15 +11,6 @@ namespace Suture
 {
   using namespace dealii;
 
-  void
-  LinearSolver::solve(const SparseMatrix<double> &K,
-                      Vector<double>             &x,
-                      const Vector<double>       &b)
-  {
-    direct.initialize(K);
-    direct.vmult(x, b);
-  }
-
   SolveFailure::SolveFailure(const std::string &message)
     : std::runtime_error(message)
   {}
@@ -32,6 +23,31 @@ namespace Suture
 
   namespace
   {
+    /**
+     * The relative tolerance of the next correction solve: the configured
+     * one, or with Eisenstat-Walker eta = min(0.1, 0.9 (r_k / r_k-1)^2),
+     * no tighter than the Krylov tolerance nor than half the Newton target
+     * over the current residual (a solve need not beat what Newton asks).
+     */
+    double
+    forcing_term(const LinearSolver        &solver,
+                 const std::vector<double> &residuals,
+                 const double               target)
+    {
+      const auto &p = solver.parameters();
+      if (!solver.iterative() || !p.eisenstat_walker)
+        return 0.0; // the configured tolerance
+      double eta = 0.1;
+      if (residuals.size() >= 2 && residuals[residuals.size() - 2] > 0)
+        {
+          const double q = residuals.back() / residuals[residuals.size() - 2];
+          eta            = std::min(eta, 0.9 * q * q);
+        }
+      if (residuals.back() > 0)
+        eta = std::max(eta, 0.5 * target / residuals.back());
+      return std::min(0.1, std::max(eta, p.krylov_tolerance));
+    }
+
     /** |f| over the DoFs @p constraints constrain: the reactions */
     double
     reaction_norm(const Vector<double>            &f,
@@ -108,9 +124,10 @@ namespace Suture
     // the last update: the state before it and its constraints
     Vector<double>                   u_before(u.size());
     const AffineConstraints<double> *du_constraints = nullptr;
-    const auto solve_and_update = [&](const AffineConstraints<double> &c) {
+    const auto solve_and_update = [&](const AffineConstraints<double> &c,
+                                      const double forcing = 0) {
       Timer t;
-      linear_solver.solve(system.tangent, du, system.rhs);
+      linear_solver.solve(system.tangent, du, system.rhs, forcing);
       report.solve_time += t.wall_time();
       c.distribute(du);
       u_before = u;
@@ -142,6 +159,62 @@ namespace Suture
       return alpha;
     };
 
+    // A correction that made the residual grow is shortened: its free part
+    // scaled by 1/2, 1/4, ... (at most 'Line search steps' times, the
+    // constraints recomputed) until the residual falls below
+    // (1 - 1e-4 alpha) of its value before the update (Armijo on |r|); the
+    // shortest is kept if none does, the best one of those tried if it is
+    // smaller than the full step's.
+    const auto line_search = [&](const double r_before) {
+      const double r_full = system.rhs.l2_norm();
+      if (!(r_full > r_before) && std::isfinite(r_full))
+        return;
+      Vector<double> trial(u.size()), best(u.size());
+      double         alpha = 1, best_alpha = 1, best_r = r_full;
+      bool           best_is_last = true;
+      for (unsigned int k = 0; k < parameters.line_search_steps; ++k)
+        {
+          alpha *= 0.5;
+          trial = du;
+          trial *= alpha;
+          du_constraints->distribute(trial);
+          u = u_before;
+          u += trial;
+          assemble(correction_constraints, true, true);
+          const double r = system.rhs.l2_norm();
+          best_is_last   = false;
+          if (!report.state.inverted() && std::isfinite(r) &&
+              !(r >= best_r && std::isfinite(best_r)))
+            {
+              best_r       = r;
+              best_alpha   = alpha;
+              best         = trial;
+              best_is_last = true;
+            }
+          if (best_is_last && r <= (1 - 1e-4 * alpha) * r_before)
+            break;
+        }
+      if (best_alpha == 1)
+        {
+          u = u_before;
+          u += du;
+        }
+      else
+        {
+          u = u_before;
+          u += best;
+          report.updates.back() = best.l2_norm();
+        }
+      if (!best_is_last)
+        assemble(correction_constraints, true, true);
+      ++report.line_searches;
+      if (log != nullptr)
+        *log << "    update " << report.iterations << " raised the residual to "
+             << std::setprecision(3) << r_full << " from " << r_before
+             << ": line search kept " << best_alpha << " of it (residual "
+             << best_r << ")" << std::endl;
+    };
+
     // The step's prescribed increments, on the tangent at the converged
     // state; in Newton mode with the (round-off) residual left there.
     assemble(step_constraints, true, newton);
@@ -161,6 +234,9 @@ namespace Suture
             *log << "    update " << report.iterations
                  << " inverted elements: backtracked to " << alpha << " of it"
                  << std::endl;
+        if (newton && parameters.line_search && !report.residuals.empty() &&
+            !report.state.inverted())
+          line_search(report.residuals.back());
         report.reaction_norm = reaction_norm(system.internal_force,
                                              correction_constraints,
                                              reaction_dofs);
@@ -223,7 +299,11 @@ namespace Suture
             return report;
           }
 
-        solve_and_update(correction_constraints);
+        solve_and_update(correction_constraints,
+                         forcing_term(linear_solver,
+                                      report.residuals,
+                                      parameters.residual_tolerance_relative *
+                                        report.reaction_norm));
       }
   }
 

@@ -117,6 +117,19 @@ namespace Suture
                           Patterns::Double(0.0),
                           "Extent of the wound along z (Dimension = 3 only). "
                           "Units: m.");
+        prm.declare_entry(
+          "Domain",
+          "full",
+          Patterns::Selection("full|left_half"),
+          "'full': the whole section. 'left_half': only x <= x_c of a "
+          "mirror-symmetric scene, with u_x = 0 on the centre line below "
+          "the apex and every tied left-flank node pulled onto the centre "
+          "line, where its mirror image meets it (u_y stays free: by "
+          "symmetry the tie carries no force along y). The program checks "
+          "that the geometry, the mesh and the stitches are mirror-"
+          "symmetric and refuses otherwise. The energy and the surface "
+          "displacements it reports are those of the whole section; the "
+          "VTU files show the half.");
       }
       prm.leave_subsection();
     }
@@ -139,6 +152,7 @@ namespace Suture
         left_flank_angle  = prm.get_double("Left flank angle");
         right_flank_angle = prm.get_double("Right flank angle");
         wound_length      = prm.get_double("Wound length");
+        domain = prm.get("Domain") == "full" ? Domain::full : Domain::left_half;
       }
       prm.leave_subsection();
     }
@@ -743,6 +757,18 @@ namespace Suture
                           Patterns::Integer(1, 1000),
                           "Newton iterations per increment before the "
                           "increment fails.");
+        prm.declare_entry("Line search",
+                          "false",
+                          Patterns::Bool(),
+                          "Shorten a Newton correction that raises the "
+                          "out-of-balance force: halve its free part until "
+                          "|r| falls below (1 - 1e-4 alpha) |r| before it "
+                          "(the prescribed stitch increments stay whole).");
+        prm.declare_entry("Line search steps",
+                          "6",
+                          Patterns::Integer(1, 30),
+                          "Most halvings of one correction by the line "
+                          "search.");
         prm.declare_entry("Max increment cuts",
                           "4",
                           Patterns::Integer(0, 20),
@@ -769,6 +795,8 @@ namespace Suture
         update_tolerance      = prm.get_double("Update tolerance");
         max_newton_iterations = prm.get_integer("Max Newton iterations");
         max_increment_cuts    = prm.get_integer("Max increment cuts");
+        line_search           = prm.get_bool("Line search");
+        line_search_steps     = prm.get_integer("Line search steps");
       }
       prm.leave_subsection();
     }
@@ -955,6 +983,84 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    // ------------------------------------------------------- LinearSolver
+    void
+    LinearSolver::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Linear solver");
+      {
+        prm.declare_entry(
+          "Type",
+          "auto",
+          Patterns::Selection("auto|direct|amg_cg"),
+          "'direct': sparse LU (UMFPACK). 'amg_cg': conjugate gradients "
+          "preconditioned by Trilinos ML smoothed-aggregation AMG. 'auto': "
+          "direct up to 'Direct solver limit' DoFs, amg_cg above.");
+        prm.declare_entry("Direct solver limit",
+                          "100000",
+                          Patterns::Integer(0),
+                          "Largest number of DoFs 'Type = auto' solves "
+                          "directly (see the README for the measured "
+                          "crossover).");
+        prm.declare_entry(
+          "Near null space",
+          "rigid_body",
+          Patterns::Selection("rigid_body|translations"),
+          "What ML is told about the near null space of elasticity: "
+          "'rigid_body' gives the translations and the rotations (1 in 2D, "
+          "3 in 3D) built from the nodes' reference positions; "
+          "'translations' the constant modes alone (ML's default use in "
+          "deal.II), with which the iterations grow under refinement.");
+        prm.declare_entry("Krylov tolerance",
+                          "1e-8",
+                          Patterns::Double(0.0, 1.0),
+                          "CG stops when the residual is this fraction of "
+                          "the right-hand side (with Eisenstat-Walker: the "
+                          "smallest forcing term).");
+        prm.declare_entry("Eisenstat-Walker",
+                          "false",
+                          Patterns::Bool(),
+                          "Inexact Newton: solve iteration k only to "
+                          "eta_k = min(0.1, 0.9 (r_k / r_k-1)^2) of its "
+                          "right-hand side (choice 2 of Eisenstat & Walker, "
+                          "SIAM J. Sci. Comput. 17 (1996) 16-32), never "
+                          "below 'Krylov tolerance'.");
+        prm.declare_entry("Max Krylov iterations",
+                          "1000",
+                          Patterns::Integer(1),
+                          "CG gives up after this many iterations; the "
+                          "solve is then repeated on a fresh hierarchy and, "
+                          "failing that, directly (said in the log).");
+        prm.declare_entry("AMG rebuild growth",
+                          "1.5",
+                          Patterns::Double(1.0),
+                          "The AMG hierarchy built on one tangent is reused "
+                          "for the next ones until a solve needs this many "
+                          "times the iterations of the first solve after "
+                          "the build; 1 rebuilds for every solve.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    LinearSolver::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Linear solver");
+      {
+        const std::string t   = prm.get("Type");
+        type                  = t == "auto"   ? LinearSolverType::automatic :
+                                t == "direct" ? LinearSolverType::direct :
+                                                LinearSolverType::amg_cg;
+        direct_limit          = prm.get_integer("Direct solver limit");
+        rigid_body_modes      = prm.get("Near null space") == "rigid_body";
+        krylov_tolerance      = prm.get_double("Krylov tolerance");
+        eisenstat_walker      = prm.get_bool("Eisenstat-Walker");
+        max_krylov_iterations = prm.get_integer("Max Krylov iterations");
+        rebuild_growth        = prm.get_double("AMG rebuild growth");
+      }
+      prm.leave_subsection();
+    }
+
     // ---------------------------------------------------- ModelReductions
     void
     ModelReductions::declare_parameters(ParameterHandler &prm)
@@ -964,13 +1070,15 @@ namespace Suture
         prm.declare_entry(
           "Reductions",
           "",
-          Patterns::MultipleSelection("small_strain|incremental"),
+          Patterns::MultipleSelection("small_strain|half_domain|incremental"),
           "Cheaper models to compare with the full one (Newton, finite "
           "strain) on this scene: 'small_strain' (linear elasticity, "
-          "'Material/Kinematics = small_strain'), 'incremental' (the seed "
-          "paper's scheme without equilibrium iterations, with as many "
-          "increments as Newton needs linear solves: equal cost). Empty: "
-          "a single run. Runs go to <Directory>/<Run name>/<full, ...>/ and "
+          "'Material/Kinematics = small_strain'), 'half_domain' (the left "
+          "half with a symmetry condition, 'Geometry/Domain = left_half'; "
+          "reported not applicable when the scene is not mirror-symmetric), "
+          "'incremental' (the seed paper's scheme without equilibrium "
+          "iterations, with as many increments as Newton needs linear "
+          "solves: equal cost). Empty: a single run. Runs go to <Directory>/<Run name>/<full, ...>/ and "
           "the comparison to model_reductions.txt there.");
         prm.declare_entry("Tolerance",
                           "0.05",
@@ -1007,6 +1115,7 @@ namespace Suture
       Stitches::declare_parameters(prm);
       BoundaryConditions::declare_parameters(prm);
       Solver::declare_parameters(prm);
+      LinearSolver::declare_parameters(prm);
       Output::declare_parameters(prm);
       SequenceStudy::declare_parameters(prm);
       Verification::declare_parameters(prm);
@@ -1025,6 +1134,7 @@ namespace Suture
       stitches.parse_parameters(prm);
       boundary_conditions.parse_parameters(prm);
       solver.parse_parameters(prm);
+      linear_solver.parse_parameters(prm);
       output.parse_parameters(prm);
       sequence_study.parse_parameters(prm);
       verification.parse_parameters(prm);
@@ -1269,17 +1379,19 @@ namespace Suture
                    "the reference discretisation needs at least 'Richardson "
                    "levels' = " +
                      to_string(rs.richardson_levels) + " levels");
-          for (const double x : rs.surface_points)
-            if (!(x >= 0 && x <= g.length) ||
-                (x > g.wound_centre - wl && x < g.wound_centre + wr))
-              reject("Refinement study",
-                     "Surface points",
-                     to_string(x),
-                     "must lie on the top surface: in [0, Length] outside "
-                     "the opening (" +
-                       to_string(g.wound_centre - wl) + ", " +
-                       to_string(g.wound_centre + wr) + ")");
         }
+      // both kinds of study sample the surface points
+      if (!rs.discretisations.empty() || !model_reductions.reductions.empty())
+        for (const double x : rs.surface_points)
+          if (!(x >= 0 && x <= g.length) ||
+              (x > g.wound_centre - wl && x < g.wound_centre + wr))
+            reject("Refinement study",
+                   "Surface points",
+                   to_string(x),
+                   "must lie on the top surface: in [0, Length] outside "
+                   "the opening (" +
+                     to_string(g.wound_centre - wl) + ", " +
+                     to_string(g.wound_centre + wr) + ")");
 
       if (!model_reductions.reductions.empty())
         {

@@ -47,7 +47,15 @@ namespace Suture
     , fe(FE_Q<dim>(parameters.finite_element.polynomial_degree), dim)
     , dof_handler(triangulation)
     , quadrature(parameters.finite_element.n_quadrature_points_1d())
+    , half_domain(parameters.geometry.domain == Parameters::Domain::left_half)
   {}
+
+  template <int dim>
+  double
+  Solid<dim>::section_energy() const
+  {
+    return (half_domain ? 2 : 1) * last_step.state.energy;
+  }
 
   template <int dim>
   void
@@ -55,7 +63,7 @@ namespace Suture
   {
     TimerOutput::Scope t(timer, "mesh");
     make_mesh(parameters, triangulation);
-    sites = locate_stitch_sites(triangulation, geometry);
+    sites = locate_stitch_sites(triangulation, geometry, half_domain);
 
     if (pcout.is_active())
       compute_mesh_statistics(triangulation).print(pcout.get_stream());
@@ -91,7 +99,8 @@ namespace Suture
                           dof_handler,
                           geometry,
                           all_sites,
-                          parameters.stitches.bite_width);
+                          parameters.stitches.bite_width,
+                          half_domain);
     const auto &seq = load.sequence();
     const auto  n_inserted =
       std::count_if(ties.begin(), ties.end(), [&](const TieLine &l) {
@@ -122,12 +131,15 @@ namespace Suture
     without_ties.close();
     system->reinit(all, &without_ties);
     nodes = std::make_unique<NodalGeometry<dim>>(mapping, dof_handler);
+    linear_solver.configure(parameters.linear_solver, mapping, dof_handler);
 
     pcout << "Finite element: " << fe.get_name() << ", " << dof_handler.n_dofs()
           << " DoFs, " << quadrature.size()
           << " quadrature points per cell, law " << material->name()
           << std::endl;
     const double b = parameters.stitches.bite_width;
+    if (linear_solver.iterative())
+      pcout << "Linear solver: " << linear_solver.name() << std::endl;
     pcout << "Stitches: " << load.sequence().size() << " of "
           << geometry.n_sites << " sites, ";
     if (b > 0)
@@ -169,6 +181,9 @@ namespace Suture
     support(BoundaryIds::bottom, bc.bottom, uy);
     support(BoundaryIds::left_side, bc.sides, ux);
     support(BoundaryIds::right_side, bc.sides, ux);
+    // the half domain's symmetry line
+    if (half_domain)
+      support(BoundaryIds::centre_line, Parameters::SideSupport::roller, ux);
     // the supports are homogeneous: merging them keeps base_constraints open
     for (const auto &line : support_constraints.get_lines())
       if (!base_constraints.is_constrained(line.index))
@@ -471,14 +486,30 @@ namespace Suture
         if (load.progress(s.site, t_now) == 1 &&
             parameters.stitches.closure_fraction == 1)
           max_gap = std::max(max_gap, s.gap);
+        // on the half domain the right end is the mirror image of the left
+        Tensor<1, dim> on_right = s.on_right;
+        if (half_domain)
+          {
+            on_right    = s.on_left;
+            on_right[0] = -s.on_left[0];
+          }
         if (load.progress(s.site, t_now) > 0 && s.on_left.norm() > 0)
           tie_balance =
             std::max(tie_balance,
-                     (s.on_left + s.on_right).norm() / s.on_left.norm());
+                     (s.on_left + on_right).norm() / s.on_left.norm());
       }
-    const auto [net, scale] =
+    auto [net, scale] =
       support_reaction(dof_handler, support_constraints, force);
-    const double overlap = nodes->flank_overlap(solution);
+    // on the half domain the stitches are external forces on the body
+    if (half_domain)
+      for (const auto &s : forces)
+        {
+          net += s.on_left;
+          scale += s.on_left.norm();
+        }
+    const double overlap = half_domain ?
+                             nodes->mirror_overlap(solution, geometry.centre) :
+                             nodes->flank_overlap(solution);
     max_overlap          = std::max(max_overlap, overlap);
     const Tensor<1, dim> u_corner =
       nodes->nodal_displacement(solution, left_flank_corner());
@@ -493,7 +524,7 @@ namespace Suture
     table->add("residual", last_step.residual(), 4);
     table->add("reactions", last_step.reaction_norm, 6);
     table->add("newton_rate", last_step.rate, 3);
-    table->add("energy", q.energy, 10);
+    table->add("energy", section_energy(), 10);
     table->add("max_displacement", solution.linfty_norm(), 8);
     table->add("min_det_F", increment == 0 ? 1.0 : q.min_det_F, 6);
     table->add("min_stretch", increment == 0 ? 1.0 : q.min_stretch, 6);
@@ -502,8 +533,10 @@ namespace Suture
     table->add("max_closed_gap", max_gap, 4);
     table->add("support_balance", scale > 0 ? net.norm() / scale : 0.0, 4);
     table->add("tie_balance", tie_balance, 4);
+    // imposed exactly on the half domain
     table->add("symmetry_defect",
-               nodes->symmetry_defect(solution, geometry.centre),
+               half_domain ? 0.0 :
+                             nodes->symmetry_defect(solution, geometry.centre),
                3);
     table->add("corner_ux", u_corner[0], 8);
     table->add("corner_uy", u_corner[1], 8);
@@ -583,15 +616,21 @@ namespace Suture
       }
     const Tensor<1, dim> u =
       nodes->nodal_displacement(solution, left_flank_corner());
-    pcout << "  strain energy " << std::setprecision(6)
-          << last_step.state.energy << (dim == 2 ? " J/m" : " J") << std::endl
+    pcout << "  strain energy " << std::setprecision(6) << section_energy()
+          << (dim == 2 ? " J/m" : " J")
+          << (half_domain ? " (of the whole section: twice the half's)" : "")
+          << std::endl
           << "  top corner of the left flank moved by (" << u[0] << ", " << u[1]
           << ") m" << std::endl
           << "  min det F " << last_step.state.min_det_F
           << ", principal stretches " << last_step.state.min_stretch << " .. "
           << last_step.state.max_stretch << std::endl;
     const double defect = nodes->symmetry_defect(solution, geometry.centre);
-    if (defect >= 0 && geometry.left_half_width == geometry.right_half_width)
+    if (half_domain)
+      pcout << "  mirror symmetry about x = " << geometry.centre
+            << ": imposed (left half modelled)" << std::endl;
+    else if (defect >= 0 &&
+             geometry.left_half_width == geometry.right_half_width)
       {
         pcout << "  mirror symmetry about x = " << geometry.centre
               << ": defect ";
@@ -776,16 +815,21 @@ namespace Suture
         tension_sum += f.tension;
       }
     s.quantities.emplace_back("tension_sum", tension_sum);
-    s.quantities.emplace_back("energy", last_step.state.energy);
+    s.quantities.emplace_back("energy", section_energy());
     for (const double x : sample_surface_x)
       {
+        // a point right of the centre line is the mirror image of one in
+        // the half domain
+        const bool mirror = half_domain && x > geometry.centre;
         Point<dim> p;
-        p[0] = x;
+        p[0] = mirror ? 2 * geometry.centre - x : x;
         p[1] = geometry.height;
         if (dim == 3)
           p[dim - 1] = 0.5 * parameters.geometry.wound_length;
         Vector<double> u(dim);
         VectorTools::point_value(mapping, dof_handler, solution, p, u);
+        if (mirror)
+          u[0] = -u[0];
         std::ostringstream name;
         name << "(" << x << ")";
         s.quantities.emplace_back("ux" + name.str(), u[0]);
@@ -833,7 +877,9 @@ namespace Suture
     pcout << "Suture: " << dim << "D V-wound, L = " << geometry.length
           << " m, H = " << geometry.height << " m, d = " << geometry.depth
           << " m, opening " << geometry.left_half_width << " + "
-          << geometry.right_half_width << " m" << std::endl;
+          << geometry.right_half_width << " m"
+          << (half_domain ? "; left half x <= x_c modelled, mirrored" : "")
+          << std::endl;
 
     make_grid();
     setup_system();
@@ -896,11 +942,31 @@ namespace Suture
     if (parameters.adaptivity.compare_fresh_solve &&
         parameters.adaptivity.mode != Parameters::AdaptiveRefinement::none)
       compare_with_fresh_solve();
+    if (test_mode && linear_solver.iterative())
+      {
+        const LinearSolverStatistics &ls = linear_solver.statistics();
+        pcout << "Linear solves: "
+              << (ls.fallbacks == 0 && ls.direct_solves == 0 ?
+                    "every CG solve converged" :
+                    std::to_string(ls.fallbacks) + " CG solves failed, " +
+                      std::to_string(ls.direct_solves) + " solved directly")
+              << std::endl;
+      }
     if (!test_mode)
-      pcout << "Newton: " << total_iterations << " linear solves; "
-            << "assembly " << std::setprecision(3) << assembly_time
-            << " s, linear solves (UMFPACK) " << solve_time << " s"
-            << std::endl;
+      {
+        const LinearSolverStatistics &ls = linear_solver.statistics();
+        pcout << "Newton: " << total_iterations << " linear solves; "
+              << "assembly " << std::setprecision(3) << assembly_time
+              << " s, linear solves (" << linear_solver.name() << ") "
+              << solve_time << " s";
+        if (ls.solves > ls.direct_solves)
+          pcout << "; " << std::setprecision(3) << ls.iterations_per_solve()
+                << " CG iterations per solve, " << ls.amg_setups
+                << " AMG setups (" << ls.setup_time << " s)";
+        if (ls.fallbacks > 0)
+          pcout << ", " << ls.fallbacks << " CG solves repeated";
+        pcout << std::endl;
+      }
   }
 
   template <int dim>

@@ -17,7 +17,9 @@ namespace Suture
 
   template <int dim>
   std::vector<StitchSite>
-  locate_stitch_sites(const Triangulation<dim> &tria, const VWound &g)
+  locate_stitch_sites(const Triangulation<dim> &tria,
+                      const VWound             &g,
+                      const bool                half_domain)
   {
     const double                        tol = 1e-9 * g.length;
     std::vector<StitchSite>             sites(g.n_sites);
@@ -63,10 +65,10 @@ namespace Suture
     };
     for (unsigned int k = 0; k < g.n_sites; ++k)
       {
-        AssertThrow(!left[k].empty() && !right[k].empty(),
+        AssertThrow(!left[k].empty() && (half_domain || !right[k].empty()),
                     ExcMessage("stitch site " + std::to_string(k + 1) +
                                " is not a vertex of both flanks of the mesh"));
-        AssertThrow(left[k].size() == right[k].size(),
+        AssertThrow(half_domain || left[k].size() == right[k].size(),
                     ExcMessage("stitch site " + std::to_string(k + 1) +
                                " has different vertex counts on the flanks"));
         sites[k].left_vertices  = sorted_by_z(left[k]);
@@ -123,6 +125,8 @@ namespace Suture
   double
   TieLine::offset(const Vector<double> &u) const
   {
+    if (mirrored)
+      return 2 * u[dof];
     double c = u[dof];
     for (const auto &[j, w] : partners)
       c -= w * u[j];
@@ -135,7 +139,8 @@ namespace Suture
                  const DoFHandler<dim>           &dof_handler,
                  const VWound                    &g,
                  const std::vector<unsigned int> &tied_sites,
-                 const double                     bite_width)
+                 const double                     bite_width,
+                 const bool                       half_domain)
   {
     const FiniteElement<dim> &fe  = dof_handler.get_fe();
     const double              tol = 1e-9 * g.length;
@@ -176,7 +181,7 @@ namespace Suture
         for (const auto &[dof, cp] : left)
           {
             const auto &[c, X] = cp;
-            if (std::abs(X[1] - y_k) > reach)
+            if (std::abs(X[1] - y_k) > reach || (half_domain && c != 0))
               continue;
             Point<dim> partner = X;
             partner[0]         = g.flank_x(Flank::right, X[1]);
@@ -186,7 +191,14 @@ namespace Suture
             line.dof           = dof;
             line.component     = c;
             line.reference_gap = partner[c] - X[c];
-            bool found         = false;
+            if (half_domain)
+              {
+                line.mirrored = true;
+                lines.push_back(line);
+                ++n;
+                continue;
+              }
+            bool found = false;
             for (const auto &cell : right_cells)
               {
                 Point<dim> unit;
@@ -248,24 +260,28 @@ namespace Suture
           }
         constraints.add_line(line.dof);
         constraints.add_entries(line.dof, line.partners);
-        constraints.set_inhomogeneity(line.dof, value(line));
+        constraints.set_inhomogeneity(line.dof,
+                                      line.mirrored ? 0.5 * value(line) :
+                                                      value(line));
       }
   }
 
   template std::vector<StitchSite>
-  locate_stitch_sites(const Triangulation<2> &, const VWound &);
+  locate_stitch_sites(const Triangulation<2> &, const VWound &, const bool);
   template std::vector<StitchSite>
-  locate_stitch_sites(const Triangulation<3> &, const VWound &);
+  locate_stitch_sites(const Triangulation<3> &, const VWound &, const bool);
   template std::vector<TieLine>
   make_tie_lines(const Mapping<2> &,
                  const DoFHandler<2> &,
                  const VWound &,
                  const std::vector<unsigned int> &,
-                 const double);
+                 const double,
+                 const bool);
   template std::vector<TieLine>
   make_tie_lines(const Mapping<3> &,
                  const DoFHandler<3> &,
                  const VWound &,
                  const std::vector<unsigned int> &,
-                 const double);
+                 const double,
+                 const bool);
 } // namespace Suture

@@ -71,6 +71,15 @@ namespace Suture
     flank_overlap(const dealii::Vector<double> &u) const;
 
     /**
+     * flank_overlap() on the half domain: the right flank is the mirror
+     * image of the left across x = @p x_mirror, so a left-flank node that
+     * moved past x_mirror by s lies 2 s inside the mirrored tissue.
+     */
+    double
+    mirror_overlap(const dealii::Vector<double> &u,
+                   const double                  x_mirror) const;
+
+    /**
      * Mirror symmetry about x = @p x_mirror: the largest
      * |u_x(p) + u_x(p')|, |u_y(p) - u_y(p')| (and z) over all nodes p and
      * their mirror images p', divided by max |u|; negative if the mesh is not

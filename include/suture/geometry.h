@@ -32,8 +32,10 @@ namespace Suture
     constexpr dealii::types::boundary_id right_flank = 7; ///< wound face
     constexpr dealii::types::boundary_id front       = 8; ///< z = 0 (3D)
     constexpr dealii::types::boundary_id back        = 9; ///< z = Lz (3D)
+    /** x = x_c below the apex: the symmetry line of the half domain */
+    constexpr dealii::types::boundary_id centre_line = 10;
     /** One past the largest id. */
-    constexpr unsigned int n_ids = 10;
+    constexpr unsigned int n_ids = 11;
 
     /** Human-readable name of an id ("bottom", "left flank", ...). */
     std::string
@@ -133,8 +135,22 @@ namespace Suture
                  dealii::Triangulation<2, 2> &triangulation);
 
   /**
-   * The mesh of a run: the coarse 2D mesh of the chosen route, extruded
-   * along z in 3D, globally refined as asked.
+   * Why the scene of @p parameters is not mirror-symmetric about x = x_c,
+   * empty when it is: the wound must be centred (x_c = L / 2) with equal
+   * half-openings, every stitch must tie mirror images, and the coarse
+   * mesh must map onto itself under the mirror with no cell across the
+   * centre line.  (The supports are symmetric by construction: both sides
+   * share one condition, and the law is homogeneous and isotropic.)
+   */
+  std::string
+  mirror_symmetry_defect(const Parameters::AllParameters &parameters);
+
+  /**
+   * The mesh of a run: the coarse 2D mesh of the chosen route (its half
+   * x <= x_c for 'Geometry/Domain = left_half', with the centre line
+   * below the apex as boundary id centre_line), extruded along z in 3D,
+   * globally refined as asked.  Throws InputError when a half domain is
+   * asked of a scene that is not mirror-symmetric.
    */
   template <int dim>
   void

@@ -14,7 +14,8 @@ namespace Suture
   /**
    * Run the full model (Newton, finite strain) and every reduction of
    * 'Model reductions/Reductions' on the scene into
-   * <Directory>/<Run name>/<full | small_strain | incremental>/, and write
+   * <Directory>/<Run name>/<full | small_strain | half_domain |
+   * incremental>/, and write
    * model_reductions.txt there: per reduction the relative error on every
    * stitch tension (to the largest), their sum, the strain energy and the
    * top-surface displacements, the wall-time ratio to the full model, and

@@ -7,6 +7,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <suture/equilibrium.h>
+#include <suture/linear_solver.h>
 #include <suture/parameters.h>
 
 #include <ostream>
@@ -20,23 +21,6 @@
  */
 namespace Suture
 {
-  /**
-   * The linear solver of every step, behind one call: sparse direct
-   * (UMFPACK) for now.
-   */
-  class LinearSolver
-  {
-  public:
-    /** Solve K x = b (x is overwritten). */
-    void
-    solve(const dealii::SparseMatrix<double> &K,
-          dealii::Vector<double>             &x,
-          const dealii::Vector<double>       &b);
-
-  private:
-    dealii::SparseDirectUMFPACK direct;
-  };
-
   /** A run that cannot go on: the message says where and why. */
   class SolveFailure : public std::runtime_error
   {
@@ -73,6 +57,8 @@ namespace Suture
     double assembly_time = 0, solve_time = 0;
     /** Newton updates shortened because the full one inverted elements */
     unsigned int backtracks = 0;
+    /** Newton updates shortened because the full one raised the residual */
+    unsigned int line_searches = 0;
 
     /** the out-of-balance force left at the end of the step */
     double

@@ -36,6 +36,15 @@ namespace Suture
       angles
     };
 
+    /** What part of the section is modelled. */
+    enum class Domain
+    {
+      /** the whole section */
+      full,
+      /** x <= x_c of a mirror-symmetric scene, mirrored across x = x_c */
+      left_half
+    };
+
     /**
      * Reference geometry of the tissue section: [0, L] x [0, H] minus a
      * V-shaped notch cut from the top surface, apex at (x_c, H - d).
@@ -54,6 +63,7 @@ namespace Suture
       double          left_flank_angle;
       double          right_flank_angle;
       double          wound_length;
+      Domain          domain;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -280,6 +290,40 @@ namespace Suture
       double       update_tolerance;
       unsigned int max_newton_iterations;
       unsigned int max_increment_cuts;
+      /** residual line search on Newton corrections, and its halvings */
+      bool         line_search       = false;
+      unsigned int line_search_steps = 6;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Which linear solver a Newton iteration uses. */
+    enum class LinearSolverType
+    {
+      /** direct below 'Direct solver limit' DoFs, AMG-CG above */
+      automatic,
+      /** sparse direct (UMFPACK) */
+      direct,
+      /** conjugate gradients with Trilinos ML algebraic multigrid */
+      amg_cg
+    };
+
+    /** The linear solves of the equilibrium iterations. */
+    struct LinearSolver
+    {
+      LinearSolverType type;
+      unsigned int     direct_limit;
+      /** hand ML the rotations too, not only the translations */
+      bool   rigid_body_modes;
+      double krylov_tolerance;
+      /** Eisenstat-Walker forcing terms instead of a fixed tolerance */
+      bool         eisenstat_walker;
+      unsigned int max_krylov_iterations;
+      /** rebuild the AMG hierarchy when iterations grow by this factor */
+      double rebuild_growth;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -443,6 +487,7 @@ namespace Suture
       Stitches           stitches;
       BoundaryConditions boundary_conditions;
       Solver             solver;
+      LinearSolver       linear_solver;
       Output             output;
       SequenceStudy      sequence_study;
       Verification       verification;

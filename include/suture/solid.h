@@ -181,6 +181,9 @@ namespace Suture
      * parents: its entries at supports and ties are the reactions. */
     dealii::Vector<double>
     condensed_force() const;
+    /** The strain energy of the whole section (twice the half domain's). */
+    double
+    section_energy() const;
     /** Reference position of the top corner of the left flank. */
     dealii::Point<dim>
     left_flank_corner() const;
@@ -220,6 +223,8 @@ namespace Suture
     const dealii::FESystem<dim>  fe;
     dealii::DoFHandler<dim>      dof_handler;
     const dealii::QGauss<dim>    quadrature;
+    /** 'Geometry/Domain = left_half': the mirrored half is modelled */
+    const bool half_domain;
     /** hanging nodes and supports, not closed (the stitches are added) */
     dealii::AffineConstraints<double> base_constraints;
     /** the hanging nodes alone (closed), to condense forces */

@@ -42,12 +42,14 @@ namespace Suture
    * Find, for every site k = 1..n, the vertices of boundary faces with id
    * left_flank / right_flank that sit at the site's (x, y).  Throws if a
    * site is not a vertex of its flank, or if the two flanks of a site carry
-   * different numbers of vertices.
+   * different numbers of vertices.  On the half domain
+   * (@p half_domain) the right flank is the mirror image and carries none.
    */
   template <int dim>
   std::vector<StitchSite>
   locate_stitch_sites(const dealii::Triangulation<dim> &triangulation,
-                      const VWound                     &geometry);
+                      const VWound                     &geometry,
+                      const bool                        half_domain = false);
 
   /**
    * When each stitch is pulled: the load parameter t runs over the
@@ -93,6 +95,12 @@ namespace Suture
    * 1 on one DoF when the partner is a node).  c ramps from its value when
    * the stitch is inserted to the reference gap X_R - X_L, at which the two
    * points coincide in the deformed configuration.
+   *
+   * On the half domain the partner is the node's own mirror image across
+   * x = x_c, whose x displacement is -u_dof: a mirrored line has no
+   * partner DoFs, its offset is 2 u_dof, and its constraint is
+   * u_dof = c / 2.  Offsets, gaps and targets mean what they mean on the
+   * whole section.
    */
   struct TieLine
   {
@@ -107,6 +115,8 @@ namespace Suture
     double reference_gap;
     /** u_dof - sum_j w_j u_j when the stitch was inserted [m] */
     double insertion_offset = 0;
+    /** the partner is the mirror image of the node (half domain) */
+    bool mirrored = false;
 
     /** u_dof - sum_j w_j u_j of the displacement @p u */
     double
@@ -120,7 +130,9 @@ namespace Suture
    * point at its reference height (and z) on the right flank.  The left
    * flank gets the constraints, so a line's DoF never appears as another
    * line's partner.  Throws if a site has no node or a partner lies off the
-   * mesh.
+   * mesh.  With @p half_domain the lines are mirrored ones of the x
+   * component alone: by symmetry the other components of a tie hold by
+   * themselves and carry no force.
    */
   template <int dim>
   std::vector<TieLine>
@@ -128,11 +140,13 @@ namespace Suture
                  const dealii::DoFHandler<dim>   &dof_handler,
                  const VWound                    &geometry,
                  const std::vector<unsigned int> &tied_sites,
-                 const double                     bite_width);
+                 const double                     bite_width,
+                 const bool                       half_domain = false);
 
   /**
    * Add the lines of the stitches with a non-zero factor to @p constraints:
-   * u_dof - sum_j w_j u_j = inhomogeneity(line).  Throws, naming the
+   * u_dof - sum_j w_j u_j = inhomogeneity(line) (2 u_dof = inhomogeneity
+   * for a mirrored line).  Throws, naming the
    * stitch and the node, if a DoF is already constrained (by a support or a
    * hanging node): a tie may not override another constraint.
    */

@@ -44,3 +44,26 @@ suture_input_test(study_surface_point ${_dir}/study_surface_point.prm
   "Refinement study/Surface points" "0.05" "outside the opening")
 suture_input_test(reductions_incremental ${_dir}/reductions_incremental.prm
   "Model reductions/Reductions" "'small_strain'" "Solution mode = newton")
+suture_input_test(half_domain_asymmetric ${_dir}/half_domain_asymmetric.prm
+  "Geometry/Domain" "left_half" "needs a mirror-symmetric scene"
+  "the flanks open by 0.003 m (left) and 0.007 m (right)")
+suture_input_test(youngs_zero ${_dir}/youngs_zero.prm
+  "Material/Young's modulus" "= 0" "must be > 0")
+suture_input_test(youngs_negative ${_dir}/youngs_negative.prm
+  "Young's modulus" "-1e6" "0...MAX_DOUBLE")
+suture_input_test(poisson_half ${_dir}/poisson_half.prm
+  "Material/Poisson's ratio" "0.5" "must lie in (-1, 0.5)")
+suture_input_test(poisson_minus_one ${_dir}/poisson_minus_one.prm
+  "Material/Poisson's ratio" "-1" "must lie in (-1, 0.5)")
+suture_input_test(stitch_out_of_range ${_dir}/stitch_out_of_range.prm
+  "Stitches/Custom order" "11" "site indices must lie in 1..10")
+suture_input_test(stitch_repeated ${_dir}/stitch_repeated.prm
+  "Stitches/Custom order" "2" "each site may be tied once only")
+suture_input_test(stitch_zero ${_dir}/stitch_zero.prm
+  "Custom order" "0, 1")
+suture_input_test(bite_too_wide ${_dir}/bite_too_wide.prm
+  "Stitches/Bite width" "0.002" "so that neighbouring bites do not overlap")
+suture_input_test(zero_width ${_dir}/zero_width.prm
+  "Geometry/Opening width" "0" "must be > 0")
+suture_input_test(malformed_geo ${_dir}/malformed_geo.prm
+  "Mesh/Gmsh geometry file" "malformed.geo" "gmsh cannot mesh it")

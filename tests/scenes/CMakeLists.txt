@@ -110,3 +110,49 @@ add_test(NAME scenes/refinement_study_checks
     16 0.4 1.5 0.005 0.25)
 set_tests_properties(scenes/refinement_study_checks PROPERTIES
   FIXTURES_REQUIRED scene_refinement_study)
+
+# The half-domain reduction (Model reductions = half_domain) on the bite
+# scene: the half run balances like the whole one once its stitch forces
+# count as external loads (support_balance), each tie's force on the left
+# flank and on its mirror image cancel (tie_balance), closed stitches sit on
+# the centre line and det F > 0; and its table agrees with the full run's
+# to solver tolerance (1e-8): the stitch forces, the energy (of the whole
+# section), the flank-corner displacement and the flank crossing.
+set_tests_properties(scenes/half_domain_bite.${SUTURE_BUILD_SUFFIX} PROPERTIES
+  FIXTURES_SETUP scene_half_domain_bite)
+suture_scene_run_dir(_half half_domain_bite)
+add_test(NAME scenes/half_domain_bite_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_half}/half_domain
+    "rows == 3" ${_equilibrium})
+add_test(NAME scenes/half_domain_bite_forces
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half}/full
+    ${_half}/half_domain 1e-8
+    tension_1 tension_2 tension_3 tension_4 tension_5 tension_6 tension_7)
+add_test(NAME scenes/half_domain_bite_energy
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half}/full
+    ${_half}/half_domain 1e-8 energy)
+add_test(NAME scenes/half_domain_bite_displacements
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half}/full
+    ${_half}/half_domain 1e-8 corner_ux corner_uy flank_overlap)
+set_tests_properties(scenes/half_domain_bite_checks
+  scenes/half_domain_bite_forces scenes/half_domain_bite_energy
+  scenes/half_domain_bite_displacements PROPERTIES
+  FIXTURES_REQUIRED scene_half_domain_bite)
+
+# AMG-CG with Eisenstat-Walker forcing against UMFPACK on the same scene.
+set_tests_properties(scenes/v_wound_amg.${SUTURE_BUILD_SUFFIX} PROPERTIES
+  FIXTURES_SETUP scene_v_wound_amg)
+suture_scene_run_dir(_amg v_wound_amg)
+add_test(NAME scenes/v_wound_amg_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half}/full
+    ${_amg} 1e-7
+    tension_1 tension_2 tension_3 tension_4 tension_5 tension_6 tension_7)
+add_test(NAME scenes/v_wound_amg_state
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half}/full
+    ${_amg} 1e-7 corner_ux corner_uy)
+add_test(NAME scenes/v_wound_amg_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_amg}
+    "rows == 3" ${_equilibrium})
+set_tests_properties(scenes/v_wound_amg_agrees scenes/v_wound_amg_state
+  scenes/v_wound_amg_checks PROPERTIES
+  FIXTURES_REQUIRED "scene_v_wound_amg;scene_half_domain_bite")

@@ -1,0 +1,130 @@
+#ifndef suture_linear_solver_h
+#define suture_linear_solver_h
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <suture/parameters.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+/**
+ * The linear solves of the equilibrium iterations: sparse direct (UMFPACK)
+ * or conjugate gradients preconditioned by Trilinos ML smoothed-aggregation
+ * AMG with the rigid-body modes of elasticity as its near null space.
+ */
+namespace Suture
+{
+  /**
+   * The near null space of elasticity on @p dof_handler: the dim
+   * translations and, with @p rotations, the rigid rotations (1 in 2D, 3 in
+   * 3D) about the centroid of the nodes, from their reference positions.
+   * Vector j holds mode j at every DoF.
+   */
+  template <int dim>
+  std::vector<dealii::Vector<double>>
+  rigid_body_modes(const dealii::Mapping<dim>    &mapping,
+                   const dealii::DoFHandler<dim> &dof_handler,
+                   const bool                     rotations);
+
+  /** What the linear solves of a run cost. */
+  struct LinearSolverStatistics
+  {
+    unsigned int solves = 0;
+    /** of those, direct */
+    unsigned int direct_solves     = 0;
+    unsigned int krylov_iterations = 0;
+    unsigned int amg_setups        = 0;
+    /** CG solves that did not converge and were repeated */
+    unsigned int fallbacks = 0;
+    /** wall time in AMG setups [s] */
+    double setup_time = 0;
+
+    /** CG iterations per iterative solve, 0 if there was none */
+    double
+    iterations_per_solve() const;
+  };
+
+  /**
+   * The linear solver of every step, behind one call.  Default-constructed
+   * it solves directly; configure() chooses by the parameters and the size
+   * of the space, and must be called again whenever the DoFs change.
+   */
+  class LinearSolver
+  {
+  public:
+    LinearSolver();
+    ~LinearSolver();
+
+    /**
+     * Choose the solver for @p dof_handler's space ('Type = auto': by its
+     * size) and, for AMG, compute the near null space.  Drops any AMG
+     * hierarchy of an earlier space.
+     */
+    template <int dim>
+    void
+    configure(const Parameters::LinearSolver &parameters,
+              const dealii::Mapping<dim>     &mapping,
+              const dealii::DoFHandler<dim>  &dof_handler);
+
+    /**
+     * Solve K x = b (x is overwritten), iteratively to @p relative_tolerance
+     * of |b| (0: the configured Krylov tolerance).  K must be symmetric
+     * positive definite for CG; a CG solve that fails is repeated on a fresh
+     * hierarchy, then directly.
+     */
+    void
+    solve(const dealii::SparseMatrix<double> &K,
+          dealii::Vector<double>             &x,
+          const dealii::Vector<double>       &b,
+          const double                        relative_tolerance = 0);
+
+    /** 'direct (UMFPACK)' or 'AMG-CG (ML, rigid-body modes)' */
+    std::string
+    name() const;
+
+    /** Whether the solves are iterative (and forcing terms apply). */
+    bool
+    iterative() const;
+
+    const LinearSolverStatistics &
+    statistics() const;
+
+    const Parameters::LinearSolver &
+    parameters() const;
+
+  private:
+    void
+    build_amg(const dealii::SparseMatrix<double> &K);
+    void
+    solve_directly(const dealii::SparseMatrix<double> &K,
+                   dealii::Vector<double>             &x,
+                   const dealii::Vector<double>       &b);
+
+    Parameters::LinearSolver settings{Parameters::LinearSolverType::direct,
+                                      0,
+                                      true,
+                                      1e-8,
+                                      false,
+                                      1000,
+                                      1.5};
+    bool                     use_amg = false;
+    unsigned int             dim     = 2;
+    std::vector<dealii::Vector<double>> modes;
+    dealii::SparseDirectUMFPACK         direct;
+    /** the ML hierarchy and the matrix it was built on (Trilinos types) */
+    struct Amg;
+    std::unique_ptr<Amg> amg;
+    /** CG iterations of the first solve after the last AMG setup */
+    unsigned int           iterations_after_setup = 0;
+    bool                   first_after_setup      = true;
+    LinearSolverStatistics stats;
+  };
+} // namespace Suture
+
+#endif

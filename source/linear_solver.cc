@@ -1,0 +1,253 @@
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe.h>
+#include <deal.II/lac/precondition.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <suture/linear_solver.h>
+
+DEAL_II_DISABLE_EXTRA_DIAGNOSTICS
+#include <Epetra_Map.h>
+#include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
+DEAL_II_ENABLE_EXTRA_DIAGNOSTICS
+
+#include <algorithm>
+#include <cmath>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** eps_ijk for i, j, k in 0..2 */
+    double
+    levi_civita(const unsigned int i,
+                const unsigned int j,
+                const unsigned int k)
+    {
+      if (i == j || j == k || i == k)
+        return 0;
+      return (j + 3 - i) % 3 == 1 ? 1.0 : -1.0;
+    }
+  } // namespace
+
+  template <int dim>
+  std::vector<Vector<double>>
+  rigid_body_modes(const Mapping<dim>    &mapping,
+                   const DoFHandler<dim> &dof_handler,
+                   const bool             rotations)
+  {
+    const unsigned int      n = dof_handler.n_dofs();
+    std::vector<Point<dim>> X(n);
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+    // the component of every DoF
+    std::vector<unsigned int> component(n);
+    {
+      const FiniteElement<dim>            &fe = dof_handler.get_fe();
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            component[dofs[i]] = fe.system_to_component_index(i).first;
+        }
+    }
+    Point<dim> centroid;
+    for (const Point<dim> &p : X)
+      centroid += p / double(n);
+
+    const unsigned int n_rotations = rotations ? (dim == 2 ? 1 : 3) : 0;
+    std::vector<Vector<double>> out(dim + n_rotations, Vector<double>(n));
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const unsigned int   c = component[i];
+        const Tensor<1, dim> x = X[i] - centroid;
+        out[c][i]              = 1;
+        if (n_rotations == 0)
+          continue;
+        // rotation r about axis a (z alone in 2D): e_a x x, whose
+        // component c is eps_cab x_b
+        for (unsigned int r = 0; r < n_rotations; ++r)
+          {
+            const unsigned int a = dim == 2 ? 2 : r;
+            double             v = 0;
+            for (unsigned int b = 0; b < dim; ++b)
+              v += levi_civita(c, a, b) * x[b];
+            out[dim + r][i] = v;
+          }
+      }
+    return out;
+  }
+
+  double
+  LinearSolverStatistics::iterations_per_solve() const
+  {
+    const unsigned int iterative = solves - direct_solves;
+    return iterative > 0 ? double(krylov_iterations) / iterative : 0.0;
+  }
+
+  struct LinearSolver::Amg
+  {
+    TrilinosWrappers::SparseMatrix      matrix;
+    TrilinosWrappers::PreconditionAMG   preconditioner;
+    std::unique_ptr<Epetra_MultiVector> null_space;
+  };
+
+  LinearSolver::LinearSolver() = default;
+
+  LinearSolver::~LinearSolver() = default;
+
+  template <int spacedim>
+  void
+  LinearSolver::configure(const Parameters::LinearSolver &parameters,
+                          const Mapping<spacedim>        &mapping,
+                          const DoFHandler<spacedim>     &dof_handler)
+  {
+    settings = parameters;
+    dim      = spacedim;
+    use_amg  = parameters.type == Parameters::LinearSolverType::amg_cg ||
+              (parameters.type == Parameters::LinearSolverType::automatic &&
+               dof_handler.n_dofs() > parameters.direct_limit);
+    amg.reset();
+    modes.clear();
+    if (use_amg)
+      modes =
+        rigid_body_modes(mapping, dof_handler, parameters.rigid_body_modes);
+  }
+
+  void
+  LinearSolver::build_amg(const SparseMatrix<double> &K)
+  {
+    Timer t;
+    amg = std::make_unique<Amg>();
+    amg->matrix.reinit(K);
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = true;
+    data.higher_order_elements = true;
+    data.smoother_sweeps       = 2;
+    data.aggregation_threshold = 0.02;
+    Teuchos::ParameterList              list;
+    std::unique_ptr<Epetra_MultiVector> unused;
+    data.set_parameters(list, unused, amg->matrix);
+
+    // the near null space, laid out as ML reads it (one contiguous column
+    // per mode over the matrix's rows)
+    const Epetra_Map &map = amg->matrix.trilinos_matrix().OperatorDomainMap();
+    amg->null_space =
+      std::make_unique<Epetra_MultiVector>(map, int(modes.size()));
+    for (unsigned int m = 0; m < modes.size(); ++m)
+      for (int row = 0; row < map.NumMyElements(); ++row)
+        (*amg->null_space)[m][row] = modes[m][map.GID(row)];
+    list.set("null space: type", "pre-computed");
+    list.set("null space: dimension", amg->null_space->NumVectors());
+    list.set("null space: vectors", amg->null_space->Values());
+    amg->preconditioner.initialize(amg->matrix, list);
+    first_after_setup = true;
+    ++stats.amg_setups;
+    stats.setup_time += t.wall_time();
+  }
+
+  void
+  LinearSolver::solve_directly(const SparseMatrix<double> &K,
+                               Vector<double>             &x,
+                               const Vector<double>       &b)
+  {
+    direct.initialize(K);
+    direct.vmult(x, b);
+    ++stats.direct_solves;
+  }
+
+  void
+  LinearSolver::solve(const SparseMatrix<double> &K,
+                      Vector<double>             &x,
+                      const Vector<double>       &b,
+                      const double                relative_tolerance)
+  {
+    ++stats.solves;
+    if (!use_amg)
+      {
+        solve_directly(K, x, b);
+        return;
+      }
+    const double tolerance =
+      (relative_tolerance > 0 ? relative_tolerance :
+                                settings.krylov_tolerance) *
+      b.l2_norm();
+    for (unsigned int attempt = 0; attempt < 2; ++attempt)
+      {
+        if (!amg || attempt > 0)
+          build_amg(K);
+        SolverControl control(settings.max_krylov_iterations, tolerance);
+        SolverCG<Vector<double>> cg(control);
+        x = 0;
+        try
+          {
+            cg.solve(K, x, b, amg->preconditioner);
+          }
+        catch (const SolverControl::NoConvergence &)
+          {
+            stats.krylov_iterations += control.last_step();
+            ++stats.fallbacks;
+            continue;
+          }
+        stats.krylov_iterations += control.last_step();
+        if (first_after_setup)
+          {
+            iterations_after_setup = std::max(1u, control.last_step());
+            first_after_setup      = false;
+          }
+        else if (control.last_step() >
+                 settings.rebuild_growth * iterations_after_setup)
+          amg.reset(); // the next solve builds a fresh hierarchy
+        return;
+      }
+    // CG failed twice (e.g. an indefinite tangent): solve directly
+    solve_directly(K, x, b);
+  }
+
+  std::string
+  LinearSolver::name() const
+  {
+    if (!use_amg)
+      return "direct (UMFPACK)";
+    return std::string("AMG-CG (ML, ") +
+           (settings.rigid_body_modes ? "rigid-body modes" : "translations") +
+           ")";
+  }
+
+  bool
+  LinearSolver::iterative() const
+  {
+    return use_amg;
+  }
+
+  const LinearSolverStatistics &
+  LinearSolver::statistics() const
+  {
+    return stats;
+  }
+
+  const Parameters::LinearSolver &
+  LinearSolver::parameters() const
+  {
+    return settings;
+  }
+
+  template std::vector<Vector<double>>
+  rigid_body_modes(const Mapping<2> &, const DoFHandler<2> &, const bool);
+  template std::vector<Vector<double>>
+  rigid_body_modes(const Mapping<3> &, const DoFHandler<3> &, const bool);
+  template void
+  LinearSolver::configure(const Parameters::LinearSolver &,
+                          const Mapping<2> &,
+                          const DoFHandler<2> &);
+  template void
+  LinearSolver::configure(const Parameters::LinearSolver &,
+                          const Mapping<3> &,
+                          const DoFHandler<3> &);
+} // namespace Suture

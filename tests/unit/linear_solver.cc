@@ -1,0 +1,191 @@
+// The linear solvers of the equilibrium iterations.
+//  - The near null space handed to ML: the tangent of the unloaded body
+//    (no supports) annihilates every rigid-body mode, K r = 0 to round-off
+//    (|K r|_inf <= 1e-12 |K|_inf |r|_inf), for the translations and the
+//    rotations (1 in 2D, 3 in 3D), Q1 and Q2; a field that is not rigid
+//    (a simple shear) is not annihilated, so the check can fail.
+//  - AMG-CG (ML with those modes) solves a supported, stretched plate to
+//    the same displacement as UMFPACK (relative difference <= 1e-8 at a
+//    Krylov tolerance of 1e-12), with translations alone too, and 'auto'
+//    picks the direct solver below its DoF limit and AMG above.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <suture/equilibrium.h>
+#include <suture/linear_solver.h>
+#include <suture/material.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "common.h"
+
+using namespace dealii;
+using namespace Suture;
+using suture_tests::yes;
+
+namespace
+{
+  template <int dim>
+  std::unique_ptr<Material<dim>>
+  neo_hookean()
+  {
+    Parameters::Material p;
+    p.law            = Parameters::ConstitutiveLaw::neo_hookean;
+    p.youngs_modulus = 1e6;
+    p.poissons_ratio = 0.4;
+    p.plane_model    = Parameters::PlaneModel::plane_strain;
+    return create_material<dim>(p);
+  }
+
+  template <int dim>
+  struct Plate
+  {
+    Triangulation<dim>             tria;
+    FESystem<dim>                  fe;
+    DoFHandler<dim>                dof_handler;
+    QGauss<dim>                    quadrature;
+    std::unique_ptr<Material<dim>> material = neo_hookean<dim>();
+
+    Plate(const unsigned int degree, const std::vector<unsigned int> &cells)
+      : fe(FE_Q<dim>(degree), dim)
+      , quadrature(degree + 1)
+    {
+      Point<dim> corner;
+      for (unsigned int d = 0; d < dim; ++d)
+        corner[d] = d == 0 ? 2.0 : 1.0;
+      GridGenerator::subdivided_hyper_rectangle(
+        tria, cells, Point<dim>(), corner, true);
+      dof_handler.reinit(tria);
+      dof_handler.distribute_dofs(fe);
+    }
+
+    /** the tangent at u = 0 under @p constraints (and their rhs) */
+    std::unique_ptr<EquilibriumSystem<dim>>
+    system(const AffineConstraints<double> &constraints) const
+    {
+      auto s = std::make_unique<EquilibriumSystem<dim>>(dof_handler,
+                                                        quadrature,
+                                                        *material);
+      s->reinit(constraints);
+      Vector<double> u(dof_handler.n_dofs());
+      s->assemble(u, constraints, true, true);
+      return s;
+    }
+  };
+
+  template <int dim>
+  void
+  check_null_space(const unsigned int degree)
+  {
+    Plate<dim>                plate(degree, std::vector<unsigned int>(dim, 2));
+    AffineConstraints<double> none;
+    none.close();
+    const auto s = plate.system(none);
+    const auto modes =
+      rigid_body_modes(MappingQ1<dim>(), plate.dof_handler, true);
+    const auto    &K   = s->tangent;
+    bool           all = modes.size() == (dim == 2 ? 3u : 6u);
+    Vector<double> Kr(plate.dof_handler.n_dofs());
+    for (const auto &r : modes)
+      {
+        K.vmult(Kr, r);
+        all =
+          all && Kr.linfty_norm() <= 1e-12 * K.linfty_norm() * r.linfty_norm();
+      }
+    // a simple shear u_x = y is a deformation: K does not annihilate it
+    const auto x_and_y =
+      rigid_body_modes(MappingQ1<dim>(), plate.dof_handler, false);
+    std::vector<Point<dim>> X(plate.dof_handler.n_dofs());
+    DoFTools::map_dofs_to_support_points(MappingQ1<dim>(),
+                                         plate.dof_handler,
+                                         X);
+    Vector<double> shear(plate.dof_handler.n_dofs());
+    for (unsigned int i = 0; i < shear.size(); ++i)
+      shear[i] = x_and_y[0][i] * X[i][1];
+    K.vmult(Kr, shear);
+    const bool shear_seen =
+      Kr.linfty_norm() > 1e-3 * K.linfty_norm() * shear.linfty_norm();
+    std::cout << dim << "D Q" << degree << ": " << modes.size()
+              << " rigid-body modes, K r = 0 to round-off: " << yes(all)
+              << "; a shear is not annihilated: " << yes(shear_seen)
+              << std::endl;
+  }
+
+  void
+  check_amg(const unsigned int degree, const bool rotations)
+  {
+    Plate<2> plate(degree, {32, 16});
+    // left clamped, right pulled by 0.01 along x
+    AffineConstraints<double> c;
+    VectorTools::interpolate_boundary_values(
+      MappingQ1<2>(), plate.dof_handler, 0, Functions::ZeroFunction<2>(2), c);
+    VectorTools::interpolate_boundary_values(MappingQ1<2>(),
+                                             plate.dof_handler,
+                                             1,
+                                             Functions::ConstantFunction<2>(
+                                               std::vector<double>{0.01, 0.0}),
+                                             c);
+    c.close();
+    const auto s = plate.system(c);
+
+    Vector<double> direct(s->rhs.size()), iterative(s->rhs.size());
+    LinearSolver   umfpack;
+    umfpack.solve(s->tangent, direct, s->rhs);
+
+    Parameters::LinearSolver p;
+    p.type                  = Parameters::LinearSolverType::amg_cg;
+    p.direct_limit          = 0;
+    p.rigid_body_modes      = rotations;
+    p.krylov_tolerance      = 1e-12;
+    p.eisenstat_walker      = false;
+    p.max_krylov_iterations = 1000;
+    p.rebuild_growth        = 1.5;
+    LinearSolver amg;
+    amg.configure(p, MappingQ1<2>(), plate.dof_handler);
+    amg.solve(s->tangent, iterative, s->rhs);
+    Vector<double> d = iterative;
+    d -= direct;
+    const auto &st = amg.statistics();
+    std::cout << "AMG-CG, Q" << degree << ", "
+              << (rotations ? "rigid-body modes" : "translations") << ", "
+              << s->rhs.size() << " DoFs: iterative "
+              << yes(amg.iterative() && st.direct_solves == 0 &&
+                     st.fallbacks == 0)
+              << ", agrees with UMFPACK to 1e-8: "
+              << yes(d.l2_norm() <= 1e-8 * direct.l2_norm()) << std::endl;
+
+    // 'auto' below and above its limit
+    p.type         = Parameters::LinearSolverType::automatic;
+    p.direct_limit = s->rhs.size();
+    amg.configure(p, MappingQ1<2>(), plate.dof_handler);
+    const bool below = !amg.iterative();
+    p.direct_limit   = s->rhs.size() - 1;
+    amg.configure(p, MappingQ1<2>(), plate.dof_handler);
+    std::cout << "  auto: direct at the limit " << yes(below)
+              << ", AMG above it " << yes(amg.iterative()) << std::endl;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  for (const unsigned int degree : {1u, 2u})
+    {
+      check_null_space<2>(degree);
+      check_null_space<3>(degree);
+    }
+  for (const unsigned int degree : {1u, 2u})
+    for (const bool rotations : {true, false})
+      check_amg(degree, rotations);
+}
