@@ -51,6 +51,21 @@ namespace Suture
   {}
 
   template <int dim>
+  std::string
+  Solid<dim>::material_diagnosis(const StepReport &report) const
+  {
+    if (material->name() != "st_venant_kirchhoff" ||
+        !(report.state.min_stretch < 0.7))
+      return "";
+    std::ostringstream m;
+    m << " The smallest principal stretch reached " << report.state.min_stretch
+      << ": St. Venant-Kirchhoff softens in compression (its stress peaks at "
+         "a stretch of 1/sqrt(3) = 0.577), so this is likely the material, "
+         "not the solver; 'Constitutive law = neo_hookean' stays stable.";
+    return m.str();
+  }
+
+  template <int dim>
   double
   Solid<dim>::section_energy() const
   {
@@ -370,11 +385,11 @@ namespace Suture
           return;
         solution = saved;
         if (depth >= parameters.solver.max_increment_cuts)
-          throw SolveFailure("re-equilibration after mesh refinement at "
-                             "load " +
-                             std::to_string(t) + " failed after " +
-                             std::to_string(depth) +
-                             " cuts: " + report.failure);
+          throw SolveFailure(
+            "re-equilibration after mesh refinement at "
+            "load " +
+            std::to_string(t) + " failed after " + std::to_string(depth) +
+            " cuts: " + report.failure + "." + material_diagnosis(report));
         ++increment_cuts;
         pcout << "  re-equilibration after refinement: " << report.failure
               << "; halving the closure step " << a << " .. " << b << std::endl;
@@ -441,14 +456,7 @@ namespace Suture
           << increment - 1 << " converged and are "
           << "written" << (run_directory.empty() ? "" : " in ") << run_directory
           << ".";
-        if (material->name() == "st_venant_kirchhoff" &&
-            report.state.min_stretch < 0.7)
-          m << " The smallest principal stretch reached "
-            << report.state.min_stretch
-            << ": St. Venant-Kirchhoff softens in compression (its stress "
-               "peaks at a stretch of 1/sqrt(3) = 0.577), so this is likely "
-               "the material, not the solver; 'Constitutive law = "
-               "neo_hookean' stays stable.";
+        m << material_diagnosis(report);
         throw SolveFailure(m.str());
       }
     ++increment_cuts;

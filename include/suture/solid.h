@@ -181,6 +181,12 @@ namespace Suture
      * parents: its entries at supports and ties are the reactions. */
     dealii::Vector<double>
     condensed_force() const;
+    /**
+     * Why a failed step likely failed, when the evidence points at the
+     * material (St. Venant-Kirchhoff below a stretch of 0.7), else empty.
+     */
+    std::string
+    material_diagnosis(const StepReport &report) const;
     /** The strain energy of the whole section (twice the half domain's). */
     double
     section_energy() const;
