@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace Suture
@@ -159,19 +160,27 @@ namespace Suture
       return alpha;
     };
 
-    // A correction that made the residual grow is shortened: its free part
+    // Energy line search on a Newton correction.  With the constraints of
+    // a correction homogeneous, the strain energy W is the merit function
+    // of the step and the Newton direction a descent direction (slope
+    // dW/dalpha = -rhs . du < 0 for a positive definite tangent).  A
+    // correction with W(1) > W(0) + 1e-4 slope is shortened: its free part
     // scaled by 1/2, 1/4, ... (at most 'Line search steps' times, the
-    // constraints recomputed) until the residual falls below
-    // (1 - 1e-4 alpha) of its value before the update (Armijo on |r|); the
-    // shortest is kept if none does, the best one of those tried if it is
-    // smaller than the full step's.
-    const auto line_search = [&](const double r_before) {
-      const double r_full = system.rhs.l2_norm();
-      if (!(r_full > r_before) && std::isfinite(r_full))
+    // constraints recomputed) until the Armijo condition holds; if none
+    // does, the lowest-energy trial is kept.
+    double     energy_before = 0, slope = 0;
+    const auto line_search = [&]() {
+      const double w_full     = report.state.energy;
+      const double sufficient = 1e-4 * slope;
+      // below round-off of the energy the comparison means nothing
+      if (!(slope < -1e-12 * std::abs(energy_before)) ||
+          w_full <= energy_before + sufficient)
         return;
       Vector<double> trial(u.size()), best(u.size());
-      double         alpha = 1, best_alpha = 1, best_r = r_full;
+      double         alpha = 1, best_alpha = 1, best_w = w_full;
       bool           best_is_last = true;
+      if (report.state.inverted())
+        best_w = std::numeric_limits<double>::infinity();
       for (unsigned int k = 0; k < parameters.line_search_steps; ++k)
         {
           alpha *= 0.5;
@@ -181,27 +190,23 @@ namespace Suture
           u = u_before;
           u += trial;
           assemble(correction_constraints, true, true);
-          const double r = system.rhs.l2_norm();
+          const double w = report.state.energy;
           best_is_last   = false;
-          if (!report.state.inverted() && std::isfinite(r) &&
-              !(r >= best_r && std::isfinite(best_r)))
+          if (!report.state.inverted() && std::isfinite(w) && w < best_w)
             {
-              best_r       = r;
+              best_w       = w;
               best_alpha   = alpha;
               best         = trial;
               best_is_last = true;
             }
-          if (best_is_last && r <= (1 - 1e-4 * alpha) * r_before)
+          if (best_is_last && w <= energy_before + alpha * sufficient)
             break;
         }
+      u = u_before;
       if (best_alpha == 1)
-        {
-          u = u_before;
-          u += du;
-        }
+        u += du;
       else
         {
-          u = u_before;
           u += best;
           report.updates.back() = best.l2_norm();
         }
@@ -209,10 +214,9 @@ namespace Suture
         assemble(correction_constraints, true, true);
       ++report.line_searches;
       if (log != nullptr)
-        *log << "    update " << report.iterations << " raised the residual to "
-             << std::setprecision(3) << r_full << " from " << r_before
-             << ": line search kept " << best_alpha << " of it (residual "
-             << best_r << ")" << std::endl;
+        *log << "    update " << report.iterations << " raised the energy by "
+             << std::setprecision(3) << w_full - energy_before
+             << ": line search kept " << best_alpha << " of it" << std::endl;
     };
 
     // The step's prescribed increments, on the tangent at the converged
@@ -234,9 +238,8 @@ namespace Suture
             *log << "    update " << report.iterations
                  << " inverted elements: backtracked to " << alpha << " of it"
                  << std::endl;
-        if (newton && parameters.line_search && !report.residuals.empty() &&
-            !report.state.inverted())
-          line_search(report.residuals.back());
+        if (newton && parameters.line_search && !report.residuals.empty())
+          line_search();
         report.reaction_norm = reaction_norm(system.internal_force,
                                              correction_constraints,
                                              reaction_dofs);
@@ -299,11 +302,14 @@ namespace Suture
             return report;
           }
 
+        energy_before = report.state.energy;
         solve_and_update(correction_constraints,
                          forcing_term(linear_solver,
                                       report.residuals,
                                       parameters.residual_tolerance_relative *
                                         report.reaction_norm));
+        // rhs = -dW/du on the free DoFs (zero on the constrained ones)
+        slope = -(system.rhs * du);
       }
   }
 

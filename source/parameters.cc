@@ -760,10 +760,14 @@ namespace Suture
         prm.declare_entry("Line search",
                           "false",
                           Patterns::Bool(),
-                          "Shorten a Newton correction that raises the "
-                          "out-of-balance force: halve its free part until "
-                          "|r| falls below (1 - 1e-4 alpha) |r| before it "
-                          "(the prescribed stitch increments stay whole).");
+                          "Energy line search on the Newton corrections: a "
+                          "correction that raises the strain energy above "
+                          "the Armijo bound W0 + 1e-4 alpha dW/dalpha is "
+                          "halved until it does not (the prescribed stitch "
+                          "increments stay whole). Off by default: it slows "
+                          "the stitch scenes, whose full Newton steps raise "
+                          "the energy transiently and still converge (see "
+                          "the README).");
         prm.declare_entry("Line search steps",
                           "6",
                           Patterns::Integer(1, 30),
@@ -997,7 +1001,7 @@ namespace Suture
           "preconditioned by Trilinos ML smoothed-aggregation AMG. 'auto': "
           "direct up to 'Direct solver limit' DoFs, amg_cg above.");
         prm.declare_entry("Direct solver limit",
-                          "100000",
+                          "150000",
                           Patterns::Integer(0),
                           "Largest number of DoFs 'Type = auto' solves "
                           "directly (see the README for the measured "

@@ -57,7 +57,7 @@ namespace Suture
     double assembly_time = 0, solve_time = 0;
     /** Newton updates shortened because the full one inverted elements */
     unsigned int backtracks = 0;
-    /** Newton updates shortened because the full one raised the residual */
+    /** Newton corrections shortened by the energy line search */
     unsigned int line_searches = 0;
 
     /** the out-of-balance force left at the end of the step */

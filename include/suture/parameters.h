@@ -290,7 +290,7 @@ namespace Suture
       double       update_tolerance;
       unsigned int max_newton_iterations;
       unsigned int max_increment_cuts;
-      /** residual line search on Newton corrections, and its halvings */
+      /** energy line search on Newton corrections, and its halvings */
       bool         line_search       = false;
       unsigned int line_search_steps = 6;
 
