@@ -102,14 +102,13 @@ namespace Suture
 
   LinearSolver::~LinearSolver() = default;
 
-  template <int spacedim>
+  template <int dim>
   void
   LinearSolver::configure(const Parameters::LinearSolver &parameters,
-                          const Mapping<spacedim>        &mapping,
-                          const DoFHandler<spacedim>     &dof_handler)
+                          const Mapping<dim>             &mapping,
+                          const DoFHandler<dim>          &dof_handler)
   {
     settings = parameters;
-    dim      = spacedim;
     use_amg  = parameters.type == Parameters::LinearSolverType::amg_cg ||
               (parameters.type == Parameters::LinearSolverType::automatic &&
                dof_handler.n_dofs() > parameters.direct_limit);

@@ -137,21 +137,26 @@ namespace Suture
       report.updates.push_back(du.l2_norm());
       ++report.iterations;
     };
-    // Shorten the last update until no quadrature point is inverted: its
-    // free part scaled by 1/2, 1/4, ..., the constrained DoFs recomputed
-    // (so prescribed increments stay whole).  Returns the factor, or 0.
+    // u = u_before + the last update with its free part scaled by alpha,
+    // the constrained DoFs recomputed (so prescribed increments stay
+    // whole), assembled; the shortened update is left in `trial`
+    Vector<double> trial(u.size());
+    const auto     shorten = [&](const double alpha, const bool with_tangent) {
+      trial = du;
+      trial *= alpha;
+      du_constraints->distribute(trial);
+      u = u_before;
+      u += trial;
+      assemble(correction_constraints, with_tangent, true);
+    };
+    // Shorten the last update until no quadrature point is inverted: by
+    // 1/2, 1/4, ...  Returns the factor, or 0.
     const auto backtrack = [&](const bool with_tangent) {
-      Vector<double> trial(u.size());
-      double         alpha = 1;
+      double alpha = 1;
       for (unsigned int k = 0; k < 10 && report.state.inverted(); ++k)
         {
           alpha *= 0.5;
-          trial = du;
-          trial *= alpha;
-          du_constraints->distribute(trial);
-          u = u_before;
-          u += trial;
-          assemble(correction_constraints, with_tangent, true);
+          shorten(alpha, with_tangent);
         }
       if (report.state.inverted())
         return 0.0;
@@ -176,7 +181,7 @@ namespace Suture
       if (!(slope < -1e-12 * std::abs(energy_before)) ||
           w_full <= energy_before + sufficient)
         return;
-      Vector<double> trial(u.size()), best(u.size());
+      Vector<double> best(u.size());
       double         alpha = 1, best_alpha = 1, best_w = w_full;
       bool           best_is_last = true;
       if (report.state.inverted())
@@ -184,12 +189,7 @@ namespace Suture
       for (unsigned int k = 0; k < parameters.line_search_steps; ++k)
         {
           alpha *= 0.5;
-          trial = du;
-          trial *= alpha;
-          du_constraints->distribute(trial);
-          u = u_before;
-          u += trial;
-          assemble(correction_constraints, true, true);
+          shorten(alpha, true);
           const double w = report.state.energy;
           best_is_last   = false;
           if (!report.state.inverted() && std::isfinite(w) && w < best_w)

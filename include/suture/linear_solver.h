@@ -106,15 +106,9 @@ namespace Suture
                    dealii::Vector<double>             &x,
                    const dealii::Vector<double>       &b);
 
-    Parameters::LinearSolver settings{Parameters::LinearSolverType::direct,
-                                      0,
-                                      true,
-                                      1e-8,
-                                      false,
-                                      1000,
-                                      1.5};
-    bool                     use_amg = false;
-    unsigned int             dim     = 2;
+    /** until configure(): the defaults, solving directly (use_amg) */
+    Parameters::LinearSolver            settings;
+    bool                                use_amg = false;
     std::vector<dealii::Vector<double>> modes;
     dealii::SparseDirectUMFPACK         direct;
     /** the ML hierarchy and the matrix it was built on (Trilinos types) */

@@ -314,16 +314,16 @@ namespace Suture
     /** The linear solves of the equilibrium iterations. */
     struct LinearSolver
     {
-      LinearSolverType type;
-      unsigned int     direct_limit;
+      LinearSolverType type         = LinearSolverType::automatic;
+      unsigned int     direct_limit = 150000;
       /** hand ML the rotations too, not only the translations */
-      bool   rigid_body_modes;
-      double krylov_tolerance;
+      bool   rigid_body_modes = true;
+      double krylov_tolerance = 1e-8;
       /** Eisenstat-Walker forcing terms instead of a fixed tolerance */
-      bool         eisenstat_walker;
-      unsigned int max_krylov_iterations;
+      bool         eisenstat_walker      = false;
+      unsigned int max_krylov_iterations = 1000;
       /** rebuild the AMG hierarchy when iterations grow by this factor */
-      double rebuild_growth;
+      double rebuild_growth = 1.5;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
