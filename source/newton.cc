@@ -301,6 +301,18 @@ namespace Suture
             report.failure = "Newton diverges (residual grew by 1e3)";
             return report;
           }
+        // Newton converges quadratically near a solution; a residual that
+        // has not halved in 8 iterations is not approaching one
+        constexpr unsigned int window = 8;
+        if (const std::size_t n = report.residuals.size();
+            n > window && r > floor &&
+            r > 0.5 * report.residuals[n - 1 - window])
+          {
+            report.failure =
+              "Newton stagnates (the residual did not halve in " +
+              std::to_string(window) + " iterations)";
+            return report;
+          }
 
         energy_before = report.state.energy;
         solve_and_update(correction_constraints,

@@ -776,11 +776,29 @@ namespace Suture
         prm.declare_entry("Max increment cuts",
                           "4",
                           Patterns::Integer(0, 20),
-                          "When Newton fails (no convergence, or det F <= 0 "
-                          "at a quadrature point), the load step is halved "
-                          "and retried, at most this many times in a row; "
-                          "then the run stops with a message, keeping every "
-                          "converged increment.");
+                          "When Newton fails (no convergence, divergence, "
+                          "stagnation, det F <= 0 at a quadrature point, or "
+                          "a stretch below 'Min admissible stretch'), the "
+                          "load step is halved and retried, at most this "
+                          "many times in a row; then the run stops with a "
+                          "message, keeping every converged increment.");
+        prm.declare_entry("Easy step iterations",
+                          "5",
+                          Patterns::Integer(0, 100),
+                          "After a cut, a sub-step that converged in at most "
+                          "this many linear solves (the predictor included) "
+                          "doubles the next sub-step, up to the whole "
+                          "increment; 0 keeps the cut size.");
+        prm.declare_entry("Min admissible stretch",
+                          "0",
+                          Patterns::Double(0, 1),
+                          "A converged state whose smallest principal "
+                          "stretch lies below this is rejected and the load "
+                          "step cut, as if Newton had failed. 0: only det F "
+                          "<= 0 is rejected. For St. Venant-Kirchhoff, whose "
+                          "uniaxial stress peaks at a stretch of 1/sqrt(3) = "
+                          "0.577, 0.6 keeps the run off the softening "
+                          "branch.");
       }
       prm.leave_subsection();
     }
@@ -796,11 +814,13 @@ namespace Suture
           prm.get_double("Relative residual tolerance");
         residual_tolerance_absolute =
           prm.get_double("Absolute residual tolerance");
-        update_tolerance      = prm.get_double("Update tolerance");
-        max_newton_iterations = prm.get_integer("Max Newton iterations");
-        max_increment_cuts    = prm.get_integer("Max increment cuts");
-        line_search           = prm.get_bool("Line search");
-        line_search_steps     = prm.get_integer("Line search steps");
+        update_tolerance       = prm.get_double("Update tolerance");
+        max_newton_iterations  = prm.get_integer("Max Newton iterations");
+        max_increment_cuts     = prm.get_integer("Max increment cuts");
+        easy_step_iterations   = prm.get_integer("Easy step iterations");
+        min_admissible_stretch = prm.get_double("Min admissible stretch");
+        line_search            = prm.get_bool("Line search");
+        line_search_steps      = prm.get_integer("Line search steps");
       }
       prm.leave_subsection();
     }

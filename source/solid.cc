@@ -366,8 +366,11 @@ namespace Suture
     AffineConstraints<double> unused, correction;
     make_step_constraints(t, t, unused, correction);
 
-    std::function<void(double, double, unsigned int)> close =
-      [&](const double a, const double b, const unsigned int depth) {
+    march(
+      0,
+      1,
+      "re-equilibration after refinement",
+      [&](const double a, const double b) {
         AffineConstraints<double> step;
         step.copy_from(base_constraints);
         add_tie_constraints(
@@ -379,24 +382,19 @@ namespace Suture
           },
           step);
         step.close();
-        const Vector<double> saved  = solution;
-        const StepReport     report = solve_step(step, correction);
-        if (report.converged)
-          return;
-        solution = saved;
-        if (depth >= parameters.solver.max_increment_cuts)
-          throw SolveFailure(
-            "re-equilibration after mesh refinement at "
-            "load " +
-            std::to_string(t) + " failed after " + std::to_string(depth) +
-            " cuts: " + report.failure + "." + material_diagnosis(report));
-        ++increment_cuts;
-        pcout << "  re-equilibration after refinement: " << report.failure
-              << "; halving the closure step " << a << " .. " << b << std::endl;
-        close(a, 0.5 * (a + b), depth + 1);
-        close(0.5 * (a + b), b, depth + 1);
-      };
-    close(0, 1, 0);
+        return solve_step(step, correction);
+      },
+      [&](const StepReport  &report,
+          const double       a,
+          const double       b,
+          const unsigned int cuts) {
+        std::ostringstream m;
+        m << "re-equilibration after mesh refinement at load " << t
+          << " failed on the closure step " << a << " .. " << b << " after "
+          << cuts << " cuts: " << report.failure << "."
+          << material_diagnosis(report);
+        throw SolveFailure(m.str());
+      });
   }
 
   template <int dim>
@@ -418,6 +416,16 @@ namespace Suture
                                log,
                                &reaction_dofs);
     }
+    const double min_stretch = parameters.solver.min_admissible_stretch;
+    if (report.converged && report.state.min_stretch < min_stretch)
+      {
+        std::ostringstream m;
+        m << "the smallest principal stretch reached "
+          << report.state.min_stretch
+          << ", below 'Min admissible stretch' = " << min_stretch;
+        report.converged = false;
+        report.failure   = m.str();
+      }
     increment_iterations += report.iterations;
     assembly_time += report.assembly_time;
     solve_time += report.solve_time;
@@ -428,29 +436,78 @@ namespace Suture
 
   template <int dim>
   void
+  Solid<dim>::march(
+    const double                                     a,
+    const double                                     b,
+    const std::string                               &what,
+    const std::function<StepReport(double, double)> &attempt,
+    const std::function<void(const StepReport &, double, double, unsigned int)>
+      &give_up)
+  {
+    const Parameters::Solver &p     = parameters.solver;
+    const double              whole = b - a;
+    double                    t = a, dt = whole;
+    unsigned int              in_a_row = 0;
+    while (t < b)
+      {
+        // the last sub-step ends exactly at b
+        const double         t_next = (b - t <= dt * (1 + 1e-9)) ? b : t + dt;
+        const Vector<double> converged = solution;
+        const StepReport     report    = attempt(t, t_next);
+        if (report.converged)
+          {
+            in_a_row = 0;
+            // grow only where the rest of the step needs more than dt
+            if (dt < whole && b - t_next > dt * (1 + 1e-9) &&
+                p.easy_step_iterations > 0 &&
+                report.iterations <= p.easy_step_iterations)
+              {
+                dt = std::min(2 * dt, whole);
+                pcout << "  " << what << ": the step " << t << " .. " << t_next
+                      << " took " << report.iterations
+                      << " iterations; doubling the next to " << dt
+                      << std::endl;
+              }
+            t = t_next;
+            continue;
+          }
+        solution = converged; // never keep a state that did not converge
+        if (in_a_row >= p.max_increment_cuts)
+          give_up(report, t, t_next, in_a_row);
+        ++in_a_row;
+        ++increment_cuts;
+        pcout << "  " << what << ": " << report.failure << "; cutting the step "
+              << t << " .. " << t_next << " in half" << std::endl;
+        dt = 0.5 * (t_next - t);
+      }
+  }
+
+  template <int dim>
+  void
   Solid<dim>::advance(const unsigned int increment,
                       const double       t_a,
-                      const double       t_b,
-                      const unsigned int depth)
+                      const double       t_b)
   {
-    AffineConstraints<double> step, correction;
-    make_step_constraints(t_a, t_b, step, correction);
-
-    const Vector<double> converged = solution;
-    const StepReport     report    = solve_step(step, correction);
-    if (report.converged)
-      return;
-
-    solution = converged; // never keep a state that did not converge
-    std::ostringstream history;
-    for (const double r : report.residuals)
-      history << ' ' << std::setprecision(3) << r;
-    if (depth >= parameters.solver.max_increment_cuts)
-      {
+    march(
+      t_a,
+      t_b,
+      "increment " + std::to_string(increment),
+      [&](const double a, const double b) {
+        AffineConstraints<double> step, correction;
+        make_step_constraints(a, b, step, correction);
+        return solve_step(step, correction);
+      },
+      [&](const StepReport  &report,
+          const double       a,
+          const double       b,
+          const unsigned int cuts) {
+        std::ostringstream history;
+        for (const double r : report.residuals)
+          history << ' ' << std::setprecision(3) << r;
         std::ostringstream m;
         m << "increment " << increment << " of " << load.n_increments()
-          << " failed at load " << t_b << " (load step from " << t_a
-          << ", after " << depth << " cuts): " << report.failure
+          << " failed at load " << b << " (load step from " << a << ", after "
+          << cuts << " cuts): " << report.failure
           << ". Residual history:" << history.str()
           << "; min det F = " << report.state.min_det_F << ". Increments 0.."
           << increment - 1 << " converged and are "
@@ -458,14 +515,7 @@ namespace Suture
           << ".";
         m << material_diagnosis(report);
         throw SolveFailure(m.str());
-      }
-    ++increment_cuts;
-    const double t_m = 0.5 * (t_a + t_b);
-    pcout << "  increment " << increment << ": " << report.failure
-          << "; cutting the load step " << t_a << " .. " << t_b << " in half"
-          << std::endl;
-    advance(increment, t_a, t_m, depth + 1);
-    advance(increment, t_m, t_b, depth + 1);
+      });
   }
 
   template <int dim>
@@ -707,7 +757,7 @@ namespace Suture
     for (unsigned int i = 1; i <= load.n_increments(); ++i)
       {
         increment_iterations = 0;
-        advance(i, load.time(i - 1), load.time(i), 0);
+        advance(i, load.time(i - 1), load.time(i));
       }
     const auto fresh_tensions = tensions_of();
     // the residual of the transferred state in the fresh solve's system
@@ -926,7 +976,7 @@ namespace Suture
       {
         increment_iterations = 0;
         increment_cuts       = 0;
-        advance(i, load.time(i - 1), load.time(i), 0);
+        advance(i, load.time(i - 1), load.time(i));
         if (parameters.adaptivity.mode ==
               Parameters::AdaptiveRefinement::between_increments &&
             i < load.n_increments())

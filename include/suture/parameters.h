@@ -290,6 +290,10 @@ namespace Suture
       double       update_tolerance;
       unsigned int max_newton_iterations;
       unsigned int max_increment_cuts;
+      /** a sub-step this easy (linear solves) doubles the next; 0: never */
+      unsigned int easy_step_iterations = 5;
+      /** converged states below this principal stretch are rejected */
+      double min_admissible_stretch = 0;
       /** energy line search on Newton corrections, and its halvings */
       bool         line_search       = false;
       unsigned int line_search_steps = 6;

@@ -21,6 +21,7 @@
 #include <suture/parameters.h>
 #include <suture/stitches.h>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -149,20 +150,33 @@ namespace Suture
     /**
      * One load step from the current solution with solve_load_step(): the
      * iterations and times are counted, and a converged report becomes
-     * the state's.  On failure the solution holds the last iterate.
+     * the state's.  A converged state whose smallest principal stretch
+     * lies below 'Min admissible stretch' counts as failed.  On failure the
+     * solution holds the last iterate.
      */
     StepReport
     solve_step(const dealii::AffineConstraints<double> &step,
                const dealii::AffineConstraints<double> &correction);
     /**
-     * Solve the load step [t_a, t_b] of @p increment, halving it when
-     * Newton fails, at most 'Max increment cuts' times in a row.
+     * Go from @p a to @p b (a load, or a closure fraction) in sub-steps,
+     * each solved by @p attempt: the whole step first; a sub-step that
+     * fails is halved and retried, at most 'Max increment cuts' times in a
+     * row, printing why; after a sub-step that converged within 'Easy step
+     * iterations' the next is doubled (up to the whole step).  When the
+     * cuts run out, @p give_up is called with the last report, the failed
+     * sub-step and the cuts in a row; it throws.  On return the solution
+     * is the converged state at @p b.
      */
     void
-    advance(const unsigned int increment,
-            const double       t_a,
-            const double       t_b,
-            const unsigned int depth);
+    march(const double                                     a,
+          const double                                     b,
+          const std::string                               &what,
+          const std::function<StepReport(double, double)> &attempt,
+          const std::function<
+            void(const StepReport &, double, double, unsigned int)> &give_up);
+    /** Solve the load step [t_a, t_b] of @p increment with march(). */
+    void
+    advance(const unsigned int increment, const double t_a, const double t_b);
     /**
      * Estimate, mark and refine (and coarsen) the mesh at load @p t,
      * transfer the displacement and the stitches' insertion states, and

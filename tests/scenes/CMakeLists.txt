@@ -156,3 +156,60 @@ add_test(NAME scenes/v_wound_amg_checks
 set_tests_properties(scenes/v_wound_amg_agrees scenes/v_wound_amg_state
   scenes/v_wound_amg_checks PROPERTIES
   FIXTURES_REQUIRED "scene_v_wound_amg;scene_half_domain_bite")
+
+# Hard cases (issue #5), each with one increment per stitch so that the
+# adaptive load stepping meets whole stitch jumps.  The converged ones are
+# balanced and tied after every increment; the elastic final state does
+# not depend on the load path, so the top-down order and the cut and grown
+# single step reach the states of the bottom-up sequences.
+foreach(_scene hard_all_ten_stitches hard_top_down hard_wide_wound
+    hard_wide_wound_cuts)
+  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
+    FIXTURES_SETUP scene_${_scene})
+endforeach()
+function(suture_hard_checks name)
+  suture_scene_run_dir(_dir ${name})
+  add_test(NAME scenes/${name}_checks
+    COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_dir} ${ARGN})
+  set_tests_properties(scenes/${name}_checks PROPERTIES
+    FIXTURES_REQUIRED scene_${name})
+endfunction()
+suture_hard_checks(hard_all_ten_stitches "rows == 11" ${_equilibrium}
+  "all(final(f'gap_{k}') <= 1e-11 * 0.1 for k in range(1, 11))")
+suture_hard_checks(hard_top_down "rows == 8" ${_equilibrium})
+suture_hard_checks(hard_wide_wound "rows == 8" ${_equilibrium})
+suture_hard_checks(hard_wide_wound_cuts "rows == 2" ${_equilibrium}
+  "final('cuts') >= 1")
+
+set(_stitch_columns tension_1 tension_2 tension_3 tension_4 tension_5
+  tension_6 tension_7 energy corner_ux corner_uy)
+suture_scene_run_dir(_top hard_top_down)
+add_test(NAME scenes/hard_top_down_paths
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_ref} ${_top} 1e-6
+    ${_stitch_columns})
+set_tests_properties(scenes/hard_top_down_paths PROPERTIES
+  FIXTURES_REQUIRED "scene_v_wound_reference;scene_hard_top_down")
+suture_scene_run_dir(_wide hard_wide_wound)
+suture_scene_run_dir(_cuts hard_wide_wound_cuts)
+add_test(NAME scenes/hard_wide_wound_cuts_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_wide} ${_cuts}
+    1e-6 ${_stitch_columns})
+set_tests_properties(scenes/hard_wide_wound_cuts_agrees PROPERTIES
+  FIXTURES_REQUIRED "scene_hard_wide_wound;scene_hard_wide_wound_cuts")
+
+# Hard cases that must stop with their documented message, keeping every
+# converged increment: St. Venant-Kirchhoff on the wide wound collapses at
+# the apex (stretch far below its limit point 1/sqrt(3)), and with 'Min
+# admissible stretch = 0.6' the run stops where the stretch reaches 0.6.
+add_test(NAME scenes/hard_svk_wide_wound
+  COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
+    ${_scene_dir}/svk_wide_wound ${_src}/failure/svk_wide_wound.prm
+    runs/svk_wide_wound 6
+    "increment 7 of 7 failed at load" "after 4 cuts" "Newton stagnates"
+    "St. Venant-Kirchhoff softens in compression" "Increments 0..6 converged")
+add_test(NAME scenes/hard_admissible_stretch
+  COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
+    ${_scene_dir}/admissible_stretch ${_src}/failure/admissible_stretch.prm
+    runs/admissible_stretch 2
+    "increment 3 of 7 failed at load" "below 'Min admissible stretch' = 0.6"
+    "Increments 0..2 converged")
