@@ -18,6 +18,8 @@ namespace
   print_usage(std::ostream &out)
   {
     out << "Usage: suture <file.prm>     run the scene of a parameter file\n"
+           "       suture --restart <file.prm>  resume the file's run from "
+           "its last checkpoint ('Output/Checkpoint every')\n"
            "       suture --check <file.prm>  read and check the file, build "
            "the mesh, write nothing\n"
            "       suture --run-directory <file.prm>  print the folder the "
@@ -41,7 +43,8 @@ main(int argc, char *argv[])
       const bool check_only = argc == 3 && std::string(argv[1]) == "--check";
       const bool where_only =
         argc == 3 && std::string(argv[1]) == "--run-directory";
-      if (argc != 2 && !check_only && !where_only)
+      const bool restart = argc == 3 && std::string(argv[1]) == "--restart";
+      if (argc != 2 && !check_only && !where_only && !restart)
         {
           print_usage(std::cerr);
           return 2;
@@ -60,8 +63,17 @@ main(int argc, char *argv[])
           return 0;
         }
 
-      dealii::ParameterHandler        prm;
-      const Parameters::AllParameters parameters = Parameters::read(arg, prm);
+      dealii::ParameterHandler  prm;
+      Parameters::AllParameters parameters = Parameters::read(arg, prm);
+      parameters.output.restart            = restart;
+      if (restart && (parameters.verification.domain !=
+                        Parameters::ManufacturedDomain::none ||
+                      !parameters.model_reductions.reductions.empty() ||
+                      !parameters.refinement_study.discretisations.empty() ||
+                      !parameters.sequence_study.orders.empty()))
+        throw InputError("--restart resumes a single run; '" + arg +
+                         "' describes a study (a manufactured-solution, "
+                         "model-reduction, refinement or sequence study)");
       if (where_only)
         std::cout << parameters.output.run_directory() << std::endl;
       else if (check_only)

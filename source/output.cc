@@ -4,6 +4,7 @@
 #include <suture/output.h>
 #include <suture/parameters.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -107,6 +108,20 @@ namespace Suture
     if (!replaced)
       times_and_names.emplace_back(time, name.str());
 
+    write_pvd();
+    return name.str();
+  }
+
+  const std::vector<std::pair<double, std::string>> &
+  OutputSeries::records() const
+  {
+    return times_and_names;
+  }
+
+  void
+  OutputSeries::write_pvd() const
+  {
+    namespace fs       = std::filesystem;
     const fs::path pvd = fs::path(directory) / (base_name + ".pvd");
     const fs::path tmp = fs::path(directory) / (base_name + ".pvd.tmp");
     {
@@ -115,13 +130,26 @@ namespace Suture
       AssertThrow(out, ExcIO());
     }
     fs::rename(tmp, pvd);
-    return name.str();
   }
 
-  const std::vector<std::pair<double, std::string>> &
-  OutputSeries::records() const
+  void
+  OutputSeries::restore(
+    const std::vector<std::pair<double, std::string>> &records)
   {
-    return times_and_names;
+    namespace fs    = std::filesystem;
+    times_and_names = records;
+    write_pvd();
+    const std::string prefix = base_name + '-';
+    for (const auto &entry : fs::directory_iterator(directory))
+      {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(prefix, 0) != 0 || entry.path().extension() != ".vtu")
+          continue;
+        if (std::none_of(records.begin(), records.end(), [&](const auto &r) {
+              return r.second == name;
+            }))
+          fs::remove(entry.path());
+      }
   }
 
   // ------------------------------------------------------------- RunTable

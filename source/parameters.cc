@@ -862,6 +862,16 @@ namespace Suture
                           "true",
                           Patterns::Bool(),
                           "Write one .vtu per increment and the .pvd record.");
+        prm.declare_entry("Checkpoint every",
+                          "0",
+                          Patterns::Integer(0),
+                          "Write the run's state to <run folder>/checkpoint "
+                          "after every k-th increment and after the last "
+                          "(0: never). 'suture --restart <file.prm>' resumes "
+                          "a stopped or killed run from it: the table and "
+                          "the VTU series go on from the checkpointed "
+                          "increment, and the result is the uninterrupted "
+                          "run's. Runs without adaptive refinement only.");
       }
       prm.leave_subsection();
     }
@@ -879,6 +889,7 @@ namespace Suture
                                               Verbosity::verbose;
         test_mode           = prm.get_bool("Test mode");
         write_vtu           = prm.get_bool("Write VTU");
+        checkpoint_every    = prm.get_integer("Checkpoint every");
       }
       prm.leave_subsection();
     }
@@ -1351,6 +1362,14 @@ namespace Suture
                  "between_increments",
                "needs 'Solver/Solution mode = newton' (the state is "
                "re-equilibrated on the new mesh)");
+
+      if (output.checkpoint_every > 0 &&
+          adaptivity.mode != AdaptiveRefinement::none)
+        reject("Output",
+               "Checkpoint every",
+               std::to_string(output.checkpoint_every),
+               "needs 'Adaptivity/Refinement = none': checkpoints do not "
+               "hold a refined mesh yet; set it to 0");
 
       const RefinementStudy &rs = refinement_study;
       if (!rs.discretisations.empty())

@@ -584,6 +584,8 @@ namespace Suture
     table->add("newton_rate", last_step.rate, 3);
     table->add("energy", section_energy(), 10);
     table->add("max_displacement", solution.linfty_norm(), 8);
+    // to round-off, for comparisons of whole states (restart)
+    table->add("displacement_norm", solution.l2_norm(), 16);
     table->add("min_det_F", increment == 0 ? 1.0 : q.min_det_F, 6);
     table->add("min_stretch", increment == 0 ? 1.0 : q.min_stretch, 6);
     table->add("max_strain", q.max_strain, 6);
@@ -942,13 +944,18 @@ namespace Suture
     make_grid();
     setup_system();
 
-    // Everything the run could reject is checked: now it may write.
     run_directory = parameters.output.run_directory();
+    series        = std::make_unique<OutputSeries>(run_directory, "solution");
+    table         = std::make_unique<RunTable>(
+      (std::filesystem::path(run_directory) / "increments.txt").string());
+    // a restart takes the state of the checkpoint (if it is this run's)
+    std::vector<std::pair<double, std::string>> records;
+    const unsigned int                          first =
+      parameters.output.restart ? read_checkpoint(records) + 1 : 1;
+
+    // Everything the run could reject is checked: now it may write.
     prepare_run_directory(run_directory);
     write_resolved_parameters(prm, run_directory);
-    series = std::make_unique<OutputSeries>(run_directory, "solution");
-    table  = std::make_unique<RunTable>(
-      (std::filesystem::path(run_directory) / "increments.txt").string());
     if (!test_mode)
       pcout << "Writing to " << run_directory << "/" << std::endl;
 
@@ -967,12 +974,27 @@ namespace Suture
                 "incremental")
           << ")" << std::endl;
 
-    // the reference state: its internal force (zero) and quadrature summary
-    last_step.state =
-      system->assemble(solution, support_constraints, false, true);
-    output_results(0);
-    print_progress(0);
-    for (unsigned int i = 1; i <= load.n_increments(); ++i)
+    const unsigned int every = parameters.output.checkpoint_every;
+    if (parameters.output.restart)
+      {
+        // the table and the series as they were at the checkpoint
+        table->write();
+        series->restore(records);
+        pcout << "Restarted from the checkpoint of increment " << first - 1
+              << " (load " << load.time(first - 1) << ")" << std::endl;
+      }
+    else
+      {
+        // a checkpoint of an earlier run in this folder is not this run's
+        std::filesystem::remove(checkpoint_file());
+        // the reference state: its internal force (zero) and quadrature
+        // summary
+        last_step.state =
+          system->assemble(solution, support_constraints, false, true);
+        output_results(0);
+        print_progress(0);
+      }
+    for (unsigned int i = first; i <= load.n_increments(); ++i)
       {
         increment_iterations = 0;
         increment_cuts       = 0;
@@ -995,6 +1017,8 @@ namespace Suture
         total_iterations += increment_iterations;
         output_results(i);
         print_progress(i);
+        if (every > 0 && (i % every == 0 || i == load.n_increments()))
+          write_checkpoint(i);
       }
     print_summary();
     if (parameters.adaptivity.compare_fresh_solve &&

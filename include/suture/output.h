@@ -63,7 +63,20 @@ namespace Suture
     const std::vector<std::pair<double, std::string>> &
     records() const;
 
+    /**
+     * Resume the series of a restarted run at the checkpoint's @p records:
+     * the .pvd is rewritten with them alone, and the VTU files of later
+     * increments (written after the checkpoint by the stopped run) are
+     * removed.
+     */
+    void
+    restore(const std::vector<std::pair<double, std::string>> &records);
+
   private:
+    /** (Re)write the .pvd record through a temporary file and a rename. */
+    void
+    write_pvd() const;
+
     const std::string                           directory;
     const std::string                           base_name;
     std::vector<std::pair<double, std::string>> times_and_names;
@@ -91,6 +104,14 @@ namespace Suture
     /** Rewrite the file with all rows so far. */
     void
     write() const;
+
+    /** The rows, for checkpoints (boost serialization). */
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int /*version*/)
+    {
+      archive &table;
+    }
 
   private:
     const std::string    file_name;

@@ -470,6 +470,10 @@ namespace Suture
       Verbosity   verbosity;
       bool        test_mode;
       bool        write_vtu;
+      /** write a checkpoint after every k-th increment; 0: never */
+      unsigned int checkpoint_every = 0;
+      /** resume from the run folder's checkpoint (command line --restart) */
+      bool restart = false;
 
       /** `directory/run_name` */
       std::string

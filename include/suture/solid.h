@@ -214,6 +214,25 @@ namespace Suture
     record_sample(const double t, const unsigned int cycle);
     void
     output_results(const unsigned int increment);
+    /** <run folder>/checkpoint */
+    std::string
+    checkpoint_file() const;
+    /** The parameter listing a checkpoint must match to be resumed. */
+    std::string
+    resolved_parameters() const;
+    /**
+     * Write the state after @p increment to checkpoint_file() (source/
+     * checkpoint.cc), replacing the previous checkpoint atomically.
+     */
+    void
+    write_checkpoint(const unsigned int increment);
+    /**
+     * Restore the state and the table rows of the checkpoint, and return
+     * its increment and (in @p records) its VTU series; nothing is written.
+     * InputError when there is none, or it belongs to other parameters.
+     */
+    unsigned int
+    read_checkpoint(std::vector<std::pair<double, std::string>> &records);
     void
     print_progress(const unsigned int increment) const;
     void

@@ -67,3 +67,10 @@ suture_input_test(zero_width ${_dir}/zero_width.prm
   "Geometry/Opening width" "0" "must be > 0")
 suture_input_test(malformed_geo ${_dir}/malformed_geo.prm
   "Mesh/Gmsh geometry file" "malformed.geo" "gmsh cannot mesh it")
+# Checkpoints: a restart needs a checkpoint of the run, and checkpoints
+# cannot hold a refined mesh yet.
+suture_input_test(restart_without_checkpoint --restart
+  ${_dir}/restart_without_checkpoint.prm
+  "--restart" "there is no checkpoint" "Output/Checkpoint every")
+suture_input_test(checkpoint_adaptive ${_dir}/checkpoint_adaptive.prm
+  "Output/Checkpoint every" "= 3" "needs 'Adaptivity/Refinement = none'")

@@ -3,15 +3,18 @@
 # folder and require (1) exit code 2, (2) a message on stderr containing every
 # expected fragment (the entry, the value, what is allowed), (3) no file
 # written (only the files the case itself placed there beforehand).
-#   expect_error.sh <suture> <workdir> <file.prm|-> <fragment>... [-- setup]
+#   expect_error.sh <suture> <workdir> [--restart] <file.prm|-> <fragment>...
+#                   [-- setup]
 set -u
-exe="$1"; work="$2"; prm="$3"; shift 3
+exe="$1"; work="$2"; shift 2
+args=("$1"); shift
+[ "${args[0]}" = "--restart" ] && { args+=("$1"); shift; }
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 fragments=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do fragments+=("$1"); shift; done
 [ "${1:-}" = "--" ] && { shift; eval "$*"; }
 before=$(find . | sort)
-"$exe" "$prm" > stdout 2> stderr
+"$exe" "${args[@]}" > stdout 2> stderr
 rc=$?
 after=$(find . -path ./stdout -prune -o -path ./stderr -prune -o -print | sort)
 fail=0

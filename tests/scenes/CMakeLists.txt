@@ -213,3 +213,9 @@ add_test(NAME scenes/hard_admissible_stretch
     runs/admissible_stretch 2
     "increment 3 of 7 failed at load" "below 'Min admissible stretch' = 0.6"
     "Increments 0..2 converged")
+
+# Checkpoint/restart: a run killed with SIGKILL and resumed with --restart
+# ends with the uninterrupted run's table and VTU series.
+add_test(NAME scenes/restart
+  COMMAND bash ${_src}/restart.sh $<TARGET_FILE:suture> ${_scene_dir}/restart
+    ${_src}/restart/restart.prm runs/restart 12)
