@@ -22,7 +22,7 @@ namespace Suture
 
   namespace
   {
-    const std::string magic = "suture checkpoint 1";
+    const std::string magic = "suture checkpoint 2";
 
     /**
      * The first entry where two parameter listings (ParameterHandler::Text)
@@ -108,21 +108,17 @@ namespace Suture
     {
       std::ofstream                   out(tmp, std::ios::binary);
       boost::archive::binary_oarchive ar(out);
-      std::string           m = magic, listing = resolved_parameters();
-      unsigned int          d = dim, i = increment;
-      unsigned int          n = dof_handler.n_dofs();
-      ar &m &listing &d &i &n;
-      ar                   &solution;
-      std::vector<double>   offsets;
+      const std::string  m = magic, listing = resolved_parameters();
+      const unsigned int d = dim, i = increment, n = dof_handler.n_dofs();
+      ar << m << listing << d << i << n << solution;
+      std::vector<double> offsets;
       for (const TieLine &line : ties)
         offsets.push_back(line.insertion_offset);
-      ar &offsets;
+      ar << offsets;
       serialize_history(ar, run_history);
       serialize_step(ar, last_step);
-      ar &total_iterations &max_overlap &assembly_time &solve_time;
-      ar                                              &*table;
-      std::vector<std::pair<double, std::string>> records = series->records();
-      ar                                         &records;
+      ar << total_iterations << max_overlap << assembly_time << solve_time
+         << contact_active << *table << series->records();
       AssertThrow(out, ExcIO());
     }
     std::filesystem::rename(tmp, file);
@@ -146,10 +142,10 @@ namespace Suture
         boost::archive::binary_iarchive ar(in);
         std::string                     m, listing;
         unsigned int                    d = 0, n = 0;
-        ar                             &m;
+        ar >> m;
         if (m != magic)
           throw InputError("--restart: '" + file + "' is not a checkpoint");
-        ar &listing &d &increment &n;
+        ar >> listing >> d >> increment >> n;
         if (const std::string diff =
               first_difference(listing, resolved_parameters());
             !diff.empty())
@@ -162,17 +158,17 @@ namespace Suture
                       increment <= load.n_increments(),
                     ExcMessage("checkpoint '" + file +
                                "' does not fit this run's mesh"));
-        ar                 &solution;
         std::vector<double> offsets;
-        ar                 &offsets;
+        ar >> solution >> offsets;
         AssertThrow(offsets.size() == ties.size(), ExcInternalError());
         for (unsigned int j = 0; j < ties.size(); ++j)
           ties[j].insertion_offset = offsets[j];
         serialize_history(ar, run_history);
         serialize_step(ar, last_step);
-        ar &total_iterations &max_overlap &assembly_time &solve_time;
-        ar                                              &*table;
-        ar                                               &records;
+        ar >> total_iterations >> max_overlap >> assembly_time >> solve_time >>
+          contact_active >> *table >> records;
+        if (contact != nullptr)
+          system->enable_contact(contact_active);
       }
     catch (const boost::archive::archive_exception &e)
       {

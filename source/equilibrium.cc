@@ -91,6 +91,8 @@ namespace Suture
         for (const auto i : coupled)
           dsp.add_entries(i, coupled.begin(), coupled.end(), true);
       }
+    if (contact != nullptr)
+      contact->add_couplings(dsp, constraints);
     sparsity.copy_from(dsp);
     tangent.reinit(sparsity);
     rhs.reinit(dof_handler.n_dofs());
@@ -110,6 +112,29 @@ namespace Suture
   EquilibriumSystem<dim>::set_small_strain(const bool small_strain)
   {
     this->small_strain = small_strain;
+  }
+
+  template <int dim>
+  void
+  EquilibriumSystem<dim>::set_contact(const ContactPair<dim> *contact)
+  {
+    this->contact = contact;
+    contact_on    = contact != nullptr;
+  }
+
+  template <int dim>
+  void
+  EquilibriumSystem<dim>::enable_contact(const bool on)
+  {
+    Assert(!on || contact != nullptr, ExcInternalError());
+    contact_on = on;
+  }
+
+  template <int dim>
+  bool
+  EquilibriumSystem<dim>::contact_enabled() const
+  {
+    return contact_on;
   }
 
   template <int dim>
@@ -245,6 +270,26 @@ namespace Suture
             cell_matrix, cell_rhs, dof_indices, tangent, rhs);
         else
           constraints.distribute_local_to_global(cell_rhs, dof_indices, rhs);
+      }
+    if (contact_on)
+      {
+        const ContactSummary<dim> c = contact->assemble(u,
+                                                        constraints,
+                                                        with_tangent,
+                                                        with_residual,
+                                                        tangent,
+                                                        rhs,
+                                                        internal_force);
+        summary.contact_energy      = c.energy;
+        summary.energy += c.energy;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            summary.contact_on_slave[d]  = c.on_slave[d];
+            summary.contact_on_master[d] = c.on_master[d];
+          }
+        summary.max_penetration          = c.max_penetration;
+        summary.max_relative_penetration = c.max_relative_penetration;
+        summary.contact_points           = c.active_points;
       }
     return summary;
   }

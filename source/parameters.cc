@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <suture/geometry.h>
 #include <suture/parameters.h>
 
 #include <algorithm>
@@ -894,6 +895,72 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    // ------------------------------------------------------------- Contact
+    void
+    Contact::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      {
+        prm.declare_entry(
+          "Mode",
+          "off",
+          Patterns::Selection("off|on|auto"),
+          "Frictionless contact between the wound faces. 'off': the seed "
+          "paper's model, in which the flanks may pass through each other "
+          "near the apex (the run reports by how much); 'on': penalty "
+          "contact throughout; 'auto': the run starts without contact and, "
+          "when an increment ends with the flanks crossing, switches contact "
+          "on and solves that increment again, saying so.");
+        prm.declare_entry(
+          "Surfaces",
+          "left_flank, right_flank",
+          Patterns::List(Patterns::Selection("bottom|left_side|right_side|"
+                                             "top_left|top_right|left_flank|"
+                                             "right_flank"),
+                         2,
+                         2),
+          "The two surfaces in contact, slave then master: the slave's "
+          "quadrature points are kept out of the master's faces.");
+        prm.declare_entry(
+          "Penalty factor",
+          "100",
+          Patterns::Double(0),
+          "alpha in the penalty eps = alpha E' / h per slave face (E' = E / "
+          "(1 - nu^2), h the face length). A contact pressure p leaves a "
+          "penetration p h / (alpha E'), i.e. p / (alpha E') of a face: at "
+          "alpha = 100 and p = E' / 10, 1/1000 of a face. Larger alpha: "
+          "less penetration, a stiffer Newton system.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Contact::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      {
+        const std::string m = prm.get("Mode");
+        mode                = m == "off" ? ContactMode::off :
+                              m == "on"  ? ContactMode::on :
+                                           ContactMode::automatic;
+        const auto names =
+          Utilities::split_string_list(prm.get("Surfaces"), ',');
+        const auto id = [](const std::string &name) -> types::boundary_id {
+          for (types::boundary_id i = 1; i < 8; ++i)
+            if (BoundaryIds::name(i) == name ||
+                BoundaryIds::name(i) ==
+                  Utilities::replace_in_string(name, "_", " "))
+              return i;
+          AssertThrow(false, ExcInternalError());
+          return 0;
+        };
+        slave          = id(names[0]);
+        master         = id(names[1]);
+        penalty_factor = prm.get_double("Penalty factor");
+      }
+      prm.leave_subsection();
+    }
+
     // ---------------------------------------------------- RefinementStudy
     std::string
     Discretisation::label() const
@@ -1152,6 +1219,7 @@ namespace Suture
       Solver::declare_parameters(prm);
       LinearSolver::declare_parameters(prm);
       Output::declare_parameters(prm);
+      Contact::declare_parameters(prm);
       SequenceStudy::declare_parameters(prm);
       Verification::declare_parameters(prm);
       Adaptivity::declare_parameters(prm);
@@ -1171,6 +1239,7 @@ namespace Suture
       solver.parse_parameters(prm);
       linear_solver.parse_parameters(prm);
       output.parse_parameters(prm);
+      contact.parse_parameters(prm);
       sequence_study.parse_parameters(prm);
       verification.parse_parameters(prm);
       adaptivity.parse_parameters(prm);
@@ -1362,6 +1431,31 @@ namespace Suture
                  "between_increments",
                "needs 'Solver/Solution mode = newton' (the state is "
                "re-equilibrated on the new mesh)");
+
+      if (contact.mode != ContactMode::off)
+        {
+          const std::string mode =
+            contact.mode == ContactMode::on ? "on" : "auto";
+          if (geometry.dimension != 2)
+            reject("Contact", "Mode", mode, "is available in 2D only");
+          if (solver.mode != SolutionMode::newton)
+            reject("Contact",
+                   "Mode",
+                   mode,
+                   "needs 'Solver/Solution mode = newton' (the contact "
+                   "forces are not linear in the increment)");
+          if (geometry.domain == Domain::left_half)
+            reject("Contact",
+                   "Mode",
+                   mode,
+                   "needs 'Geometry/Domain = full' (the mirrored flank is "
+                   "not a surface of the half model)");
+          if (contact.slave == contact.master)
+            reject("Contact",
+                   "Surfaces",
+                   BoundaryIds::name(contact.slave),
+                   "needs two different surfaces");
+        }
 
       if (output.checkpoint_every > 0 &&
           adaptivity.mode != AdaptiveRefinement::none)

@@ -141,6 +141,24 @@ namespace Suture
                                                       quadrature,
                                                       *material);
     system->set_small_strain(parameters.material.small_strain);
+    if (parameters.contact.mode != Parameters::ContactMode::off)
+      {
+        const auto  &m = parameters.material;
+        const double E1 =
+          m.youngs_modulus / (1 - m.poissons_ratio * m.poissons_ratio);
+        contact =
+          std::make_unique<ContactPair<dim>>(mapping,
+                                             dof_handler,
+                                             parameters.contact.slave,
+                                             parameters.contact.master,
+                                             parameters.contact.penalty_factor,
+                                             E1,
+                                             fe.degree + 1);
+        system->set_contact(contact.get());
+        if (parameters.contact.mode == Parameters::ContactMode::on)
+          contact_active = true;
+        system->enable_contact(contact_active);
+      }
     AffineConstraints<double> without_ties;
     without_ties.copy_from(base_constraints);
     without_ties.close();
@@ -600,6 +618,27 @@ namespace Suture
                3);
     table->add("corner_ux", u_corner[0], 8);
     table->add("corner_uy", u_corner[1], 8);
+    if (contact != nullptr)
+      {
+        double on_slave = 0, balance = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            on_slave += std::pow(q.contact_on_slave[d], 2);
+            balance +=
+              std::pow(q.contact_on_slave[d] + q.contact_on_master[d], 2);
+          }
+        on_slave = std::sqrt(on_slave);
+        table->add("contact_on", contact_active ? 1u : 0u);
+        table->add("contact_points", q.contact_points);
+        table->add("contact_force", on_slave, 8);
+        table->add("contact_fx", q.contact_on_slave[0], 8);
+        table->add("contact_fy", q.contact_on_slave[1], 8);
+        table->add("contact_balance",
+                   on_slave > 0 ? std::sqrt(balance) / on_slave : 0.0,
+                   4);
+        table->add("max_penetration", q.max_penetration, 6);
+        table->add("relative_penetration", q.max_relative_penetration, 6);
+      }
     for (const auto &s : forces)
       table->add("tension_" + std::to_string(s.site), s.tension, 8);
     std::vector<unsigned int> all_sites;
@@ -703,13 +742,37 @@ namespace Suture
       }
 
     // what the model leaves out, said by the run itself
-    if (max_overlap > 1e-6 * geometry.length)
+    if (contact_active)
+      {
+        const StateSummary &q = last_step.state;
+        const double        F =
+          std::hypot(q.contact_on_slave[0], q.contact_on_slave[1]);
+        pcout << "  contact between the flanks: " << q.contact_points
+              << " points, force on the left flank (" << std::setprecision(6)
+              << q.contact_on_slave[0] << ", " << q.contact_on_slave[1]
+              << ") N/m, |F| " << F << " N/m; deepest penetration "
+              << std::setprecision(3) << q.max_penetration * 1e3 << " mm ("
+              << q.max_relative_penetration << " of a face)"
+              << std::setprecision(6) << std::endl;
+      }
+    if (max_overlap > 1e-6 * geometry.length && !contact_active)
       pcout << "Warning: the deformed flanks cross each other by up to "
             << std::setprecision(3) << max_overlap * 1e3
-            << " mm: tissue passes through tissue. Contact between the "
-               "wound faces is not modelled in this version."
+            << " mm: tissue passes through tissue. 'Contact/Mode = on' (or "
+               "auto) keeps the wound faces apart."
             << std::endl;
-    if (!pushing.empty())
+    if (!pushing.empty() && contact_active)
+      {
+        pcout << "Note: stitch";
+        for (const unsigned int k : pushing)
+          pcout << ' ' << k;
+        pcout << " carr" << (pushing.size() == 1 ? "ies" : "y")
+              << " compression with contact on: its tie lies in the contact "
+                 "zone and, being rigid, takes a share of the contact "
+                 "pressure from the penalty; a suture would go slack there."
+              << std::endl;
+      }
+    if (!pushing.empty() && !contact_active)
       {
         pcout << "Warning: stitch";
         for (const unsigned int k : pushing)
@@ -996,9 +1059,24 @@ namespace Suture
       }
     for (unsigned int i = first; i <= load.n_increments(); ++i)
       {
-        increment_iterations = 0;
-        increment_cuts       = 0;
+        increment_iterations       = 0;
+        increment_cuts             = 0;
+        const Vector<double> start = solution;
         advance(i, load.time(i - 1), load.time(i));
+        if (contact != nullptr && !contact_active)
+          if (const double crossing = nodes->flank_overlap(solution);
+              crossing > 0)
+            {
+              pcout << "  increment " << i << ": the flanks cross by "
+                    << std::setprecision(3) << crossing * 1e3
+                    << " mm; contact on ('Contact/Mode = auto'), solving "
+                       "the increment again"
+                    << std::setprecision(6) << std::endl;
+              contact_active = true;
+              system->enable_contact(true);
+              solution = start;
+              advance(i, load.time(i - 1), load.time(i));
+            }
         if (parameters.adaptivity.mode ==
               Parameters::AdaptiveRefinement::between_increments &&
             i < load.n_increments())

@@ -10,8 +10,10 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <suture/contact.h>
 #include <suture/material.h>
 
+#include <array>
 #include <limits>
 
 /**
@@ -41,6 +43,13 @@ namespace Suture
     double max_stretch = 0;
     /** largest |principal Green-Lagrange strain| */
     double max_strain = 0;
+    /** contact (when on): penalty energy (included in energy), force
+     * resultants on the slave and master surfaces, deepest penetration
+     * (absolute and per face length) and points in contact */
+    double                contact_energy = 0;
+    std::array<double, 3> contact_on_slave{}, contact_on_master{};
+    double                max_penetration = 0, max_relative_penetration = 0;
+    unsigned int          contact_points = 0;
 
     /** det F <= 0 somewhere: the state is not admissible */
     bool
@@ -87,6 +96,18 @@ namespace Suture
     set_small_strain(const bool small_strain);
 
     /**
+     * Contact between two surfaces (nullptr: none).  Set it before reinit(),
+     * whose pattern then couples the surfaces; enable_contact() switches
+     * its forces on and off (contact 'auto' starts without them).
+     */
+    void
+    set_contact(const ContactPair<dim> *contact);
+    void
+    enable_contact(const bool on);
+    bool
+    contact_enabled() const;
+
+    /**
      * Assemble at displacement @p u.  Always: the out-of-balance force
      * f = f_int - f_ext without constraints (its entries at constrained DoFs
      * are the reactions) and the state summary.  The condensed right-hand
@@ -113,6 +134,8 @@ namespace Suture
     const Material<dim>                  &material;
     const dealii::TensorFunction<1, dim> *body_force   = nullptr;
     bool                                  small_strain = false;
+    const ContactPair<dim>               *contact      = nullptr;
+    bool                                  contact_on   = false;
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;

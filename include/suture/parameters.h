@@ -382,6 +382,32 @@ namespace Suture
       parse_parameters(dealii::ParameterHandler &prm);
     };
 
+    /** Whether the wound faces touch (issue #5). */
+    enum class ContactMode
+    {
+      /** the seed paper's model: tissue may pass through tissue */
+      off,
+      /** penalty contact from the first increment */
+      on,
+      /** off until the flanks cross, then on (the increment re-solved) */
+      automatic
+    };
+
+    /** Frictionless penalty contact between two boundary surfaces. */
+    struct Contact
+    {
+      ContactMode mode = ContactMode::off;
+      /** boundary ids: the slave's quadrature points meet the master */
+      dealii::types::boundary_id slave = 6, master = 7;
+      /** eps = factor E' / h */
+      double penalty_factor = 100;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
     /** How a refinement study refines one discretisation. */
     enum class StudyRefinement
     {
@@ -497,6 +523,7 @@ namespace Suture
       Solver             solver;
       LinearSolver       linear_solver;
       Output             output;
+      Contact            contact;
       SequenceStudy      sequence_study;
       Verification       verification;
       Adaptivity         adaptivity;

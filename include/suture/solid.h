@@ -12,6 +12,7 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
+#include <suture/contact.h>
 #include <suture/diagnostics.h>
 #include <suture/equilibrium.h>
 #include <suture/geometry.h>
@@ -275,6 +276,11 @@ namespace Suture
     std::vector<TieLine>              ties;
     std::vector<bool>                 reaction_dofs;
 
+    /** contact between the wound faces ('Contact/Mode' on or auto) */
+    std::unique_ptr<ContactPair<dim>> contact;
+    /** its forces act (from the start with 'on', from the first crossing
+     * with 'auto') */
+    bool                                    contact_active = false;
     std::unique_ptr<EquilibriumSystem<dim>> system;
     LinearSolver                            linear_solver;
     std::unique_ptr<NodalGeometry<dim>>     nodes;

@@ -175,7 +175,7 @@ function(suture_hard_checks name)
     FIXTURES_REQUIRED scene_${name})
 endfunction()
 suture_hard_checks(hard_all_ten_stitches "rows == 11" ${_equilibrium}
-  "all(final(f'gap_{k}') <= 1e-11 * 0.1 for k in range(1, 11))")
+  "all([final(f'gap_{k}') <= 1e-11 * 0.1 for k in range(1, 11)])")
 suture_hard_checks(hard_top_down "rows == 8" ${_equilibrium})
 suture_hard_checks(hard_wide_wound "rows == 8" ${_equilibrium})
 suture_hard_checks(hard_wide_wound_cuts "rows == 2" ${_equilibrium}
@@ -219,3 +219,33 @@ add_test(NAME scenes/hard_admissible_stretch
 add_test(NAME scenes/restart
   COMMAND bash ${_src}/restart.sh $<TARGET_FILE:suture> ${_scene_dir}/restart
     ${_src}/restart/restart.prm runs/restart 12)
+
+# Contact between the wound faces (issue #5): the default scene with
+# contact on keeps its equilibrium, ties and symmetry, Newton stays
+# quadratic, the contact forces on
+# the two flanks cancel, the flanks no longer cross (0.305 mm without
+# contact; the penalty leaves a penetration of p / (alpha E') of a face),
+# and 'auto' switches contact on and reaches the same final state.
+foreach(_scene v_wound_contact v_wound_contact_auto)
+  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
+    FIXTURES_SETUP scene_${_scene})
+endforeach()
+suture_hard_checks(v_wound_contact "rows == 29" ${_equilibrium}
+  "max(contact_balance) <= 1e-10" "max(flank_overlap) <= 1e-5"
+  "max(relative_penetration) <= 2e-3" "final('contact_force') > 0"
+  "final('contact_on') == 1"
+  # quadratic wherever the points in contact stay the same (the increment
+  # that first meets contact changes its active set while it iterates:
+  # measured 1.14 there, 1.79 .. 1.97 elsewhere)
+  "all(newton_rate[1:][np.diff(contact_points) == 0] >= 1.7)"
+  "min(newton_rate[1:]) >= 1.0")
+suture_hard_checks(v_wound_contact_auto "rows == 29" ${_equilibrium}
+  "max(contact_balance) <= 1e-10" "max(flank_overlap) <= 1e-5"
+  "contact_on[0] == 0" "final('contact_on') == 1")
+suture_scene_run_dir(_contact v_wound_contact)
+suture_scene_run_dir(_contact_auto v_wound_contact_auto)
+add_test(NAME scenes/v_wound_contact_auto_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_contact}
+    ${_contact_auto} 1e-6 ${_stitch_columns} contact_force)
+set_tests_properties(scenes/v_wound_contact_auto_agrees PROPERTIES
+  FIXTURES_REQUIRED "scene_v_wound_contact;scene_v_wound_contact_auto")

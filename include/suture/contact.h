@@ -1,0 +1,145 @@
+#ifndef suture_contact_h
+#define suture_contact_h
+
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <vector>
+
+/**
+ * Frictionless contact between two boundary surfaces of the tissue (the two
+ * wound flanks), by a penalty on the penetration of the quadrature points
+ * of each surface into the other -- the Gauss-point-to-segment scheme in
+ * two half passes (each surface in turn is the slave, with half the
+ * penalty), so that neither surface is preferred: a mirror-symmetric scene
+ * stays mirror symmetric, and two blocks pressed together transmit a
+ * uniform pressure.
+ *
+ * Why a penalty: the scene needs contact only to stop the flanks from
+ * passing through each other near the apex, where the contact pressure is a
+ * fraction of the stitch loads.  A penalty keeps the Newton system of
+ * equilibrium.cc symmetric (the contact term is the Hessian of an energy of
+ * the gap), adds no unknowns and no active-set loop, and works with both
+ * linear solvers; its price is a penetration of p h / (alpha E') (contact
+ * pressure p, face length h, plane-strain modulus E', factor alpha), a
+ * known, reported fraction of an element.  An augmented Lagrangian would
+ * remove it at the cost of an outer loop.
+ *
+ * The energy is Pi_c = sum over the quadrature points of both surfaces of
+ * 1/2 eps <-g>^2 w, with g the signed normal distance of the deformed point
+ * from its closest-point projection onto the nearest deformed face of the
+ * other surface (negative inside), w the reference quadrature weight and
+ * eps = alpha E' / (2 h).  The faces are the finite element's own (curved
+ * for Q2), so that each half pass loads the other surface with the
+ * consistent nodal forces of its pressure.  The gradient and Hessian per
+ * point come from Sacado forward AD (the projection parameter enters
+ * through one Newton step from its converged value, which gives its exact
+ * first derivatives; the gap is stationary in it), so the tangent is
+ * consistent, geometric terms included.  2D only.
+ */
+namespace Suture
+{
+  /** What the contact does in one state. */
+  template <int dim>
+  struct ContactSummary
+  {
+    /** the penalty energy [J/m] */
+    double energy = 0;
+    /** the resultant of the contact forces on the first and on the second
+     * surface [N/m]: equal and opposite */
+    dealii::Tensor<1, dim> on_slave, on_master;
+    /** the largest penetration -g [m] and the largest -g / h */
+    double max_penetration = 0, max_relative_penetration = 0;
+    /** quadrature points in contact */
+    unsigned int active_points = 0;
+  };
+
+  template <int dim>
+  class ContactPair
+  {
+  public:
+    /**
+     * Contact between the faces with boundary ids @p slave (the first
+     * surface) and @p master (the second), penalty eps = @p penalty_factor
+     * @p modulus / (2 h) (h the length of the face of the point).  Every
+     * face is sampled with @p n_points Gauss points.
+     */
+    ContactPair(const dealii::Mapping<dim>      &mapping,
+                const dealii::DoFHandler<dim>   &dof_handler,
+                const dealii::types::boundary_id slave,
+                const dealii::types::boundary_id master,
+                const double                     penalty_factor,
+                const double                     modulus,
+                const unsigned int               n_points);
+
+    /**
+     * Couple every DoF of both surfaces (and the DoFs they are constrained
+     * to in @p constraints) with each other: any slave point may meet any
+     * master segment.
+     */
+    void
+    add_couplings(dealii::DynamicSparsityPattern          &dsp,
+                  const dealii::AffineConstraints<double> &constraints) const;
+
+    /**
+     * Add the contact forces at displacement @p u to @p internal_force, and
+     * (through @p constraints, like a cell) their negative to @p rhs if
+     * @p with_residual and their Jacobian to @p tangent if @p with_tangent.
+     */
+    ContactSummary<dim>
+    assemble(const dealii::Vector<double>            &u,
+             const dealii::AffineConstraints<double> &constraints,
+             const bool                               with_tangent,
+             const bool                               with_residual,
+             dealii::SparseMatrix<double>            &tangent,
+             dealii::Vector<double>                  &rhs,
+             dealii::Vector<double>                  &internal_force) const;
+
+    /** Quadrature points and faces of both surfaces (for reports). */
+    unsigned int
+    n_points() const;
+    unsigned int
+    n_faces() const;
+
+  private:
+    struct SlavePoint
+    {
+      /** the face's DoFs, their shape values and components here */
+      std::vector<dealii::types::global_dof_index> dofs;
+      std::vector<double>                          phi;
+      std::vector<unsigned int>                    component;
+      dealii::Point<dim>                           X;
+      /** reference weight [m] and penalty eps [Pa/m] and face length */
+      double weight, penalty, h;
+      /** 0: the first surface, 1: the second */
+      unsigned int surface;
+    };
+    /** A face of a surface as the other surface's points see it. */
+    struct Face
+    {
+      /** its nodes in order along it: x and y DoFs, reference positions
+       * and parameters s in [0, 1] (the face is x(xi) = sum N_a(xi) x_a
+       * with the 1D Lagrange polynomials N_a of the nodes s_a) */
+      std::vector<std::array<dealii::types::global_dof_index, dim>> dofs;
+      std::vector<dealii::Point<dim>>                               X;
+      std::vector<double>                                           s;
+      /** n = sign R x'(xi) / |x'| points out of the body, R the rotation
+       * by +90 degrees */
+      double       sign;
+      unsigned int surface;
+    };
+
+    std::vector<SlavePoint> slave_points;
+    std::vector<Face>       faces;
+    /** every DoF of both surfaces */
+    std::vector<dealii::types::global_dof_index> surface_dofs;
+  };
+} // namespace Suture
+
+#endif

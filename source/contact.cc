@@ -1,0 +1,380 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+
+#include <suture/contact.h>
+
+#include <Sacado.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /**
+     * The 1D Lagrange polynomials of the nodes @p s at @p xi, with their
+     * first and second derivatives: [0][a] = N_a, [1][a] = N_a', [2][a] =
+     * N_a''.
+     */
+    template <typename T>
+    std::array<std::vector<T>, 3>
+    lagrange(const std::vector<double> &s, const T &xi)
+    {
+      const unsigned int            m = s.size();
+      std::array<std::vector<T>, 3> N;
+      for (auto &n : N)
+        n.assign(m, T(0.));
+      for (unsigned int a = 0; a < m; ++a)
+        {
+          // the product over b != a of (xi - s_b) / (s_a - s_b), leaving out
+          // the factors in 'skip'
+          const auto product = [&](const unsigned int c, const unsigned int d) {
+            T p = 1.;
+            for (unsigned int b = 0; b < m; ++b)
+              if (b != a && b != c && b != d)
+                p = p * ((xi - s[b]) / (s[a] - s[b]));
+            return p;
+          };
+          N[0][a] = product(a, a);
+          for (unsigned int c = 0; c < m; ++c)
+            if (c != a)
+              {
+                N[1][a] = N[1][a] + product(c, c) / (s[a] - s[c]);
+                for (unsigned int d = 0; d < m; ++d)
+                  if (d != a && d != c)
+                    N[2][a] =
+                      N[2][a] + product(c, d) / ((s[a] - s[c]) * (s[a] - s[d]));
+              }
+        }
+      return N;
+    }
+  } // namespace
+
+  template <int dim>
+  ContactPair<dim>::ContactPair(const Mapping<dim>      &mapping,
+                                const DoFHandler<dim>   &dof_handler,
+                                const types::boundary_id slave,
+                                const types::boundary_id master,
+                                const double             penalty_factor,
+                                const double             modulus,
+                                const unsigned int       n_points)
+  {
+    AssertThrow(dim == 2,
+                ExcMessage("contact between wound faces is implemented in 2D "
+                           "only"));
+    const FiniteElement<dim>            &fe = dof_handler.get_fe();
+    FEFaceValues<dim>                    fe_face(mapping,
+                              fe,
+                              QGauss<dim - 1>(n_points),
+                              update_values | update_quadrature_points |
+                                update_JxW_values);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const unsigned int f : cell->face_indices())
+        {
+          if (!cell->face(f)->at_boundary())
+            continue;
+          const types::boundary_id id = cell->face(f)->boundary_id();
+          if (id != slave && id != master)
+            continue;
+          cell->get_dof_indices(dofs);
+          std::vector<unsigned int> on_face;
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            if (fe.has_support_on_face(i, f))
+              {
+                on_face.push_back(i);
+                surface_dofs.push_back(dofs[i]);
+              }
+          const double       h       = cell->face(f)->measure();
+          const unsigned int surface = id == slave ? 0 : 1;
+          {
+            {
+              fe_face.reinit(cell, f);
+              for (const unsigned int q : fe_face.quadrature_point_indices())
+                {
+                  SlavePoint p;
+                  for (const unsigned int i : on_face)
+                    {
+                      p.dofs.push_back(dofs[i]);
+                      p.phi.push_back(fe_face.shape_value(i, q));
+                      p.component.push_back(
+                        fe.system_to_component_index(i).first);
+                    }
+                  p.X       = fe_face.quadrature_point(q);
+                  p.weight  = fe_face.JxW(q);
+                  p.h       = h;
+                  p.penalty = 0.5 * penalty_factor * modulus / h;
+                  p.surface = surface;
+                  slave_points.push_back(p);
+                }
+            }
+          }
+          // master: the face's nodes in order along it, then the chords
+          struct Node
+          {
+            Point<dim>                               X;
+            std::array<types::global_dof_index, dim> dofs;
+          };
+          std::vector<Node> nodes;
+          for (const unsigned int i : on_face)
+            {
+              const Point<dim> X =
+                mapping.transform_unit_to_real_cell(cell,
+                                                    fe.unit_support_point(i));
+              auto node =
+                std::find_if(nodes.begin(), nodes.end(), [&](auto &n) {
+                  return n.X.distance(X) < 1e-12 * h;
+                });
+              if (node == nodes.end())
+                {
+                  nodes.push_back({X, {}});
+                  node = nodes.end() - 1;
+                }
+              node->dofs[fe.system_to_component_index(i).first] = dofs[i];
+            }
+          const Point<dim>     v0 = cell->face(f)->vertex(0);
+          const Tensor<1, dim> along =
+            cell->face(f)->vertex(1) - cell->face(f)->vertex(0);
+          std::sort(nodes.begin(), nodes.end(), [&](auto &a, auto &b) {
+            return (a.X - v0) * along < (b.X - v0) * along;
+          });
+          Face face;
+          for (const Node &node : nodes)
+            {
+              face.dofs.push_back(node.dofs);
+              face.X.push_back(node.X);
+              face.s.push_back((node.X - v0) * along / (along * along));
+            }
+          face.surface = surface;
+          // the reference tangent at the middle against the outward side
+          Tensor<1, dim> tangent_mid;
+          const auto     N = lagrange(face.s, 0.5);
+          for (unsigned int a = 0; a < nodes.size(); ++a)
+            tangent_mid += N[1][a] * face.X[a];
+          const Tensor<1, dim> outward =
+            cell->face(f)->center() - cell->center();
+          face.sign =
+            -tangent_mid[1] * outward[0] + tangent_mid[0] * outward[1] > 0 ?
+              1. :
+              -1.;
+          faces.push_back(face);
+        }
+    std::sort(surface_dofs.begin(), surface_dofs.end());
+    surface_dofs.erase(std::unique(surface_dofs.begin(), surface_dofs.end()),
+                       surface_dofs.end());
+  }
+
+  template <int dim>
+  void
+  ContactPair<dim>::add_couplings(
+    DynamicSparsityPattern          &dsp,
+    const AffineConstraints<double> &constraints) const
+  {
+    std::vector<types::global_dof_index> coupled = surface_dofs;
+    for (const auto d : surface_dofs)
+      if (const auto *entries = constraints.get_constraint_entries(d))
+        for (const auto &e : *entries)
+          coupled.push_back(e.first);
+    std::sort(coupled.begin(), coupled.end());
+    coupled.erase(std::unique(coupled.begin(), coupled.end()), coupled.end());
+    for (const auto i : coupled)
+      dsp.add_entries(i, coupled.begin(), coupled.end(), true);
+  }
+
+  template <int dim>
+  ContactSummary<dim>
+  ContactPair<dim>::assemble(const Vector<double>            &u,
+                             const AffineConstraints<double> &constraints,
+                             const bool                       with_tangent,
+                             const bool                       with_residual,
+                             SparseMatrix<double>            &tangent,
+                             Vector<double>                  &rhs,
+                             Vector<double> &internal_force) const
+  {
+    using AD1 = Sacado::Fad::DFad<double>;
+    using AD2 = Sacado::Fad::DFad<AD1>;
+    ContactSummary<dim> summary;
+
+    for (const SlavePoint &p : slave_points)
+      {
+        // the deformed slave point and the nearest master segment that it
+        // projects onto
+        Point<dim> xs = p.X;
+        for (unsigned int k = 0; k < p.dofs.size(); ++k)
+          xs[p.component[k]] += p.phi[k] * u[p.dofs[k]];
+        // its closest-point projection onto each face of the other surface
+        // (Newton on (x_s - x(xi)) . x'(xi) = 0), the nearest one kept
+        const Face *nearest = nullptr;
+        double      gap = 0, xi_nearest = 0;
+        for (const Face &face : faces)
+          {
+            if (face.surface == p.surface)
+              continue;
+            const unsigned int          m = face.X.size();
+            std::vector<Tensor<1, dim>> x(m);
+            for (unsigned int a = 0; a < m; ++a)
+              for (unsigned int c = 0; c < dim; ++c)
+                x[a][c] = face.X[a][c] + u[face.dofs[a][c]];
+            const auto curve = [&](const double xi) {
+              const auto                    N = lagrange(face.s, xi);
+              std::array<Tensor<1, dim>, 3> r;
+              for (unsigned int a = 0; a < m; ++a)
+                for (unsigned int k = 0; k < 3; ++k)
+                  r[k] += N[k][a] * x[a];
+              return r;
+            };
+            // start from the chord
+            const Tensor<1, dim> chord = x[m - 1] - x[0];
+            double xi = (xs - Point<dim>(x[0])) * chord / (chord * chord);
+            bool   converged = false;
+            for (unsigned int it = 0; it < 20 && !converged; ++it)
+              {
+                const auto   r  = curve(xi);
+                const auto   d  = xs - Point<dim>(r[0]);
+                const double f  = d * r[1];
+                const double df = -r[1] * r[1] + d * r[2];
+                if (!(df < 0))
+                  break;
+                const double step = f / df;
+                xi -= step;
+                converged = std::abs(step) < 1e-14;
+                if (xi < -0.5 || xi > 1.5)
+                  break;
+              }
+            if (!converged || xi < -1e-12 || xi > 1 + 1e-12)
+              continue;
+            const auto   r = curve(xi);
+            const double g =
+              face.sign *
+              ((xs[0] - r[0][0]) * (-r[1][1]) + (xs[1] - r[0][1]) * r[1][0]) /
+              r[1].norm();
+            if (nearest == nullptr || std::abs(g) < std::abs(gap))
+              {
+                nearest    = &face;
+                gap        = g;
+                xi_nearest = xi;
+              }
+          }
+        // in contact: inside the other body, but not deeper than a face (a
+        // point far behind the surface belongs to another part)
+        if (nearest == nullptr || !(gap < 0) || -gap > p.h)
+          continue;
+
+        // local DoFs: the point's face's, then the other face's nodes' (a
+        // node may be both, at the apex); the penalty energy of this point
+        // in AD
+        std::vector<types::global_dof_index> local = p.dofs;
+        for (const auto &node : nearest->dofs)
+          local.insert(local.end(), node.begin(), node.end());
+        const unsigned int n_s = p.dofs.size(), n = local.size();
+        const unsigned int m = nearest->X.size();
+        std::vector<AD2>   v(n);
+        for (unsigned int k = 0; k < n; ++k)
+          v[k] = AD2(n, k, AD1(n, k, u[local[k]]));
+        std::array<AD2, dim> xs_ad;
+        for (unsigned int c = 0; c < dim; ++c)
+          xs_ad[c] = p.X[c];
+        for (unsigned int k = 0; k < n_s; ++k)
+          xs_ad[p.component[k]] += p.phi[k] * v[k];
+        std::vector<std::array<AD2, dim>> x(m);
+        for (unsigned int a = 0; a < m; ++a)
+          for (unsigned int c = 0; c < dim; ++c)
+            x[a][c] = nearest->X[a][c] + v[n_s + a * dim + c];
+        const auto curve = [&](const AD2 &xi) {
+          const auto                          N = lagrange(nearest->s, xi);
+          std::array<std::array<AD2, dim>, 3> r;
+          for (auto &rk : r)
+            for (auto &c : rk)
+              c = 0.;
+          for (unsigned int a = 0; a < m; ++a)
+            for (unsigned int k = 0; k < 3; ++k)
+              for (unsigned int c = 0; c < dim; ++c)
+                r[k][c] += N[k][a] * x[a][c];
+          return r;
+        };
+        // one Newton step from the converged projection: the exact first
+        // derivatives of xi
+        AD2 xi = xi_nearest;
+        {
+          const auto r  = curve(xi);
+          const AD2  d0 = xs_ad[0] - r[0][0], d1 = xs_ad[1] - r[0][1];
+          const AD2  f  = d0 * r[1][0] + d1 * r[1][1];
+          const AD2  df = -(r[1][0] * r[1][0] + r[1][1] * r[1][1]) +
+                         d0 * r[2][0] + d1 * r[2][1];
+          xi = xi - f / df;
+        }
+        const auto r = curve(xi);
+        const AD2  g =
+          nearest->sign *
+          ((xs_ad[0] - r[0][0]) * (-r[1][1]) + (xs_ad[1] - r[0][1]) * r[1][0]) /
+          std::sqrt(r[1][0] * r[1][0] + r[1][1] * r[1][1]);
+        const AD2 energy = 0.5 * p.penalty * p.weight * g * g;
+
+        // merge repeated DoFs
+        std::vector<types::global_dof_index> dofs;
+        std::vector<unsigned int>            slot(n);
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            const auto it = std::find(dofs.begin(), dofs.end(), local[k]);
+            slot[k]       = it - dofs.begin();
+            if (it == dofs.end())
+              dofs.push_back(local[k]);
+          }
+        Vector<double>     force(dofs.size()), local_rhs(dofs.size());
+        FullMatrix<double> matrix(dofs.size(), dofs.size());
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            const double f_k = energy.dx(k).val();
+            force[slot[k]] += f_k;
+            // the force the contact exerts on each surface
+            const unsigned int c = k < n_s ? p.component[k] : (k - n_s) % dim;
+            const unsigned int on =
+              k < n_s ? p.surface : 1 - p.surface; // 0: first
+            (on == 0 ? summary.on_slave : summary.on_master)[c] -= f_k;
+            if (with_tangent)
+              for (unsigned int j = 0; j < n; ++j)
+                matrix(slot[k], slot[j]) += energy.dx(k).dx(j);
+          }
+        for (unsigned int k = 0; k < dofs.size(); ++k)
+          {
+            internal_force[dofs[k]] += force[k];
+            local_rhs[k] = with_residual ? -force[k] : 0.0;
+          }
+        if (with_tangent)
+          constraints.distribute_local_to_global(
+            matrix, local_rhs, dofs, tangent, rhs);
+        else
+          constraints.distribute_local_to_global(local_rhs, dofs, rhs);
+
+        summary.energy += energy.val().val();
+        summary.max_penetration = std::max(summary.max_penetration, -gap);
+        summary.max_relative_penetration =
+          std::max(summary.max_relative_penetration, -gap / p.h);
+        ++summary.active_points;
+      }
+    return summary;
+  }
+
+  template <int dim>
+  unsigned int
+  ContactPair<dim>::n_points() const
+  {
+    return slave_points.size();
+  }
+
+  template <int dim>
+  unsigned int
+  ContactPair<dim>::n_faces() const
+  {
+    return faces.size();
+  }
+
+  template class ContactPair<2>;
+  template class ContactPair<3>;
+} // namespace Suture

@@ -1,0 +1,257 @@
+// The contact patch test for ContactPair (source/contact.cc): two blocks,
+// [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9 above, so that
+// they are separate bodies), pressed together frictionlessly, neo-Hookean,
+// plane strain, E = 1 MPa, nu = 0.4.  The lower block stands on a roller
+// (u_y = 0), both have u_x = 0 on x = 0, and the top face is moved down by
+// 1% of the height.  The exact solution is a homogeneous uniaxial
+// compression of both blocks, with a uniform contact pressure equal to the
+// nominal stress -P_yy.  Required, for Q1 and Q2, with matching meshes (3
+// and 3 cells across) and non-matching ones (3 and 5: no quadrature point
+// of either block projects onto a node where two faces of the other meet,
+// where the gap has a kink and differences would not match the tangent),
+// and a penalty factor alpha = 1000:
+//  - Newton converges (in at most 8 solves: the first one pushes the upper
+//    block 2% deep into the lower one), and the contact tangent equals
+//    central differences of the contact forces (1e-6);
+//  - the first Piola-Kirchhoff stress is uniform: P_yy at every quadrature
+//    point of both blocks equals its mean, P_xx = P_xy = 0 (to 1e-8 of
+//    |P_yy| on matching meshes; on non-matching ones the half pass that
+//    samples a face at the other face's points is not exact, and the
+//    deviation is bounded by 2%: measured 0.08% for Q1, 0.7% for Q2);
+//  - the contact force on each block is the reaction of its support, and
+//    the two are equal and opposite (to 1e-10);
+//  - the penetration is the one of the penalty law, -g = |P_yy| h /
+//    (alpha E') with E' = E / (1 - nu^2) and h the face length (matching
+//    meshes, to 1e-6).
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <suture/contact.h>
+#include <suture/equilibrium.h>
+#include <suture/linear_solver.h>
+#include <suture/newton.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "common.h"
+
+using namespace dealii;
+using namespace Suture;
+using suture_tests::yes;
+
+namespace
+{
+  constexpr types::boundary_id support = 1, loaded = 2, roller = 3,
+                               free_side = 4, lower_face = 6, upper_face = 7;
+  const double E = 1e6, nu = 0.4, alpha = 1e3, strain = 0.01;
+
+  /**
+   * |K d - (f(u + h d) - f(u - h d)) / 2h| / |K d| for the contact forces f
+   * alone and a pseudo-random direction d.
+   */
+  double
+  tangent_error(const ContactPair<2> &contact,
+                const DoFHandler<2>  &dof_handler,
+                const Vector<double> &u)
+  {
+    const AffineConstraints<double> none;
+    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
+    contact.add_couplings(dsp, none);
+    SparsityPattern sparsity;
+    sparsity.copy_from(dsp);
+    SparseMatrix<double> K(sparsity);
+    Vector<double>       rhs(u.size()), f(u.size()), fp(u.size()), fm(u.size()),
+      d(u.size()), Kd(u.size());
+    contact.assemble(u, none, true, true, K, rhs, f);
+    std::mt19937                           random(42);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    for (auto &x : d)
+      x = uniform(random);
+    const double   h  = 1e-6 * u.linfty_norm();
+    Vector<double> up = u, um = u;
+    up.add(h, d);
+    um.add(-h, d);
+    SparseMatrix<double> unused(sparsity);
+    contact.assemble(up, none, false, false, unused, rhs, fp);
+    contact.assemble(um, none, false, false, unused, rhs, fm);
+    K.vmult(Kd, d);
+    Vector<double> difference = fp;
+    difference -= fm;
+    difference /= 2 * h;
+    difference -= Kd;
+    return difference.l2_norm() / Kd.l2_norm();
+  }
+
+  void
+  patch_test(const unsigned int degree, const unsigned int upper_cells)
+  {
+    Triangulation<2> lower, upper, tria;
+    GridGenerator::subdivided_hyper_rectangle(lower,
+                                              {3, 2},
+                                              Point<2>(0, 0),
+                                              Point<2>(1, 1));
+    GridGenerator::subdivided_hyper_rectangle(upper,
+                                              {upper_cells, 2},
+                                              Point<2>(0, 1 + 1e-9),
+                                              Point<2>(1, 2 + 1e-9));
+    GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const Point<2> c = face->center();
+            face->set_boundary_id(
+              c[1] < 1e-12    ? support :
+              c[1] > 2 - 1e-6 ? loaded :
+              c[0] < 1e-12    ? roller :
+              std::abs(c[1] - 1) < 1e-6 ?
+                             (cell->center()[1] < 1 ? lower_face : upper_face) :
+                             free_side);
+          }
+
+    const FESystem<2> fe(FE_Q<2>(degree), 2);
+    DoFHandler<2>     dof_handler(tria);
+    dof_handler.distribute_dofs(fe);
+    const MappingQ1<2> mapping;
+    const QGauss<2>    quadrature(degree + 1);
+    const auto         material = suture_tests::plane_strain_law(false, E, nu);
+
+    const auto constraints = [&](const double top) {
+      AffineConstraints<double> c;
+      VectorTools::interpolate_boundary_values(
+        mapping,
+        dof_handler,
+        support,
+        Functions::ZeroFunction<2>(2),
+        c,
+        fe.component_mask(FEValuesExtractors::Scalar(1)));
+      VectorTools::interpolate_boundary_values(
+        mapping,
+        dof_handler,
+        roller,
+        Functions::ZeroFunction<2>(2),
+        c,
+        fe.component_mask(FEValuesExtractors::Scalar(0)));
+      VectorTools::interpolate_boundary_values(
+        mapping,
+        dof_handler,
+        loaded,
+        Functions::ConstantFunction<2>(std::vector<double>{0, top}),
+        c,
+        fe.component_mask(FEValuesExtractors::Scalar(1)));
+      c.close();
+      return c;
+    };
+    const AffineConstraints<double> step       = constraints(-strain * 2),
+                                    correction = constraints(0);
+
+    const double   E1 = E / (1 - nu * nu);
+    ContactPair<2> contact(
+      mapping, dof_handler, lower_face, upper_face, alpha, E1, degree + 1);
+    EquilibriumSystem<2> system(dof_handler, quadrature, *material);
+    system.set_contact(&contact);
+    system.reinit(step);
+    LinearSolver       linear_solver;
+    Parameters::Solver p;
+    p.mode                        = Parameters::SolutionMode::newton;
+    p.residual_tolerance_relative = 1e-10;
+    p.residual_tolerance_absolute = 1e-9;
+    p.update_tolerance            = 1e-10;
+    p.max_newton_iterations       = 20;
+    p.max_increment_cuts          = 0;
+    Vector<double>   u(dof_handler.n_dofs());
+    const StepReport report =
+      solve_load_step(system, linear_solver, step, correction, p, u, nullptr);
+
+    // the stress at every quadrature point
+    FEValues<2> fe_values(mapping, fe, quadrature, update_gradients);
+    std::vector<Tensor<2, 2>> grad_u(quadrature.size());
+    double                    sum = 0, n = 0;
+    std::vector<Tensor<2, 2>> P;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        fe_values.reinit(cell);
+        fe_values[FEValuesExtractors::Vector(0)].get_function_gradients(u,
+                                                                        grad_u);
+        for (const auto &g : grad_u)
+          {
+            const Tensor<2, 2> F = unit_symmetric_tensor<2>() + g;
+            P.push_back(F * Tensor<2, 2>(material->evaluate(F).S));
+            sum += P.back()[1][1];
+            ++n;
+          }
+      }
+    const double Pyy       = sum / n;
+    double       deviation = 0;
+    for (const auto &Pq : P)
+      deviation = std::max({deviation,
+                            std::abs(Pq[1][1] - Pyy),
+                            std::abs(Pq[0][0]),
+                            std::abs(Pq[0][1]),
+                            std::abs(Pq[1][0])});
+    deviation /= std::abs(Pyy);
+
+    // supports: the summed y-reaction of the bottom; the contact forces
+    const StateSummary    s = system.assemble(u, correction, false, true);
+    double                R_bottom = 0;
+    std::vector<Point<2>> X(dof_handler.n_dofs());
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+    for (const auto i : DoFTools::extract_dofs(
+           dof_handler, fe.component_mask(FEValuesExtractors::Scalar(1))))
+      if (std::abs(X[i][1]) < 1e-12)
+        R_bottom += system.internal_force[i];
+    // the pressure on the unit width of the interface
+    const double on_lower = s.contact_on_slave[1],
+                 on_upper = s.contact_on_master[1];
+    const double balance =
+      std::max(std::abs(on_lower + on_upper), std::abs(on_lower + R_bottom)) /
+      std::abs(on_lower);
+
+    const bool   matching = upper_cells == 3;
+    const double h        = 1. / 3;
+    const double law =
+      std::abs(s.max_penetration - std::abs(Pyy) * h / (alpha * E1)) /
+      s.max_penetration;
+
+    std::cout << "Q" << degree << (matching ? " matching" : " non-matching")
+              << " meshes (3 and " << upper_cells
+              << " cells across):" << std::endl
+              << "  Newton converged in at most 8 solves: "
+              << yes(report.converged && report.iterations <= 8) << std::endl
+              << "  contact tangent = central differences of the contact "
+                 "forces (1e-6): "
+              << yes(tangent_error(contact, dof_handler, u) < 1e-6) << std::endl
+              << "  pressure transmitted: " << yes(on_lower < 0 && Pyy < 0)
+              << ", uniform stress in both blocks to "
+              << (matching ? "1e-8: " : "2%: ")
+              << yes(deviation < (matching ? 1e-8 : 0.02)) << std::endl
+              << "  contact force = support reaction, equal and opposite "
+                 "on the blocks (1e-10): "
+              << yes(balance < 1e-10) << std::endl;
+    if (matching)
+      std::cout << "  penetration = |P_yy| h / (alpha E') (1e-6): "
+                << yes(law < 1e-6) << std::endl;
+  }
+} // namespace
+
+int
+main()
+{
+  for (const unsigned int degree : {1u, 2u})
+    for (const unsigned int upper_cells : {3u, 5u})
+      patch_test(degree, upper_cells);
+}
