@@ -464,8 +464,14 @@ namespace Suture
   {
     const Parameters::Solver &p     = parameters.solver;
     const double              whole = b - a;
-    double                    t = a, dt = whole;
-    unsigned int              in_a_row = 0;
+    // loads to 10 digits: a step cut many times is short
+    const auto at = [](const double x) {
+      std::ostringstream s;
+      s << std::setprecision(10) << x;
+      return s.str();
+    };
+    double       t = a, dt = whole;
+    unsigned int in_a_row = 0;
     while (t < b)
       {
         // the last sub-step ends exactly at b
@@ -481,9 +487,9 @@ namespace Suture
                 report.iterations <= p.easy_step_iterations)
               {
                 dt = std::min(2 * dt, whole);
-                pcout << "  " << what << ": the step " << t << " .. " << t_next
-                      << " took " << report.iterations
-                      << " iterations; doubling the next to " << dt
+                pcout << "  " << what << ": the step " << at(t) << " .. "
+                      << at(t_next) << " took " << report.iterations
+                      << " iterations; doubling the next to " << at(dt)
                       << std::endl;
               }
             t = t_next;
@@ -495,7 +501,7 @@ namespace Suture
         ++in_a_row;
         ++increment_cuts;
         pcout << "  " << what << ": " << report.failure << "; cutting the step "
-              << t << " .. " << t_next << " in half" << std::endl;
+              << at(t) << " .. " << at(t_next) << " in half" << std::endl;
         dt = 0.5 * (t_next - t);
       }
   }
@@ -524,7 +530,8 @@ namespace Suture
           history << ' ' << std::setprecision(3) << r;
         std::ostringstream m;
         m << "increment " << increment << " of " << load.n_increments()
-          << " failed at load " << b << " (load step from " << a << ", after "
+          << " failed at load " << std::setprecision(10) << b
+          << " (load step from " << a << std::setprecision(6) << ", after "
           << cuts << " cuts): " << report.failure
           << ". Residual history:" << history.str()
           << "; min det F = " << report.state.min_det_F << ". Increments 0.."

@@ -205,7 +205,7 @@ add_test(NAME scenes/hard_svk_wide_wound
   COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
     ${_scene_dir}/svk_wide_wound ${_src}/failure/svk_wide_wound.prm
     runs/svk_wide_wound 6
-    "increment 7 of 7 failed at load" "after 4 cuts" "Newton stagnates"
+    "increment 7 of 7 failed at load 6.46" "after 4 cuts" "Newton stagnates"
     "St. Venant-Kirchhoff softens in compression" "Increments 0..6 converged")
 add_test(NAME scenes/hard_admissible_stretch
   COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
@@ -249,3 +249,12 @@ add_test(NAME scenes/v_wound_contact_auto_agrees
     ${_contact_auto} 1e-6 ${_stitch_columns} contact_force)
 set_tests_properties(scenes/v_wound_contact_auto_agrees PROPERTIES
   FIXTURES_REQUIRED "scene_v_wound_contact;scene_v_wound_contact_auto")
+# The energy line search where it helps: on the St. Venant-Kirchhoff wide
+# wound it carries increment 7 from a load of 6.466 to 6.70 before the
+# same material failure.
+add_test(NAME scenes/hard_svk_line_search
+  COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
+    ${_scene_dir}/svk_line_search ${_src}/failure/svk_line_search.prm
+    runs/svk_line_search 6
+    "increment 7 of 7 failed at load 6.70"
+    "St. Venant-Kirchhoff softens in compression" "Increments 0..6 converged")
