@@ -54,13 +54,73 @@ namespace Suture
         }
       return N;
     }
+
+    /** A point as dim coordinates of type T (double, or AD). */
+    template <typename T, std::size_t dim>
+    using Coordinates = std::array<T, dim>;
+
+    /**
+     * x(xi), x'(xi) and x''(xi) of the face with nodes @p x at parameters
+     * @p s.
+     */
+    template <typename T, std::size_t dim>
+    std::array<Coordinates<T, dim>, 3>
+    face_curve(const std::vector<double>              &s,
+               const std::vector<Coordinates<T, dim>> &x,
+               const T                                &xi)
+    {
+      const auto                         N = lagrange(s, xi);
+      std::array<Coordinates<T, dim>, 3> r;
+      for (auto &rk : r)
+        rk.fill(T(0.));
+      for (unsigned int a = 0; a < x.size(); ++a)
+        for (unsigned int k = 0; k < 3; ++k)
+          for (unsigned int c = 0; c < dim; ++c)
+            r[k][c] += N[k][a] * x[a][c];
+      return r;
+    }
+
+    /**
+     * f = (x_s - x(xi)) . x'(xi), zero at the closest-point projection of
+     * @p xs onto the face, and df/dxi, from the face curve @p r at xi.
+     */
+    template <typename T, std::size_t dim>
+    std::pair<T, T>
+    projection_equation(const Coordinates<T, dim>                &xs,
+                        const std::array<Coordinates<T, dim>, 3> &r)
+    {
+      T f = 0., df = 0.;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          const T d = xs[c] - r[0][c];
+          f += d * r[1][c];
+          df += d * r[2][c] - r[1][c] * r[1][c];
+        }
+      return {f, df};
+    }
+
+    /**
+     * The signed distance of @p xs from the face point r[0] along the
+     * normal sign R x' / |x'| (2D; R the rotation by +90 degrees).
+     */
+    template <typename T, std::size_t dim>
+    T
+    signed_gap(const double                              sign,
+               const Coordinates<T, dim>                &xs,
+               const std::array<Coordinates<T, dim>, 3> &r)
+    {
+      using std::sqrt;
+      return sign *
+             ((xs[0] - r[0][0]) * (-r[1][1]) + (xs[1] - r[0][1]) * r[1][0]) /
+             sqrt(r[1][0] * r[1][0] + r[1][1] * r[1][1]);
+    }
   } // namespace
 
   template <int dim>
   ContactPair<dim>::ContactPair(const Mapping<dim>      &mapping,
                                 const DoFHandler<dim>   &dof_handler,
-                                const types::boundary_id slave,
-                                const types::boundary_id master,
+                                const types::boundary_id first,
+                                const types::boundary_id second,
                                 const double             penalty_factor,
                                 const double             modulus,
                                 const unsigned int       n_points)
@@ -81,7 +141,7 @@ namespace Suture
           if (!cell->face(f)->at_boundary())
             continue;
           const types::boundary_id id = cell->face(f)->boundary_id();
-          if (id != slave && id != master)
+          if (id != first && id != second)
             continue;
           cell->get_dof_indices(dofs);
           std::vector<unsigned int> on_face;
@@ -92,30 +152,27 @@ namespace Suture
                 surface_dofs.push_back(dofs[i]);
               }
           const double       h       = cell->face(f)->measure();
-          const unsigned int surface = id == slave ? 0 : 1;
-          {
+          const unsigned int surface = id == first ? 0 : 1;
+          // the face's quadrature points, kept out of the other surface
+          fe_face.reinit(cell, f);
+          for (const unsigned int q : fe_face.quadrature_point_indices())
             {
-              fe_face.reinit(cell, f);
-              for (const unsigned int q : fe_face.quadrature_point_indices())
+              SurfacePoint p;
+              for (const unsigned int i : on_face)
                 {
-                  SlavePoint p;
-                  for (const unsigned int i : on_face)
-                    {
-                      p.dofs.push_back(dofs[i]);
-                      p.phi.push_back(fe_face.shape_value(i, q));
-                      p.component.push_back(
-                        fe.system_to_component_index(i).first);
-                    }
-                  p.X       = fe_face.quadrature_point(q);
-                  p.weight  = fe_face.JxW(q);
-                  p.h       = h;
-                  p.penalty = 0.5 * penalty_factor * modulus / h;
-                  p.surface = surface;
-                  slave_points.push_back(p);
+                  p.dofs.push_back(dofs[i]);
+                  p.phi.push_back(fe_face.shape_value(i, q));
+                  p.component.push_back(fe.system_to_component_index(i).first);
                 }
+              p.X       = fe_face.quadrature_point(q);
+              p.weight  = fe_face.JxW(q);
+              p.h       = h;
+              p.penalty = 0.5 * penalty_factor * modulus / h;
+              p.surface = surface;
+              points.push_back(p);
             }
-          }
-          // master: the face's nodes in order along it, then the chords
+          // the face as the other surface's points see it: its nodes in
+          // order along it
           struct Node
           {
             Point<dim>                               X;
@@ -152,17 +209,19 @@ namespace Suture
               face.s.push_back((node.X - v0) * along / (along * along));
             }
           face.surface = surface;
-          // the reference tangent at the middle against the outward side
-          Tensor<1, dim> tangent_mid;
-          const auto     N = lagrange(face.s, 0.5);
+          // the sign that turns R x' outward, from the reference face: a
+          // point outside has a positive gap
+          std::vector<Coordinates<double, dim>> X(nodes.size());
           for (unsigned int a = 0; a < nodes.size(); ++a)
-            tangent_mid += N[1][a] * face.X[a];
-          const Tensor<1, dim> outward =
-            cell->face(f)->center() - cell->center();
+            for (unsigned int c = 0; c < dim; ++c)
+              X[a][c] = face.X[a][c];
+          const Point<dim> outside = cell->face(f)->center() +
+                                     (cell->face(f)->center() - cell->center());
+          Coordinates<double, dim> xo;
+          for (unsigned int c = 0; c < dim; ++c)
+            xo[c] = outside[c];
           face.sign =
-            -tangent_mid[1] * outward[0] + tangent_mid[0] * outward[1] > 0 ?
-              1. :
-              -1.;
+            signed_gap(1., xo, face_curve(face.s, X, 0.5)) > 0 ? 1. : -1.;
           faces.push_back(face);
         }
     std::sort(surface_dofs.begin(), surface_dofs.end());
@@ -201,44 +260,41 @@ namespace Suture
     using AD2 = Sacado::Fad::DFad<AD1>;
     ContactSummary<dim> summary;
 
-    for (const SlavePoint &p : slave_points)
+    for (const SurfacePoint &p : points)
       {
-        // the deformed slave point and the nearest master segment that it
-        // projects onto
-        Point<dim> xs = p.X;
+        // the deformed point
+        Coordinates<double, dim> xs;
+        for (unsigned int c = 0; c < dim; ++c)
+          xs[c] = p.X[c];
         for (unsigned int k = 0; k < p.dofs.size(); ++k)
           xs[p.component[k]] += p.phi[k] * u[p.dofs[k]];
         // its closest-point projection onto each face of the other surface
-        // (Newton on (x_s - x(xi)) . x'(xi) = 0), the nearest one kept
+        // (Newton on the projection equation), the nearest one kept
         const Face *nearest = nullptr;
         double      gap = 0, xi_nearest = 0;
         for (const Face &face : faces)
           {
             if (face.surface == p.surface)
               continue;
-            const unsigned int          m = face.X.size();
-            std::vector<Tensor<1, dim>> x(m);
+            const unsigned int                    m = face.X.size();
+            std::vector<Coordinates<double, dim>> x(m);
             for (unsigned int a = 0; a < m; ++a)
               for (unsigned int c = 0; c < dim; ++c)
                 x[a][c] = face.X[a][c] + u[face.dofs[a][c]];
-            const auto curve = [&](const double xi) {
-              const auto                    N = lagrange(face.s, xi);
-              std::array<Tensor<1, dim>, 3> r;
-              for (unsigned int a = 0; a < m; ++a)
-                for (unsigned int k = 0; k < 3; ++k)
-                  r[k] += N[k][a] * x[a];
-              return r;
-            };
             // start from the chord
-            const Tensor<1, dim> chord = x[m - 1] - x[0];
-            double xi = (xs - Point<dim>(x[0])) * chord / (chord * chord);
-            bool   converged = false;
+            double chord2 = 0, xi = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                const double t = x[m - 1][c] - x[0][c];
+                chord2 += t * t;
+                xi += (xs[c] - x[0][c]) * t;
+              }
+            xi /= chord2;
+            bool converged = false;
             for (unsigned int it = 0; it < 20 && !converged; ++it)
               {
-                const auto   r  = curve(xi);
-                const auto   d  = xs - Point<dim>(r[0]);
-                const double f  = d * r[1];
-                const double df = -r[1] * r[1] + d * r[2];
+                const auto [f, df] =
+                  projection_equation(xs, face_curve(face.s, x, xi));
                 if (!(df < 0))
                   break;
                 const double step = f / df;
@@ -249,11 +305,8 @@ namespace Suture
               }
             if (!converged || xi < -1e-12 || xi > 1 + 1e-12)
               continue;
-            const auto   r = curve(xi);
             const double g =
-              face.sign *
-              ((xs[0] - r[0][0]) * (-r[1][1]) + (xs[1] - r[0][1]) * r[1][0]) /
-              r[1].norm();
+              signed_gap(face.sign, xs, face_curve(face.s, x, xi));
             if (nearest == nullptr || std::abs(g) < std::abs(gap))
               {
                 nearest    = &face;
@@ -277,43 +330,25 @@ namespace Suture
         std::vector<AD2>   v(n);
         for (unsigned int k = 0; k < n; ++k)
           v[k] = AD2(n, k, AD1(n, k, u[local[k]]));
-        std::array<AD2, dim> xs_ad;
+        Coordinates<AD2, dim> xs_ad;
         for (unsigned int c = 0; c < dim; ++c)
           xs_ad[c] = p.X[c];
         for (unsigned int k = 0; k < n_s; ++k)
           xs_ad[p.component[k]] += p.phi[k] * v[k];
-        std::vector<std::array<AD2, dim>> x(m);
+        std::vector<Coordinates<AD2, dim>> x(m);
         for (unsigned int a = 0; a < m; ++a)
           for (unsigned int c = 0; c < dim; ++c)
             x[a][c] = nearest->X[a][c] + v[n_s + a * dim + c];
-        const auto curve = [&](const AD2 &xi) {
-          const auto                          N = lagrange(nearest->s, xi);
-          std::array<std::array<AD2, dim>, 3> r;
-          for (auto &rk : r)
-            for (auto &c : rk)
-              c = 0.;
-          for (unsigned int a = 0; a < m; ++a)
-            for (unsigned int k = 0; k < 3; ++k)
-              for (unsigned int c = 0; c < dim; ++c)
-                r[k][c] += N[k][a] * x[a][c];
-          return r;
-        };
         // one Newton step from the converged projection: the exact first
         // derivatives of xi
         AD2 xi = xi_nearest;
         {
-          const auto r  = curve(xi);
-          const AD2  d0 = xs_ad[0] - r[0][0], d1 = xs_ad[1] - r[0][1];
-          const AD2  f  = d0 * r[1][0] + d1 * r[1][1];
-          const AD2  df = -(r[1][0] * r[1][0] + r[1][1] * r[1][1]) +
-                         d0 * r[2][0] + d1 * r[2][1];
+          const auto [f, df] =
+            projection_equation(xs_ad, face_curve(nearest->s, x, xi));
           xi = xi - f / df;
         }
-        const auto r = curve(xi);
-        const AD2  g =
-          nearest->sign *
-          ((xs_ad[0] - r[0][0]) * (-r[1][1]) + (xs_ad[1] - r[0][1]) * r[1][0]) /
-          std::sqrt(r[1][0] * r[1][0] + r[1][1] * r[1][1]);
+        const AD2 g =
+          signed_gap(nearest->sign, xs_ad, face_curve(nearest->s, x, xi));
         const AD2 energy = 0.5 * p.penalty * p.weight * g * g;
 
         // merge repeated DoFs
@@ -333,10 +368,9 @@ namespace Suture
             const double f_k = energy.dx(k).val();
             force[slot[k]] += f_k;
             // the force the contact exerts on each surface
-            const unsigned int c = k < n_s ? p.component[k] : (k - n_s) % dim;
-            const unsigned int on =
-              k < n_s ? p.surface : 1 - p.surface; // 0: first
-            (on == 0 ? summary.on_slave : summary.on_master)[c] -= f_k;
+            const unsigned int c  = k < n_s ? p.component[k] : (k - n_s) % dim;
+            const unsigned int on = k < n_s ? p.surface : 1 - p.surface;
+            (on == 0 ? summary.on_first : summary.on_second)[c] -= f_k;
             if (with_tangent)
               for (unsigned int j = 0; j < n; ++j)
                 matrix(slot[k], slot[j]) += energy.dx(k).dx(j);
@@ -359,20 +393,6 @@ namespace Suture
         ++summary.active_points;
       }
     return summary;
-  }
-
-  template <int dim>
-  unsigned int
-  ContactPair<dim>::n_points() const
-  {
-    return slave_points.size();
-  }
-
-  template <int dim>
-  unsigned int
-  ContactPair<dim>::n_faces() const
-  {
-    return faces.size();
   }
 
   template class ContactPair<2>;

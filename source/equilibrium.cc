@@ -131,13 +131,6 @@ namespace Suture
   }
 
   template <int dim>
-  bool
-  EquilibriumSystem<dim>::contact_enabled() const
-  {
-    return contact_on;
-  }
-
-  template <int dim>
   StateSummary
   EquilibriumSystem<dim>::assemble(const Vector<double>            &u,
                                    const AffineConstraints<double> &constraints,
@@ -280,12 +273,11 @@ namespace Suture
                                                         tangent,
                                                         rhs,
                                                         internal_force);
-        summary.contact_energy      = c.energy;
         summary.energy += c.energy;
         for (unsigned int d = 0; d < dim; ++d)
           {
-            summary.contact_on_slave[d]  = c.on_slave[d];
-            summary.contact_on_master[d] = c.on_master[d];
+            summary.contact_on_first[d]  = c.on_first[d];
+            summary.contact_on_second[d] = c.on_second[d];
           }
         summary.max_penetration          = c.max_penetration;
         summary.max_relative_penetration = c.max_relative_penetration;

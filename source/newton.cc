@@ -219,6 +219,18 @@ namespace Suture
              << ": line search kept " << best_alpha << " of it" << std::endl;
     };
 
+    // A converged state below 'Min admissible stretch' is rejected.
+    const auto admissible = [&]() {
+      if (!(report.state.min_stretch < parameters.min_admissible_stretch))
+        return true;
+      std::ostringstream m;
+      m << "the smallest principal stretch reached " << report.state.min_stretch
+        << ", below 'Min admissible stretch' = "
+        << parameters.min_admissible_stretch;
+      report.failure = m.str();
+      return false;
+    };
+
     // The step's prescribed increments, on the tangent at the converged
     // state; in Newton mode with the (round-off) residual left there.
     assemble(step_constraints, true, newton);
@@ -266,7 +278,8 @@ namespace Suture
           }
         if (!newton)
           {
-            report.converged = true; // one solve is the whole scheme
+            // one solve is the whole scheme
+            report.converged = admissible();
             return report;
           }
         const bool residual_ok =
@@ -277,6 +290,8 @@ namespace Suture
           report.updates.back() <= parameters.update_tolerance * u.l2_norm();
         if (residual_ok && update_ok)
           {
+            if (!admissible())
+              return report;
             report.converged = true;
             // the rate near convergence, from residuals clear of the
             // round-off floor the last iterations reach

@@ -947,9 +947,8 @@ namespace Suture
           Utilities::split_string_list(prm.get("Surfaces"), ',');
         const auto id = [](const std::string &name) -> types::boundary_id {
           for (types::boundary_id i = 1; i < 8; ++i)
-            if (BoundaryIds::name(i) == name ||
-                BoundaryIds::name(i) ==
-                  Utilities::replace_in_string(name, "_", " "))
+            if (BoundaryIds::name(i) ==
+                Utilities::replace_in_string(name, "_", " "))
               return i;
           AssertThrow(false, ExcInternalError());
           return 0;

@@ -434,16 +434,6 @@ namespace Suture
                                log,
                                &reaction_dofs);
     }
-    const double min_stretch = parameters.solver.min_admissible_stretch;
-    if (report.converged && report.state.min_stretch < min_stretch)
-      {
-        std::ostringstream m;
-        m << "the smallest principal stretch reached "
-          << report.state.min_stretch
-          << ", below 'Min admissible stretch' = " << min_stretch;
-        report.converged = false;
-        report.failure   = m.str();
-      }
     increment_iterations += report.iterations;
     assembly_time += report.assembly_time;
     solve_time += report.solve_time;
@@ -627,21 +617,17 @@ namespace Suture
     table->add("corner_uy", u_corner[1], 8);
     if (contact != nullptr)
       {
-        double on_slave = 0, balance = 0;
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            on_slave += std::pow(q.contact_on_slave[d], 2);
-            balance +=
-              std::pow(q.contact_on_slave[d] + q.contact_on_master[d], 2);
-          }
-        on_slave = std::sqrt(on_slave);
+        const auto  &f1 = q.contact_on_first, &f2 = q.contact_on_second;
+        const double on_first = std::hypot(f1[0], f1[1], f1[2]);
+        const double mismatch =
+          std::hypot(f1[0] + f2[0], f1[1] + f2[1], f1[2] + f2[2]);
         table->add("contact_on", contact_active ? 1u : 0u);
         table->add("contact_points", q.contact_points);
-        table->add("contact_force", on_slave, 8);
-        table->add("contact_fx", q.contact_on_slave[0], 8);
-        table->add("contact_fy", q.contact_on_slave[1], 8);
+        table->add("contact_force", on_first, 8);
+        table->add("contact_fx", f1[0], 8);
+        table->add("contact_fy", f1[1], 8);
         table->add("contact_balance",
-                   on_slave > 0 ? std::sqrt(balance) / on_slave : 0.0,
+                   on_first > 0 ? mismatch / on_first : 0.0,
                    4);
         table->add("max_penetration", q.max_penetration, 6);
         table->add("relative_penetration", q.max_relative_penetration, 6);
@@ -751,13 +737,12 @@ namespace Suture
     // what the model leaves out, said by the run itself
     if (contact_active)
       {
-        const StateSummary &q = last_step.state;
-        const double        F =
-          std::hypot(q.contact_on_slave[0], q.contact_on_slave[1]);
+        const auto &f = last_step.state.contact_on_first;
+        const auto &q = last_step.state;
         pcout << "  contact between the flanks: " << q.contact_points
               << " points, force on the left flank (" << std::setprecision(6)
-              << q.contact_on_slave[0] << ", " << q.contact_on_slave[1]
-              << ") N/m, |F| " << F << " N/m; deepest penetration "
+              << f[0] << ", " << f[1] << ") N/m, |F| "
+              << std::hypot(f[0], f[1], f[2]) << " N/m; deepest penetration "
               << std::setprecision(3) << q.max_penetration * 1e3 << " mm ("
               << q.max_relative_penetration << " of a face)"
               << std::setprecision(6) << std::endl;
@@ -768,28 +753,24 @@ namespace Suture
             << " mm: tissue passes through tissue. 'Contact/Mode = on' (or "
                "auto) keeps the wound faces apart."
             << std::endl;
-    if (!pushing.empty() && contact_active)
+    if (!pushing.empty())
       {
-        pcout << "Note: stitch";
+        pcout << (contact_active ? "Note" : "Warning") << ": stitch";
         for (const unsigned int k : pushing)
           pcout << ' ' << k;
-        pcout << " carr" << (pushing.size() == 1 ? "ies" : "y")
-              << " compression with contact on: its tie lies in the contact "
-                 "zone and, being rigid, takes a share of the contact "
-                 "pressure from the penalty; a suture would go slack there."
-              << std::endl;
-      }
-    if (!pushing.empty() && !contact_active)
-      {
-        pcout << "Warning: stitch";
-        for (const unsigned int k : pushing)
-          pcout << ' ' << k;
-        pcout << " push" << (pushing.size() == 1 ? "es" : "")
-              << " (negative tension): closing the stitches above rotates "
-                 "each half about the ligament under the apex and presses "
-                 "the lower flanks together, which a suture cannot do; the "
-                 "scene needs contact between the wound faces."
-              << std::endl;
+        if (contact_active)
+          pcout << " carr" << (pushing.size() == 1 ? "ies" : "y")
+                << " compression with contact on: its tie lies in the "
+                   "contact zone and, being rigid, takes a share of the "
+                   "contact pressure from the penalty; a suture would go "
+                   "slack there.";
+        else
+          pcout << " push" << (pushing.size() == 1 ? "es" : "")
+                << " (negative tension): closing the stitches above rotates "
+                   "each half about the ligament under the apex and presses "
+                   "the lower flanks together, which a suture cannot do; the "
+                   "scene needs contact between the wound faces.";
+        pcout << std::endl;
       }
     if (parameters.stitches.bite_width == 0 && !load.sequence().empty())
       pcout << "Note: 'Bite width = 0' ties single node pairs; in 2D such a "

@@ -53,7 +53,7 @@ namespace Suture
     double energy = 0;
     /** the resultant of the contact forces on the first and on the second
      * surface [N/m]: equal and opposite */
-    dealii::Tensor<1, dim> on_slave, on_master;
+    dealii::Tensor<1, dim> on_first, on_second;
     /** the largest penetration -g [m] and the largest -g / h */
     double max_penetration = 0, max_relative_penetration = 0;
     /** quadrature points in contact */
@@ -65,23 +65,23 @@ namespace Suture
   {
   public:
     /**
-     * Contact between the faces with boundary ids @p slave (the first
-     * surface) and @p master (the second), penalty eps = @p penalty_factor
+     * Contact between the faces with boundary ids @p first and
+     * @p second, penalty eps = @p penalty_factor
      * @p modulus / (2 h) (h the length of the face of the point).  Every
      * face is sampled with @p n_points Gauss points.
      */
     ContactPair(const dealii::Mapping<dim>      &mapping,
                 const dealii::DoFHandler<dim>   &dof_handler,
-                const dealii::types::boundary_id slave,
-                const dealii::types::boundary_id master,
+                const dealii::types::boundary_id first,
+                const dealii::types::boundary_id second,
                 const double                     penalty_factor,
                 const double                     modulus,
                 const unsigned int               n_points);
 
     /**
      * Couple every DoF of both surfaces (and the DoFs they are constrained
-     * to in @p constraints) with each other: any slave point may meet any
-     * master segment.
+     * to in @p constraints) with each other: any point of one surface
+     * may meet any face of the other.
      */
     void
     add_couplings(dealii::DynamicSparsityPattern          &dsp,
@@ -101,14 +101,9 @@ namespace Suture
              dealii::Vector<double>                  &rhs,
              dealii::Vector<double>                  &internal_force) const;
 
-    /** Quadrature points and faces of both surfaces (for reports). */
-    unsigned int
-    n_points() const;
-    unsigned int
-    n_faces() const;
-
   private:
-    struct SlavePoint
+    /** A quadrature point of either surface. */
+    struct SurfacePoint
     {
       /** the face's DoFs, their shape values and components here */
       std::vector<dealii::types::global_dof_index> dofs;
@@ -135,8 +130,8 @@ namespace Suture
       unsigned int surface;
     };
 
-    std::vector<SlavePoint> slave_points;
-    std::vector<Face>       faces;
+    std::vector<SurfacePoint> points;
+    std::vector<Face>         faces;
     /** every DoF of both surfaces */
     std::vector<dealii::types::global_dof_index> surface_dofs;
   };

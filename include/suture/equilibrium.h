@@ -43,11 +43,10 @@ namespace Suture
     double max_stretch = 0;
     /** largest |principal Green-Lagrange strain| */
     double max_strain = 0;
-    /** contact (when on): penalty energy (included in energy), force
-     * resultants on the slave and master surfaces, deepest penetration
+    /** contact (when on; its penalty energy is part of energy): force
+     * resultants on the first and second surface, deepest penetration
      * (absolute and per face length) and points in contact */
-    double                contact_energy = 0;
-    std::array<double, 3> contact_on_slave{}, contact_on_master{};
+    std::array<double, 3> contact_on_first{}, contact_on_second{};
     double                max_penetration = 0, max_relative_penetration = 0;
     unsigned int          contact_points = 0;
 
@@ -104,8 +103,6 @@ namespace Suture
     set_contact(const ContactPair<dim> *contact);
     void
     enable_contact(const bool on);
-    bool
-    contact_enabled() const;
 
     /**
      * Assemble at displacement @p u.  Always: the out-of-balance force

@@ -78,9 +78,12 @@ namespace Suture
    * constrained DoFs still take the prescribed increments), at most 10
    * times, and the iteration goes on from the first admissible state; an
    * iterate that stays inverted is rejected (the step fails), as is every
-   * inverted iterate of 'incremental' mode.  On failure @p u holds the last
-   * iterate;
-   * the caller restores the converged state.  Each iteration is printed to
+   * inverted iterate of 'incremental' mode.  A state that meets the
+   * tolerances but whose smallest principal stretch lies below the
+   * parameters' 'Min admissible stretch' fails too, as does a Newton
+   * iteration whose residual has not halved in 8 iterations (stagnation).
+   * On failure @p u holds the last iterate; the caller restores the
+   * converged state.  Each iteration is printed to
    * @p log (iteration, residual, update, rate) when it is given.  The force
    * scale |reactions| is |f| over @p reaction_dofs when given, else over
    * every constrained DoF (right without hanging nodes).

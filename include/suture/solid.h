@@ -151,9 +151,7 @@ namespace Suture
     /**
      * One load step from the current solution with solve_load_step(): the
      * iterations and times are counted, and a converged report becomes
-     * the state's.  A converged state whose smallest principal stretch
-     * lies below 'Min admissible stretch' counts as failed.  On failure the
-     * solution holds the last iterate.
+     * the state's.  On failure the solution holds the last iterate.
      */
     StepReport
     solve_step(const dealii::AffineConstraints<double> &step,

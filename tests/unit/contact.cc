@@ -215,8 +215,8 @@ namespace
       if (std::abs(X[i][1]) < 1e-12)
         R_bottom += system.internal_force[i];
     // the pressure on the unit width of the interface
-    const double on_lower = s.contact_on_slave[1],
-                 on_upper = s.contact_on_master[1];
+    const double on_lower = s.contact_on_first[1],
+                 on_upper = s.contact_on_second[1];
     const double balance =
       std::max(std::abs(on_lower + on_upper), std::abs(on_lower + R_bottom)) /
       std::abs(on_lower);
