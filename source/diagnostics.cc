@@ -1,5 +1,7 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe.h>
+#include <deal.II/lac/trilinos_vector.h>
 
 #include <suture/diagnostics.h>
 #include <suture/geometry.h>
@@ -14,12 +16,12 @@ namespace Suture
 {
   using namespace dealii;
 
-  template <int dim>
+  template <int dim, class VectorType>
   std::vector<StitchForce<dim>>
   stitch_forces(const std::vector<TieLine>      &lines,
                 const std::vector<unsigned int> &sites,
-                const Vector<double>            &f,
-                const Vector<double>            &u)
+                const VectorType                &f,
+                const VectorType                &u)
   {
     std::vector<StitchForce<dim>> out;
     for (const unsigned int k : sites)
@@ -30,14 +32,14 @@ namespace Suture
         for (const TieLine &line : lines)
           if (line.site == k)
             {
-              s.on_left[line.component] += f[line.dof];
+              s.on_left[line.component] += f(line.dof);
               for (const auto &p : line.partners)
                 partners.emplace(line.component, p.first);
               s.gap =
                 std::max(s.gap, std::abs(line.offset(u) - line.reference_gap));
             }
         for (const auto &[c, j] : partners)
-          s.on_right[c] += f[j];
+          s.on_right[c] += f(j);
         s.tension = s.on_left[0];
         out.push_back(s);
       }
@@ -220,49 +222,50 @@ namespace Suture
     return worst;
   }
 
-  template <int dim>
+  template <int dim, class VectorType>
   std::pair<Tensor<1, dim>, double>
   support_reaction(const DoFHandler<dim>           &dof_handler,
                    const AffineConstraints<double> &supports,
-                   const Vector<double>            &f)
+                   const VectorType                &f)
   {
-    const FiniteElement<dim>            &fe = dof_handler.get_fe();
+    const FiniteElement<dim> &fe    = dof_handler.get_fe();
+    const IndexSet           &owned = dof_handler.locally_owned_dofs();
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     std::vector<bool>                    seen(dof_handler.n_dofs(), false);
     Tensor<1, dim>                       sum;
     double                               scale = 0;
     for (const auto &cell : dof_handler.active_cell_iterators())
-      {
-        cell->get_dof_indices(dofs);
-        for (unsigned int i = 0; i < dofs.size(); ++i)
-          if (!seen[dofs[i]] && supports.is_constrained(dofs[i]))
-            {
-              seen[dofs[i]] = true;
-              sum[fe.system_to_component_index(i).first] += f[dofs[i]];
-              scale += std::abs(f[dofs[i]]);
-            }
-      }
-    return {sum, scale};
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            if (!seen[dofs[i]] && owned.is_element(dofs[i]) &&
+                supports.is_constrained(dofs[i]))
+              {
+                seen[dofs[i]] = true;
+                sum[fe.system_to_component_index(i).first] += f(dofs[i]);
+                scale += std::abs(f(dofs[i]));
+              }
+        }
+    const MPI_Comm comm = dof_handler.get_communicator();
+    return {Utilities::MPI::sum(sum, comm), Utilities::MPI::sum(scale, comm)};
   }
 
   template class NodalGeometry<2>;
   template class NodalGeometry<3>;
-  template std::vector<StitchForce<2>>
-  stitch_forces(const std::vector<TieLine> &,
-                const std::vector<unsigned int> &,
-                const Vector<double> &,
-                const Vector<double> &);
-  template std::vector<StitchForce<3>>
-  stitch_forces(const std::vector<TieLine> &,
-                const std::vector<unsigned int> &,
-                const Vector<double> &,
-                const Vector<double> &);
-  template std::pair<Tensor<1, 2>, double>
-  support_reaction(const DoFHandler<2> &,
-                   const AffineConstraints<double> &,
-                   const Vector<double> &);
-  template std::pair<Tensor<1, 3>, double>
-  support_reaction(const DoFHandler<3> &,
-                   const AffineConstraints<double> &,
-                   const Vector<double> &);
+#define SUTURE_INSTANTIATE(dim, VectorType)                    \
+  template std::vector<StitchForce<dim>> stitch_forces(        \
+    const std::vector<TieLine> &,                              \
+    const std::vector<unsigned int> &,                         \
+    const VectorType &,                                        \
+    const VectorType &);                                       \
+  template std::pair<Tensor<1, dim>, double> support_reaction( \
+    const DoFHandler<dim> &,                                   \
+    const AffineConstraints<double> &,                         \
+    const VectorType &);
+  SUTURE_INSTANTIATE(2, Vector<double>)
+  SUTURE_INSTANTIATE(3, Vector<double>)
+  SUTURE_INSTANTIATE(2, TrilinosWrappers::MPI::Vector)
+  SUTURE_INSTANTIATE(3, TrilinosWrappers::MPI::Vector)
+#undef SUTURE_INSTANTIATE
 } // namespace Suture

@@ -1,10 +1,13 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/work_stream.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
 #include <suture/equilibrium.h>
@@ -54,85 +57,116 @@ namespace Suture
     }
   } // namespace
 
-  template <int dim>
-  EquilibriumSystem<dim>::EquilibriumSystem(const DoFHandler<dim> &dof_handler,
-                                            const Quadrature<dim> &quadrature,
-                                            const Material<dim>   &material)
+  template <int dim, class LA>
+  EquilibriumSystem<dim, LA>::EquilibriumSystem(
+    const DoFHandler<dim> &dof_handler,
+    const Quadrature<dim> &quadrature,
+    const Material<dim>   &material)
     : dof_handler(dof_handler)
     , quadrature(quadrature)
     , material(material)
   {}
 
-  template <int dim>
+  template <int dim, class LA>
+  MPI_Comm
+  EquilibriumSystem<dim, LA>::get_communicator() const
+  {
+    return dof_handler.get_communicator();
+  }
+
+  template <int dim, class LA>
   void
-  EquilibriumSystem<dim>::reinit(const AffineConstraints<double> &constraints,
-                                 const AffineConstraints<double> *without_ties)
+  EquilibriumSystem<dim, LA>::reinit(
+    const AffineConstraints<double> &constraints,
+    const AffineConstraints<double> *without_ties,
+    const IndexSet                  *relevant)
   {
     tangent.clear();
+    Assert(!LA::distributed || relevant != nullptr, ExcInternalError());
     // Any subset of the lines of @p constraints may be active in a step (a
     // stitch not yet tied leaves its DoF free), so a cell couples every
     // pair of its DoFs and of the DoFs they are constrained to: the union of
-    // the patterns of all subsets.
-    DynamicSparsityPattern               dsp(dof_handler.n_dofs());
+    // the patterns of all subsets.  Distributed: the rows of the relevant
+    // DoFs, those of other ranks then sent to their owners.
+    DynamicSparsityPattern               dsp = LA::distributed ?
+                                                 DynamicSparsityPattern(*relevant) :
+                                                 DynamicSparsityPattern(dof_handler.n_dofs());
     std::vector<types::global_dof_index> dofs, coupled;
     for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          dofs.resize(cell->get_fe().n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          coupled = dofs;
+          for (const auto *c : {&constraints, without_ties})
+            if (c != nullptr)
+              for (const auto d : dofs)
+                if (const auto *entries = c->get_constraint_entries(d))
+                  for (const auto &e : *entries)
+                    coupled.push_back(e.first);
+          std::sort(coupled.begin(), coupled.end());
+          coupled.erase(std::unique(coupled.begin(), coupled.end()),
+                        coupled.end());
+          for (const auto i : coupled)
+            dsp.add_entries(i, coupled.begin(), coupled.end(), true);
+        }
+    if constexpr (LA::distributed)
       {
-        dofs.resize(cell->get_fe().n_dofs_per_cell());
-        cell->get_dof_indices(dofs);
-        coupled = dofs;
-        for (const auto *c : {&constraints, without_ties})
-          if (c != nullptr)
-            for (const auto d : dofs)
-              if (const auto *entries = c->get_constraint_entries(d))
-                for (const auto &e : *entries)
-                  coupled.push_back(e.first);
-        std::sort(coupled.begin(), coupled.end());
-        coupled.erase(std::unique(coupled.begin(), coupled.end()),
-                      coupled.end());
-        for (const auto i : coupled)
-          dsp.add_entries(i, coupled.begin(), coupled.end(), true);
+        const IndexSet &owned = dof_handler.locally_owned_dofs();
+        const MPI_Comm  comm  = get_communicator();
+        SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, *relevant);
+        tangent.reinit(owned, owned, dsp, comm);
+        rhs.reinit(owned, comm);
+        internal_force.reinit(owned, comm);
+        ghosted.reinit(owned, *relevant, comm);
       }
-    if (contact != nullptr)
-      contact->add_couplings(dsp, constraints);
-    sparsity.copy_from(dsp);
-    tangent.reinit(sparsity);
-    rhs.reinit(dof_handler.n_dofs());
-    internal_force.reinit(dof_handler.n_dofs());
+    else
+      {
+        if (contact != nullptr)
+          contact->add_couplings(dsp, constraints);
+        sparsity.copy_from(dsp);
+        tangent.reinit(sparsity);
+        rhs.reinit(dof_handler.n_dofs());
+        internal_force.reinit(dof_handler.n_dofs());
+      }
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  EquilibriumSystem<dim>::set_body_force(
+  EquilibriumSystem<dim, LA>::set_body_force(
     const TensorFunction<1, dim> *body_force)
   {
     this->body_force = body_force;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  EquilibriumSystem<dim>::set_small_strain(const bool small_strain)
+  EquilibriumSystem<dim, LA>::set_small_strain(const bool small_strain)
   {
     this->small_strain = small_strain;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  EquilibriumSystem<dim>::set_mixed(const DilatationProjection<dim> *projection)
+  EquilibriumSystem<dim, LA>::set_mixed(
+    const DilatationProjection<dim> *projection)
   {
     mixed = projection;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  EquilibriumSystem<dim>::set_contact(const ContactPair<dim> *contact)
+  EquilibriumSystem<dim, LA>::set_contact(const ContactPair<dim> *contact)
   {
+    AssertThrow(!LA::distributed || contact == nullptr,
+                ExcMessage("contact is not available on a distributed mesh"));
     this->contact = contact;
     contact_on    = contact != nullptr;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  EquilibriumSystem<dim>::enable_contact(const bool on)
+  EquilibriumSystem<dim, LA>::enable_contact(const bool on)
   {
     Assert(!on || contact != nullptr, ExcInternalError());
     contact_on = on;
@@ -203,14 +237,20 @@ namespace Suture
     };
   } // namespace
 
-  template <int dim>
+  template <int dim, class LA>
   StateSummary
-  EquilibriumSystem<dim>::assemble(const Vector<double>            &u,
-                                   const AffineConstraints<double> &constraints,
-                                   const bool with_tangent,
-                                   const bool with_residual)
+  EquilibriumSystem<dim, LA>::assemble(
+    const VectorType                &u_owned,
+    const AffineConstraints<double> &constraints,
+    const bool                       with_tangent,
+    const bool                       with_residual)
   {
-    using Std = Physics::Elasticity::StandardTensors<dim>;
+    // distributed: the cells read their neighbours' (and stitch partners')
+    // values as ghosts
+    if constexpr (LA::distributed)
+      ghosted = u_owned;
+    const VectorType &u = LA::distributed ? ghosted : u_owned;
+    using Std           = Physics::Elasticity::StandardTensors<dim>;
     if (with_tangent)
       tangent = 0;
     rhs            = 0;
@@ -367,11 +407,9 @@ namespace Suture
       summary.max_stretch =
         std::max(summary.max_stretch, c.summary.max_stretch);
       summary.max_strain = std::max(summary.max_strain, c.summary.max_strain);
+      internal_force.add(c.dof_indices, c.cell_force);
       for (unsigned int i = 0; i < n_dofs; ++i)
-        {
-          internal_force(c.dof_indices[i]) += c.cell_force(i);
-          cell_rhs(i) = with_residual ? -c.cell_force(i) : 0.0;
-        }
+        cell_rhs(i) = with_residual ? -c.cell_force(i) : 0.0;
       if (with_tangent)
         constraints.distribute_local_to_global(
           c.cell_matrix, cell_rhs, c.dof_indices, tangent, rhs);
@@ -383,33 +421,56 @@ namespace Suture
       update_gradients | update_JxW_values |
       (body_force != nullptr ? update_values | update_quadrature_points :
                                update_default);
-    WorkStream::run(dof_handler.active_cell_iterators(),
+    using CellFilter =
+      FilteredIterator<typename DoFHandler<dim>::active_cell_iterator>;
+    WorkStream::run(CellFilter(IteratorFilters::LocallyOwnedCell(),
+                               dof_handler.begin_active()),
+                    CellFilter(IteratorFilters::LocallyOwnedCell(),
+                               dof_handler.end()),
                     worker,
                     copier,
                     AssemblyScratch<dim>(mapping, fe, quadrature, flags, psi),
                     AssemblyCopy(n_dofs));
-    if (contact_on)
+    if (with_tangent)
+      tangent.compress(VectorOperation::add);
+    rhs.compress(VectorOperation::add);
+    internal_force.compress(VectorOperation::add);
+    if constexpr (LA::distributed)
       {
-        const ContactSummary<dim> c = contact->assemble(u,
-                                                        constraints,
-                                                        with_tangent,
-                                                        with_residual,
-                                                        tangent,
-                                                        rhs,
-                                                        internal_force);
-        summary.energy += c.energy;
-        for (unsigned int d = 0; d < dim; ++d)
+        const MPI_Comm comm = get_communicator();
+        summary.energy      = Utilities::MPI::sum(summary.energy, comm);
+        summary.min_det_F   = Utilities::MPI::min(summary.min_det_F, comm);
+        summary.min_stretch = Utilities::MPI::min(summary.min_stretch, comm);
+        summary.max_stretch = Utilities::MPI::max(summary.max_stretch, comm);
+        summary.max_strain  = Utilities::MPI::max(summary.max_strain, comm);
+      }
+    else
+      {
+        if (contact_on)
           {
-            summary.contact_on_first[d]  = c.on_first[d];
-            summary.contact_on_second[d] = c.on_second[d];
+            const ContactSummary<dim> c = contact->assemble(u,
+                                                            constraints,
+                                                            with_tangent,
+                                                            with_residual,
+                                                            tangent,
+                                                            rhs,
+                                                            internal_force);
+            summary.energy += c.energy;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                summary.contact_on_first[d]  = c.on_first[d];
+                summary.contact_on_second[d] = c.on_second[d];
+              }
+            summary.max_penetration          = c.max_penetration;
+            summary.max_relative_penetration = c.max_relative_penetration;
+            summary.contact_points           = c.active_points;
           }
-        summary.max_penetration          = c.max_penetration;
-        summary.max_relative_penetration = c.max_relative_penetration;
-        summary.contact_points           = c.active_points;
       }
     return summary;
   }
 
-  template class EquilibriumSystem<2>;
-  template class EquilibriumSystem<3>;
+  template class EquilibriumSystem<2, SerialAlgebra>;
+  template class EquilibriumSystem<3, SerialAlgebra>;
+  template class EquilibriumSystem<2, DistributedAlgebra>;
+  template class EquilibriumSystem<3, DistributedAlgebra>;
 } // namespace Suture

@@ -539,6 +539,13 @@ namespace Suture
 
   template <int dim>
   void
+  make_coarse_mesh(const Parameters::AllParameters &p, Triangulation<dim> &tria)
+  {
+    make_coarse(p, tria);
+  }
+
+  template <int dim>
+  void
   make_mesh(const Parameters::AllParameters &p, Triangulation<dim> &tria)
   {
     make_coarse(p, tria);
@@ -600,6 +607,10 @@ namespace Suture
     out.flags(flags);
   }
 
+  template void
+  make_coarse_mesh(const Parameters::AllParameters &, Triangulation<2> &);
+  template void
+  make_coarse_mesh(const Parameters::AllParameters &, Triangulation<3> &);
   template void
   make_mesh(const Parameters::AllParameters &, Triangulation<2> &);
   template void

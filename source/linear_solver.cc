@@ -1,4 +1,6 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria_base.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe.h>
 #include <deal.II/lac/precondition.h>
@@ -17,6 +19,7 @@ DEAL_II_ENABLE_EXTRA_DIAGNOSTICS
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace Suture
 {
@@ -42,24 +45,35 @@ namespace Suture
                    const DoFHandler<dim> &dof_handler,
                    const bool             rotations)
   {
-    const unsigned int      n = dof_handler.n_dofs();
-    std::vector<Point<dim>> X(n);
-    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
-    // the component of every DoF
+    const IndexSet    &owned = dof_handler.locally_owned_dofs();
+    const unsigned int n     = owned.n_elements();
+    // the reference point and the component of every owned DoF
+    std::map<types::global_dof_index, Point<dim>> points;
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, points);
+    std::vector<Point<dim>>   X(n);
     std::vector<unsigned int> component(n);
     {
       const FiniteElement<dim>            &fe = dof_handler.get_fe();
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          cell->get_dof_indices(dofs);
-          for (unsigned int i = 0; i < dofs.size(); ++i)
-            component[dofs[i]] = fe.system_to_component_index(i).first;
-        }
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              if (owned.is_element(dofs[i]))
+                component[owned.index_within_set(dofs[i])] =
+                  fe.system_to_component_index(i).first;
+          }
     }
     Point<dim> centroid;
-    for (const Point<dim> &p : X)
-      centroid += p / double(n);
+    for (const auto &[dof, p] : points)
+      if (owned.is_element(dof))
+        {
+          X[owned.index_within_set(dof)] = p;
+          centroid += p / double(dof_handler.n_dofs());
+        }
+    centroid = Point<dim>(Utilities::MPI::sum(Tensor<1, dim>(centroid),
+                                              dof_handler.get_communicator()));
 
     const unsigned int n_rotations = rotations ? (dim == 2 ? 1 : 3) : 0;
     std::vector<Vector<double>> out(dim + n_rotations, Vector<double>(n));
@@ -114,6 +128,11 @@ namespace Suture
                dof_handler.n_dofs() > parameters.direct_limit);
     amg.reset();
     modes.clear();
+    owned = dof_handler.locally_owned_dofs();
+    distributed_mesh =
+      Utilities::MPI::n_mpi_processes(dof_handler.get_communicator()) > 1 ||
+      dynamic_cast<const parallel::TriangulationBase<dim> *>(
+        &dof_handler.get_triangulation()) != nullptr;
     if (use_amg)
       modes =
         rigid_body_modes(mapping, dof_handler, parameters.rigid_body_modes);
@@ -122,9 +141,24 @@ namespace Suture
   void
   LinearSolver::build_amg(const SparseMatrix<double> &K)
   {
-    Timer t;
     amg = std::make_unique<Amg>();
     amg->matrix.reinit(K);
+    initialize_amg();
+  }
+
+  void
+  LinearSolver::build_amg(const TrilinosWrappers::SparseMatrix &K)
+  {
+    // a copy: the hierarchy is reused while K is assembled anew
+    amg = std::make_unique<Amg>();
+    amg->matrix.copy_from(K);
+    initialize_amg();
+  }
+
+  void
+  LinearSolver::initialize_amg()
+  {
+    Timer                                             t;
     TrilinosWrappers::PreconditionAMG::AdditionalData data;
     data.elliptic              = true;
     data.higher_order_elements = true;
@@ -141,7 +175,8 @@ namespace Suture
       std::make_unique<Epetra_MultiVector>(map, int(modes.size()));
     for (unsigned int m = 0; m < modes.size(); ++m)
       for (int row = 0; row < map.NumMyElements(); ++row)
-        (*amg->null_space)[m][row] = modes[m][map.GID(row)];
+        (*amg->null_space)[m][row] =
+          modes[m][owned.index_within_set(map.GID(row))];
     list.set("null space: type", "pre-computed");
     list.set("null space: dimension", amg->null_space->NumVectors());
     list.set("null space: vectors", amg->null_space->Values());
@@ -162,17 +197,51 @@ namespace Suture
   }
 
   void
+  LinearSolver::solve_directly(const TrilinosWrappers::SparseMatrix &K,
+                               TrilinosWrappers::MPI::Vector        &x,
+                               const TrilinosWrappers::MPI::Vector  &b)
+  {
+    SolverControl                  control(1, 0);
+    TrilinosWrappers::SolverDirect solver(
+      control,
+      TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+    solver.solve(K, x, b);
+    ++stats.direct_solves;
+  }
+
+  void
   LinearSolver::solve(const SparseMatrix<double> &K,
                       Vector<double>             &x,
                       const Vector<double>       &b,
                       const double                relative_tolerance)
   {
     ++stats.solves;
-    if (!use_amg)
-      {
-        solve_directly(K, x, b);
-        return;
-      }
+    if (use_amg)
+      solve_iteratively(K, x, b, relative_tolerance);
+    else
+      solve_directly(K, x, b);
+  }
+
+  void
+  LinearSolver::solve(const TrilinosWrappers::SparseMatrix &K,
+                      TrilinosWrappers::MPI::Vector        &x,
+                      const TrilinosWrappers::MPI::Vector  &b,
+                      const double                          relative_tolerance)
+  {
+    ++stats.solves;
+    if (use_amg)
+      solve_iteratively(K, x, b, relative_tolerance);
+    else
+      solve_directly(K, x, b);
+  }
+
+  template <class MatrixType, class VectorType>
+  void
+  LinearSolver::solve_iteratively(const MatrixType &K,
+                                  VectorType       &x,
+                                  const VectorType &b,
+                                  const double      relative_tolerance)
+  {
     const double tolerance =
       (relative_tolerance > 0 ? relative_tolerance :
                                 settings.krylov_tolerance) *
@@ -181,8 +250,8 @@ namespace Suture
       {
         if (!amg || attempt > 0)
           build_amg(K);
-        SolverControl control(settings.max_krylov_iterations, tolerance);
-        SolverCG<Vector<double>> cg(control);
+        SolverControl        control(settings.max_krylov_iterations, tolerance);
+        SolverCG<VectorType> cg(control);
         x = 0;
         try
           {
@@ -213,7 +282,7 @@ namespace Suture
   LinearSolver::name() const
   {
     if (!use_amg)
-      return "direct (UMFPACK)";
+      return distributed_mesh ? "direct (Amesos KLU)" : "direct (UMFPACK)";
     return std::string("AMG-CG (ML, ") +
            (settings.rigid_body_modes ? "rigid-body modes" : "translations") +
            ")";

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <suture/distributed_solid.h>
 #include <suture/model_reductions.h>
 #include <suture/newton.h>
 #include <suture/parameters.h>
@@ -36,13 +37,16 @@ int
 main(int argc, char *argv[])
 {
   using namespace Suture;
+  // threads: the cores of the node shared among its MPI ranks (the
+  // assembly runs on them; DEAL_II_NUM_THREADS=k caps them)
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(
+    argc, argv, dealii::numbers::invalid_unsigned_int);
+  // input errors and failed solves are the same on every rank: rank 0 says
+  // them
+  const bool first_rank =
+    dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   try
     {
-      // threads: the cores of the node shared among its MPI ranks (the
-      // assembly runs on them; DEAL_II_NUM_THREADS=k caps them)
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(
-        argc, argv, dealii::numbers::invalid_unsigned_int);
-
       const bool check_only = argc == 3 && std::string(argv[1]) == "--check";
       const bool where_only =
         argc == 3 && std::string(argv[1]) == "--run-directory";
@@ -77,16 +81,29 @@ main(int argc, char *argv[])
         throw InputError("--restart resumes a single run; '" + arg +
                          "' describes a study (a manufactured-solution, "
                          "model-reduction, refinement or sequence study)");
+      const bool distributed = use_distributed_mesh(parameters);
       if (where_only)
-        std::cout << parameters.output.run_directory() << std::endl;
+        {
+          if (first_rank)
+            std::cout << parameters.output.run_directory() << std::endl;
+        }
       else if (check_only)
         {
-          if (parameters.geometry.dimension == 2)
+          if (distributed && parameters.geometry.dimension == 2)
+            DistributedSolid<2>(parameters, prm).check();
+          else if (distributed)
+            DistributedSolid<3>(parameters, prm).check();
+          else if (parameters.geometry.dimension == 2)
             Solid<2>(parameters, prm).check();
           else
             Solid<3>(parameters, prm).check();
-          std::cout << arg << ": parameters and mesh OK" << std::endl;
+          if (first_rank)
+            std::cout << arg << ": parameters and mesh OK" << std::endl;
         }
+      else if (distributed && parameters.geometry.dimension == 2)
+        DistributedSolid<2>(parameters, prm).run();
+      else if (distributed)
+        DistributedSolid<3>(parameters, prm).run();
       else if (parameters.verification.domain !=
                Parameters::ManufacturedDomain::none)
         run_manufactured_study(parameters, prm);
@@ -103,12 +120,14 @@ main(int argc, char *argv[])
     }
   catch (const InputError &e)
     {
-      std::cerr << "Input error: " << e.what() << std::endl;
+      if (first_rank)
+        std::cerr << "Input error: " << e.what() << std::endl;
       return 2;
     }
   catch (const SolveFailure &e)
     {
-      std::cerr << "Solve failed: " << e.what() << std::endl;
+      if (first_rank)
+        std::cerr << "Solve failed: " << e.what() << std::endl;
       return 3;
     }
   catch (const dealii::ExceptionBase &e)

@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 
 #include <suture/newton.h>
@@ -49,23 +50,28 @@ namespace Suture
       return std::min(0.1, std::max(eta, p.krylov_tolerance));
     }
 
-    /** |f| over the DoFs @p constraints constrain: the reactions */
+    /** |f| over the DoFs @p constraints constrain: the reactions (over
+     * all ranks) */
+    template <class VectorType>
     double
-    reaction_norm(const Vector<double>            &f,
+    reaction_norm(const VectorType                &f,
                   const AffineConstraints<double> &constraints,
-                  const std::vector<bool>         *reaction_dofs)
+                  const std::vector<bool>         *reaction_dofs,
+                  const MPI_Comm                   comm)
     {
-      double s = 0;
+      const IndexSet owned = f.locally_owned_elements();
+      double         s     = 0;
       if (reaction_dofs != nullptr)
         {
-          for (unsigned int i = 0; i < f.size(); ++i)
+          for (const auto i : owned)
             if ((*reaction_dofs)[i])
               s += f[i] * f[i];
         }
       else
         for (const auto &line : constraints.get_lines())
-          s += f[line.index] * f[line.index];
-      return std::sqrt(s);
+          if (owned.is_element(line.index))
+            s += f[line.index] * f[line.index];
+      return std::sqrt(Utilities::MPI::sum(s, comm));
     }
 
     /**
@@ -100,20 +106,22 @@ namespace Suture
     }
   } // namespace
 
-  template <int dim>
+  template <int dim, class LA>
   StepReport
-  solve_load_step(EquilibriumSystem<dim>          &system,
+  solve_load_step(EquilibriumSystem<dim, LA>      &system,
                   LinearSolver                    &linear_solver,
                   const AffineConstraints<double> &step_constraints,
                   const AffineConstraints<double> &correction_constraints,
                   const Parameters::Solver        &parameters,
-                  Vector<double>                  &u,
-                  std::ostream                    *log,
-                  const std::vector<bool>         *reaction_dofs)
+                  typename EquilibriumSystem<dim, LA>::VectorType &u,
+                  std::ostream                                    *log,
+                  const std::vector<bool> *reaction_dofs)
   {
-    const bool     newton = parameters.mode == Parameters::SolutionMode::newton;
-    StepReport     report;
-    Vector<double> du(u.size());
+    using VectorType  = typename EquilibriumSystem<dim, LA>::VectorType;
+    const bool newton = parameters.mode == Parameters::SolutionMode::newton;
+    StepReport report;
+    VectorType du;
+    du.reinit(u);
     // one linear solve on the assembled system, constrained by `c`
     const auto assemble = [&](const AffineConstraints<double> &c,
                               const bool                       with_tangent,
@@ -123,7 +131,8 @@ namespace Suture
       report.assembly_time += t.wall_time();
     };
     // the last update: the state before it and its constraints
-    Vector<double>                   u_before(u.size());
+    VectorType u_before;
+    u_before.reinit(u);
     const AffineConstraints<double> *du_constraints = nullptr;
     const auto solve_and_update = [&](const AffineConstraints<double> &c,
                                       const double forcing = 0) {
@@ -140,8 +149,9 @@ namespace Suture
     // u = u_before + the last update with its free part scaled by alpha,
     // the constrained DoFs recomputed (so prescribed increments stay
     // whole), assembled; the shortened update is left in `trial`
-    Vector<double> trial(u.size());
-    const auto     shorten = [&](const double alpha, const bool with_tangent) {
+    VectorType trial;
+    trial.reinit(u);
+    const auto shorten = [&](const double alpha, const bool with_tangent) {
       trial = du;
       trial *= alpha;
       du_constraints->distribute(trial);
@@ -181,9 +191,10 @@ namespace Suture
       if (!(slope < -1e-12 * std::abs(energy_before)) ||
           w_full <= energy_before + sufficient)
         return;
-      Vector<double> best(u.size());
-      double         alpha = 1, best_alpha = 1, best_w = w_full;
-      bool           best_is_last = true;
+      VectorType best;
+      best.reinit(u);
+      double alpha = 1, best_alpha = 1, best_w = w_full;
+      bool   best_is_last = true;
       if (report.state.inverted())
         best_w = std::numeric_limits<double>::infinity();
       for (unsigned int k = 0; k < parameters.line_search_steps; ++k)
@@ -254,7 +265,8 @@ namespace Suture
           line_search();
         report.reaction_norm = reaction_norm(system.internal_force,
                                              correction_constraints,
-                                             reaction_dofs);
+                                             reaction_dofs,
+                                             system.get_communicator());
         report.residuals.push_back(system.rhs.l2_norm());
         const double floor = 1e-13 * report.reaction_norm;
         if (newton)
@@ -340,22 +352,72 @@ namespace Suture
       }
   }
 
-  template StepReport
-  solve_load_step(EquilibriumSystem<2> &,
-                  LinearSolver &,
-                  const AffineConstraints<double> &,
-                  const AffineConstraints<double> &,
-                  const Parameters::Solver &,
-                  Vector<double> &,
-                  std::ostream *,
-                  const std::vector<bool> *);
-  template StepReport
-  solve_load_step(EquilibriumSystem<3> &,
-                  LinearSolver &,
-                  const AffineConstraints<double> &,
-                  const AffineConstraints<double> &,
-                  const Parameters::Solver &,
-                  Vector<double> &,
-                  std::ostream *,
-                  const std::vector<bool> *);
+  unsigned int
+  march_load_steps(
+    const double                                     a,
+    const double                                     b,
+    const std::string                               &what,
+    const Parameters::Solver                        &p,
+    std::ostream                                    &out,
+    const std::function<StepReport(double, double)> &attempt,
+    const std::function<void(const StepReport &, double, double, unsigned int)>
+      &give_up)
+  {
+    const double whole = b - a;
+    // loads to 10 digits: a step cut many times is short
+    const auto at = [](const double x) {
+      std::ostringstream s;
+      s << std::setprecision(10) << x;
+      return s.str();
+    };
+    double       t = a, dt = whole;
+    unsigned int in_a_row = 0, cuts = 0;
+    while (t < b)
+      {
+        // the last sub-step ends exactly at b
+        const double     t_next = (b - t <= dt * (1 + 1e-9)) ? b : t + dt;
+        const StepReport report = attempt(t, t_next);
+        if (report.converged)
+          {
+            in_a_row = 0;
+            // grow only where the rest of the step needs more than dt
+            if (dt < whole && b - t_next > dt * (1 + 1e-9) &&
+                p.easy_step_iterations > 0 &&
+                report.iterations <= p.easy_step_iterations)
+              {
+                dt = std::min(2 * dt, whole);
+                out << "  " << what << ": the step " << at(t) << " .. "
+                    << at(t_next) << " took " << report.iterations
+                    << " iterations; doubling the next to " << at(dt)
+                    << std::endl;
+              }
+            t = t_next;
+            continue;
+          }
+        if (in_a_row >= p.max_increment_cuts)
+          give_up(report, t, t_next, in_a_row);
+        ++in_a_row;
+        ++cuts;
+        out << "  " << what << ": " << report.failure << "; cutting the step "
+            << at(t) << " .. " << at(t_next) << " in half" << std::endl;
+        dt = 0.5 * (t_next - t);
+      }
+    return cuts;
+  }
+
+#define SUTURE_INSTANTIATE(dim, LA)                    \
+  template StepReport solve_load_step(                 \
+    EquilibriumSystem<dim, LA> &,                      \
+    LinearSolver &,                                    \
+    const AffineConstraints<double> &,                 \
+    const AffineConstraints<double> &,                 \
+    const Parameters::Solver &,                        \
+    typename EquilibriumSystem<dim, LA>::VectorType &, \
+    std::ostream *,                                    \
+    const std::vector<bool> *);
+  SUTURE_INSTANTIATE(2, SerialAlgebra)
+  SUTURE_INSTANTIATE(3, SerialAlgebra)
+  SUTURE_INSTANTIATE(2, DistributedAlgebra)
+  SUTURE_INSTANTIATE(3, DistributedAlgebra)
+#undef SUTURE_INSTANTIATE
 } // namespace Suture

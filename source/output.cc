@@ -1,4 +1,7 @@
 #include <deal.II/base/data_out_base.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/tria_base.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
 
 #include <suture/output.h>
@@ -58,17 +61,20 @@ namespace Suture
     , base_name(base_name)
   {}
 
-  template <int dim>
+  template <int dim, class VectorType>
   std::string
   OutputSeries::write(
     const DoFHandler<dim>                             &dof_handler,
-    const Vector<double>                              &displacement,
+    const VectorType                                  &displacement,
     const std::vector<const DataPostprocessor<dim> *> &derived,
     const unsigned int                                 increment,
     const double                                       time,
     const unsigned int                                 subdivisions)
   {
     namespace fs = std::filesystem;
+    const bool distributed =
+      dynamic_cast<const parallel::TriangulationBase<dim> *>(
+        &dof_handler.get_triangulation()) != nullptr;
     DataOut<dim> data_out;
     data_out.attach_dof_handler(dof_handler);
     data_out.add_data_vector(
@@ -79,6 +85,14 @@ namespace Suture
         dim, DataComponentInterpretation::component_is_part_of_vector));
     for (const DataPostprocessor<dim> *p : derived)
       data_out.add_data_vector(displacement, *p);
+    // distributed: the rank that owns each cell
+    Vector<float> rank;
+    if (distributed)
+      {
+        rank.reinit(dof_handler.get_triangulation().n_active_cells());
+        rank = dof_handler.get_triangulation().locally_owned_subdomain();
+        data_out.add_data_vector(rank, "rank");
+      }
     data_out.build_patches(subdivisions);
 
     DataOutBase::VtkFlags flags;
@@ -89,13 +103,23 @@ namespace Suture
     data_out.set_flags(flags);
 
     std::ostringstream name;
-    name << base_name << '-' << std::setw(4) << std::setfill('0') << increment
-         << ".vtu";
-    {
-      std::ofstream out(fs::path(directory) / name.str());
-      data_out.write_vtu(out);
-      AssertThrow(out, ExcIO());
-    }
+    if (distributed)
+      {
+        // one .vtu per rank and the .pvtu that names them
+        const MPI_Comm comm = dof_handler.get_communicator();
+        name << data_out.write_vtu_with_pvtu_record(
+          directory + "/", base_name, increment, comm, 4, 0);
+        if (Utilities::MPI::this_mpi_process(comm) != 0)
+          return name.str();
+      }
+    else
+      {
+        name << base_name << '-' << std::setw(4) << std::setfill('0')
+             << increment << ".vtu";
+        std::ofstream out(fs::path(directory) / name.str());
+        data_out.write_vtu(out);
+        AssertThrow(out, ExcIO());
+      }
 
     // replace an earlier record of this increment (a restart) or append
     bool replaced = false;
@@ -207,18 +231,17 @@ namespace Suture
     return s.str();
   }
 
-  template std::string
-  OutputSeries::write(const DoFHandler<2> &,
-                      const Vector<double> &,
-                      const std::vector<const DataPostprocessor<2> *> &,
-                      const unsigned int,
-                      const double,
-                      const unsigned int);
-  template std::string
-  OutputSeries::write(const DoFHandler<3> &,
-                      const Vector<double> &,
-                      const std::vector<const DataPostprocessor<3> *> &,
-                      const unsigned int,
-                      const double,
-                      const unsigned int);
+#define SUTURE_INSTANTIATE(dim, VectorType)              \
+  template std::string OutputSeries::write(              \
+    const DoFHandler<dim> &,                             \
+    const VectorType &,                                  \
+    const std::vector<const DataPostprocessor<dim> *> &, \
+    const unsigned int,                                  \
+    const double,                                        \
+    const unsigned int);
+  SUTURE_INSTANTIATE(2, Vector<double>)
+  SUTURE_INSTANTIATE(3, Vector<double>)
+  SUTURE_INSTANTIATE(2, TrilinosWrappers::MPI::Vector)
+  SUTURE_INSTANTIATE(3, TrilinosWrappers::MPI::Vector)
+#undef SUTURE_INSTANTIATE
 } // namespace Suture

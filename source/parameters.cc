@@ -224,6 +224,17 @@ namespace Suture
                           "Uniform refinements of the coarse mesh; each "
                           "halves the element size and keeps the stitch "
                           "sites vertices.");
+        prm.declare_entry(
+          "Triangulation",
+          "auto",
+          Patterns::Selection("auto|serial|distributed"),
+          "'serial': one process holds the whole mesh; every feature is "
+          "available. 'distributed': a p4est parallel::distributed::"
+          "Triangulation split over the MPI ranks (mpirun -np N), with "
+          "Trilinos vectors and matrices and a parallel VTU (.pvtu) per "
+          "increment; it runs single scenes without contact, the mixed "
+          "formulation, the half domain, adaptivity, checkpoints or "
+          "studies. 'auto': distributed on more than one rank, else serial.");
       }
       prm.leave_subsection();
     }
@@ -245,7 +256,11 @@ namespace Suture
         gmsh_size_far      = prm.get_double("Gmsh size far");
         elements_along_wound_length =
           prm.get_integer("Elements along wound length");
-        global_refinements = prm.get_integer("Global refinements");
+        global_refinements  = prm.get_integer("Global refinements");
+        const std::string t = prm.get("Triangulation");
+        triangulation       = t == "serial"      ? TriangulationKind::serial :
+                              t == "distributed" ? TriangulationKind::distributed :
+                                                   TriangulationKind::automatic;
       }
       prm.leave_subsection();
     }

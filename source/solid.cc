@@ -473,48 +473,21 @@ namespace Suture
     const std::function<void(const StepReport &, double, double, unsigned int)>
       &give_up)
   {
-    const Parameters::Solver &p     = parameters.solver;
-    const double              whole = b - a;
-    // loads to 10 digits: a step cut many times is short
-    const auto at = [](const double x) {
-      std::ostringstream s;
-      s << std::setprecision(10) << x;
-      return s.str();
-    };
-    double       t = a, dt = whole;
-    unsigned int in_a_row = 0;
-    while (t < b)
-      {
-        // the last sub-step ends exactly at b
-        const double         t_next = (b - t <= dt * (1 + 1e-9)) ? b : t + dt;
+    std::ostream discard(nullptr); // quiet: the messages go nowhere
+    increment_cuts += march_load_steps(
+      a,
+      b,
+      what,
+      parameters.solver,
+      pcout.is_active() ? pcout.get_stream() : discard,
+      [&](const double t_a, const double t_b) {
         const Vector<double> converged = solution;
-        const StepReport     report    = attempt(t, t_next);
-        if (report.converged)
-          {
-            in_a_row = 0;
-            // grow only where the rest of the step needs more than dt
-            if (dt < whole && b - t_next > dt * (1 + 1e-9) &&
-                p.easy_step_iterations > 0 &&
-                report.iterations <= p.easy_step_iterations)
-              {
-                dt = std::min(2 * dt, whole);
-                pcout << "  " << what << ": the step " << at(t) << " .. "
-                      << at(t_next) << " took " << report.iterations
-                      << " iterations; doubling the next to " << at(dt)
-                      << std::endl;
-              }
-            t = t_next;
-            continue;
-          }
-        solution = converged; // never keep a state that did not converge
-        if (in_a_row >= p.max_increment_cuts)
-          give_up(report, t, t_next, in_a_row);
-        ++in_a_row;
-        ++increment_cuts;
-        pcout << "  " << what << ": " << report.failure << "; cutting the step "
-              << at(t) << " .. " << at(t_next) << " in half" << std::endl;
-        dt = 0.5 * (t_next - t);
-      }
+        const StepReport     report    = attempt(t_a, t_b);
+        if (!report.converged)
+          solution = converged; // never keep a state that did not converge
+        return report;
+      },
+      give_up);
   }
 
   template <int dim>
@@ -566,12 +539,12 @@ namespace Suture
           pressure = std::make_unique<PressureField<dim>>(
             *mixed, mapping, dof_handler, quadrature, solution);
         const StressPostprocessor<dim> stress(*material, pressure.get());
-        series->write<dim>(dof_handler,
-                           solution,
-                           {&stress},
-                           increment,
-                           load.time(increment),
-                           parameters.finite_element.polynomial_degree);
+        series->write(dof_handler,
+                      solution,
+                      {&stress},
+                      increment,
+                      load.time(increment),
+                      parameters.finite_element.polynomial_degree);
       }
     const double                    t_now   = load.time(increment);
     const std::vector<unsigned int> by_site = tied_sites();

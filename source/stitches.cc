@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/geometry_info.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe.h>
 
@@ -121,18 +122,6 @@ namespace Suture
     return s;
   }
 
-  // -------------------------------------------------------------- TieLine
-  double
-  TieLine::offset(const Vector<double> &u) const
-  {
-    if (mirrored)
-      return 2 * u[dof];
-    double c = u[dof];
-    for (const auto &[j, w] : partners)
-      c -= w * u[j];
-    return c;
-  }
-
   template <int dim>
   std::vector<TieLine>
   make_tie_lines(const Mapping<dim>              &mapping,
@@ -152,25 +141,49 @@ namespace Suture
     std::map<types::global_dof_index, std::pair<unsigned int, Point<dim>>> left;
     std::vector<typename DoFHandler<dim>::active_cell_iterator> right_cells;
     std::vector<types::global_dof_index>                        dofs;
-    std::vector<Point<dim>> support_points(dof_handler.n_dofs());
+    // (distributed: of the locally relevant DoFs)
+    std::map<types::global_dof_index, Point<dim>> support_points;
     DoFTools::map_dofs_to_support_points(mapping, dof_handler, support_points);
+    const MPI_Comm comm = dof_handler.get_communicator();
     for (const auto &cell : dof_handler.active_cell_iterators())
-      for (const auto f : cell->face_indices())
-        if (cell->face(f)->at_boundary())
+      if (cell->is_locally_owned())
+        for (const auto f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              const auto id = cell->face(f)->boundary_id();
+              if (id == BoundaryIds::right_flank)
+                right_cells.push_back(cell);
+              if (id != BoundaryIds::left_flank)
+                continue;
+              dofs.resize(fe.n_dofs_per_face());
+              cell->face(f)->get_dof_indices(dofs);
+              for (unsigned int i = 0; i < dofs.size(); ++i)
+                {
+                  const Point<dim> &p = support_points[dofs[i]];
+                  left[dofs[i]] = {fe.face_system_to_component_index(i).first,
+                                   p};
+                }
+            }
+    {
+      // every rank's left-flank DoFs, as (dof, component, X) rows
+      std::vector<double> mine;
+      for (const auto &[dof, cp] : left)
+        {
+          mine.push_back(dof);
+          mine.push_back(cp.first);
+          for (unsigned int d = 0; d < dim; ++d)
+            mine.push_back(cp.second[d]);
+        }
+      for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
+        for (std::size_t r = 0; r < theirs.size(); r += 2 + dim)
           {
-            const auto id = cell->face(f)->boundary_id();
-            if (id == BoundaryIds::right_flank)
-              right_cells.push_back(cell);
-            if (id != BoundaryIds::left_flank)
-              continue;
-            dofs.resize(fe.n_dofs_per_face());
-            cell->face(f)->get_dof_indices(dofs);
-            for (unsigned int i = 0; i < dofs.size(); ++i)
-              {
-                const Point<dim> &p = support_points[dofs[i]];
-                left[dofs[i]] = {fe.face_system_to_component_index(i).first, p};
-              }
+            Point<dim> X;
+            for (unsigned int d = 0; d < dim; ++d)
+              X[d] = theirs[r + 2 + d];
+            left[types::global_dof_index(theirs[r])] = {
+              static_cast<unsigned int>(theirs[r + 1]), X};
           }
+    }
 
     // interrupted sutures (3D): the nodes within half the bite of a suture
     const auto in_a_suture = [&](const Point<dim> &X) {
@@ -221,7 +234,7 @@ namespace Suture
                 ++n;
                 continue;
               }
-            bool found = false;
+            // the partner, if one of this rank's cells holds it
             for (const auto &cell : right_cells)
               {
                 Point<dim> unit;
@@ -245,13 +258,8 @@ namespace Suture
                         line.partners.emplace_back(
                           dofs[j], std::abs(w - 1) < 1e-12 ? 1.0 : w);
                     }
-                found = true;
                 break;
               }
-            AssertThrow(found,
-                        ExcMessage("stitch " + std::to_string(k) +
-                                   ": no right-flank cell holds the partner "
-                                   "of a left-flank node"));
             lines.push_back(line);
             ++n;
           }
@@ -259,6 +267,43 @@ namespace Suture
                     ExcMessage("stitch " + std::to_string(k) +
                                ": no left-flank node within the bite"));
       }
+
+    // every line's partners from the first rank that found them, as
+    // (line, n, (dof, weight) x n) rows
+    std::vector<double> mine;
+    for (std::size_t l = 0; l < lines.size(); ++l)
+      if (!lines[l].partners.empty())
+        {
+          mine.push_back(l);
+          mine.push_back(lines[l].partners.size());
+          for (const auto &[j, w] : lines[l].partners)
+            {
+              mine.push_back(j);
+              mine.push_back(w);
+            }
+        }
+    std::vector<bool> found(lines.size(), false);
+    for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
+      for (std::size_t r = 0; r < theirs.size();)
+        {
+          const std::size_t  l = theirs[r];
+          const unsigned int m = theirs[r + 1];
+          if (!found[l])
+            {
+              lines[l].partners.clear();
+              for (unsigned int e = 0; e < m; ++e)
+                lines[l].partners.emplace_back(types::global_dof_index(
+                                                 theirs[r + 2 + 2 * e]),
+                                               theirs[r + 3 + 2 * e]);
+            }
+          found[l] = true;
+          r += 2 + 2 * m;
+        }
+    for (std::size_t l = 0; l < lines.size(); ++l)
+      AssertThrow(lines[l].mirrored || found[l],
+                  ExcMessage("stitch " + std::to_string(lines[l].site) +
+                             ": no right-flank cell holds the partner "
+                             "of a left-flank node"));
     return lines;
   }
 

@@ -41,14 +41,14 @@ namespace Suture
   /**
    * Stitch forces of the sites @p sites from the internal force vector @p f
    * (f = reactions where the stitch ties; equilibrium elsewhere) and the
-   * gaps from @p u.
+   * gaps from @p u (distributed: both with the tied DoFs as ghosts).
    */
-  template <int dim>
+  template <int dim, class VectorType>
   std::vector<StitchForce<dim>>
   stitch_forces(const std::vector<TieLine>      &lines,
                 const std::vector<unsigned int> &sites,
-                const dealii::Vector<double>    &f,
-                const dealii::Vector<double>    &u);
+                const VectorType                &f,
+                const VectorType                &u);
 
   /**
    * Support points of the DoFs and the nodes on the two flanks, for
@@ -114,13 +114,14 @@ namespace Suture
   /**
    * Sum over the DoFs constrained in @p supports of the internal force:
    * the net support reaction (zero in equilibrium, the stitches being
-   * internal forces), and the sum of its absolute values as a scale.
+   * internal forces), and the sum of its absolute values as a scale; over
+   * all ranks on a distributed mesh.
    */
-  template <int dim>
+  template <int dim, class VectorType>
   std::pair<dealii::Tensor<1, dim>, double>
   support_reaction(const dealii::DoFHandler<dim>           &dof_handler,
                    const dealii::AffineConstraints<double> &supports,
-                   const dealii::Vector<double>            &f);
+                   const VectorType                        &f);
 } // namespace Suture
 
 #endif

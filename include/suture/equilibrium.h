@@ -1,6 +1,7 @@
 #ifndef suture_equilibrium_h
 #define suture_equilibrium_h
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/tensor_function.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -11,6 +12,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <suture/contact.h>
+#include <suture/linear_algebra.h>
 #include <suture/material.h>
 #include <suture/mixed.h>
 
@@ -59,10 +61,19 @@ namespace Suture
     }
   };
 
-  template <int dim>
+  /**
+   * The system of one mesh.  With DistributedAlgebra the DoF handler lives
+   * on a parallel::distributed::Triangulation: each rank assembles its
+   * locally owned cells, the state summary is reduced over the ranks, and
+   * the vectors and the matrix are Trilinos' (contact is serial only).
+   */
+  template <int dim, class LA = SerialAlgebra>
   class EquilibriumSystem
   {
   public:
+    using VectorType = typename LA::Vector;
+    using MatrixType = typename LA::Matrix;
+
     EquilibriumSystem(const dealii::DoFHandler<dim> &dof_handler,
                       const dealii::Quadrature<dim> &quadrature,
                       const Material<dim>           &material);
@@ -73,11 +84,14 @@ namespace Suture
      * pattern fits every subset of them.  With hanging nodes, pass also the
      * closed constraints without the stitches, @p without_ties: a hanging
      * node whose parent is tied resolves to other DoFs with the tie than
-     * without it.
+     * without it.  Distributed, @p relevant holds the DoFs a rank reads
+     * and writes: its locally relevant ones and every DoF of the
+     * constraints (the stitch partners owned by other ranks).
      */
     void
     reinit(const dealii::AffineConstraints<double> &constraints,
-           const dealii::AffineConstraints<double> *without_ties = nullptr);
+           const dealii::AffineConstraints<double> *without_ties = nullptr,
+           const dealii::IndexSet                  *relevant     = nullptr);
 
     /**
      * A body force b0 per reference volume [N/m^3] (nullptr: none, the
@@ -124,14 +138,18 @@ namespace Suture
      * (their material is undefined); the summary reports them.
      */
     StateSummary
-    assemble(const dealii::Vector<double>            &u,
+    assemble(const VectorType                        &u,
              const dealii::AffineConstraints<double> &constraints,
              const bool                               with_tangent,
              const bool                               with_residual = true);
 
-    dealii::SparseMatrix<double> tangent;
-    dealii::Vector<double>       rhs;
-    dealii::Vector<double>       internal_force;
+    /** The ranks of the mesh (MPI_COMM_SELF on a serial one). */
+    MPI_Comm
+    get_communicator() const;
+
+    MatrixType tangent;
+    VectorType rhs;
+    VectorType internal_force;
 
   private:
     const dealii::DoFHandler<dim>        &dof_handler;
@@ -145,6 +163,8 @@ namespace Suture
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;
+    /** distributed: the displacement with the relevant DoFs as ghosts */
+    VectorType ghosted;
   };
 } // namespace Suture
 

@@ -157,6 +157,16 @@ namespace Suture
   make_mesh(const Parameters::AllParameters &parameters,
             dealii::Triangulation<dim>      &triangulation);
 
+  /**
+   * make_mesh() before its global refinements: the coarse mesh from which a
+   * parallel::distributed::Triangulation is copied (and then refined on the
+   * ranks).
+   */
+  template <int dim>
+  void
+  make_coarse_mesh(const Parameters::AllParameters &parameters,
+                   dealii::Triangulation<dim>      &triangulation);
+
   /** Mesh quality summary. */
   struct MeshStatistics
   {

@@ -1,10 +1,14 @@
 #ifndef suture_linear_solver_h
 #define suture_linear_solver_h
 
+#include <deal.II/base/index_set.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <suture/parameters.h>
@@ -24,7 +28,8 @@ namespace Suture
    * The near null space of elasticity on @p dof_handler: the dim
    * translations and, with @p rotations, the rigid rotations (1 in 2D, 3 in
    * 3D) about the centroid of the nodes, from their reference positions.
-   * Vector j holds mode j at every DoF.
+   * Vector j holds mode j at every locally owned DoF, entry i at the i-th
+   * of them (at every DoF, in order, on a serial mesh).
    */
   template <int dim>
   std::vector<dealii::Vector<double>>
@@ -53,7 +58,9 @@ namespace Suture
   /**
    * The linear solver of every step, behind one call.  Default-constructed
    * it solves directly; configure() chooses by the parameters and the size
-   * of the space, and must be called again whenever the DoFs change.
+   * of the space, and must be called again whenever the DoFs change.  It
+   * solves deal.II systems (directly with UMFPACK) and distributed
+   * Trilinos ones (directly with Amesos KLU); AMG-CG is the same on both.
    */
   class LinearSolver
   {
@@ -83,8 +90,14 @@ namespace Suture
           dealii::Vector<double>             &x,
           const dealii::Vector<double>       &b,
           const double                        relative_tolerance = 0);
+    void
+    solve(const dealii::TrilinosWrappers::SparseMatrix &K,
+          dealii::TrilinosWrappers::MPI::Vector        &x,
+          const dealii::TrilinosWrappers::MPI::Vector  &b,
+          const double                                  relative_tolerance = 0);
 
-    /** 'direct (UMFPACK)' or 'AMG-CG (ML, rigid-body modes)' */
+    /** 'direct (UMFPACK)', 'direct (Amesos KLU)' on a distributed mesh, or
+     * 'AMG-CG (ML, rigid-body modes)' */
     std::string
     name() const;
 
@@ -99,18 +112,37 @@ namespace Suture
     parameters() const;
 
   private:
+    template <class MatrixType, class VectorType>
+    void
+    solve_iteratively(const MatrixType &K,
+                      VectorType       &x,
+                      const VectorType &b,
+                      const double      relative_tolerance);
     void
     build_amg(const dealii::SparseMatrix<double> &K);
+    void
+    build_amg(const dealii::TrilinosWrappers::SparseMatrix &K);
+    /** the preconditioner on amg->matrix, filled by build_amg() */
+    void
+    initialize_amg();
     void
     solve_directly(const dealii::SparseMatrix<double> &K,
                    dealii::Vector<double>             &x,
                    const dealii::Vector<double>       &b);
+    void
+    solve_directly(const dealii::TrilinosWrappers::SparseMatrix &K,
+                   dealii::TrilinosWrappers::MPI::Vector        &x,
+                   const dealii::TrilinosWrappers::MPI::Vector  &b);
 
     /** until configure(): the defaults, solving directly (use_amg) */
     Parameters::LinearSolver            settings;
     bool                                use_amg = false;
     std::vector<dealii::Vector<double>> modes;
-    dealii::SparseDirectUMFPACK         direct;
+    /** the DoFs the modes' entries belong to (this rank's) */
+    dealii::IndexSet owned;
+    /** configured on a distributed mesh */
+    bool                        distributed_mesh = false;
+    dealii::SparseDirectUMFPACK direct;
     /** the ML hierarchy and the matrix it was built on (Trilinos types) */
     struct Amg;
     std::unique_ptr<Amg> amg;

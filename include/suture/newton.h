@@ -10,6 +10,7 @@
 #include <suture/linear_solver.h>
 #include <suture/parameters.h>
 
+#include <functional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -88,17 +89,38 @@ namespace Suture
    * scale |reactions| is |f| over @p reaction_dofs when given, else over
    * every constrained DoF (right without hanging nodes).
    */
-  template <int dim>
+  template <int dim, class LA>
   StepReport
   solve_load_step(
-    EquilibriumSystem<dim>                  &system,
-    LinearSolver                            &linear_solver,
-    const dealii::AffineConstraints<double> &step_constraints,
-    const dealii::AffineConstraints<double> &correction_constraints,
-    const Parameters::Solver                &parameters,
-    dealii::Vector<double>                  &u,
-    std::ostream                            *log,
-    const std::vector<bool>                 *reaction_dofs = nullptr);
+    EquilibriumSystem<dim, LA>                      &system,
+    LinearSolver                                    &linear_solver,
+    const dealii::AffineConstraints<double>         &step_constraints,
+    const dealii::AffineConstraints<double>         &correction_constraints,
+    const Parameters::Solver                        &parameters,
+    typename EquilibriumSystem<dim, LA>::VectorType &u,
+    std::ostream                                    *log,
+    const std::vector<bool>                         *reaction_dofs = nullptr);
+
+  /**
+   * Go from @p a to @p b (a load, or a closure fraction) in sub-steps,
+   * each solved by @p attempt, which restores the converged state when it
+   * fails: the whole step first; a sub-step that fails is halved and
+   * retried, at most 'Max increment cuts' times in a row, printing why to
+   * @p out; after a sub-step that converged within 'Easy step iterations'
+   * the next is doubled (up to the whole step).  When the cuts run out,
+   * @p give_up is called with the last report, the failed sub-step and the
+   * cuts in a row; it throws.  Returns the cuts made.
+   */
+  unsigned int
+  march_load_steps(
+    const double                                     a,
+    const double                                     b,
+    const std::string                               &what,
+    const Parameters::Solver                        &parameters,
+    std::ostream                                    &out,
+    const std::function<StepReport(double, double)> &attempt,
+    const std::function<void(const StepReport &, double, double, unsigned int)>
+      &give_up);
 } // namespace Suture
 
 #endif

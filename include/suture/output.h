@@ -48,12 +48,15 @@ namespace Suture
      * displacement field (named "displacement", a vector, so ParaView's
      * Warp By Vector finds it) and the fields of @p derived.  Output cells
      * are subdivided @p subdivisions times (use the polynomial degree).
-     * Returns the VTU file name (without folder).
+     * On a distributed mesh every rank writes its cells (with their "rank")
+     * to `<base>_NNNN.R.vtu` and rank 0 the `<base>_NNNN.pvtu` naming them
+     * and the .pvd; @p displacement then has the relevant DoFs as ghosts.
+     * Returns the VTU (PVTU) file name (without folder).
      */
-    template <int dim>
+    template <int dim, class VectorType>
     std::string
     write(const dealii::DoFHandler<dim> &dof_handler,
-          const dealii::Vector<double>  &displacement,
+          const VectorType              &displacement,
           const std::vector<const dealii::DataPostprocessor<dim> *> &derived,
           const unsigned int                                         increment,
           const double                                               time,

@@ -78,19 +78,31 @@ namespace Suture
       gmsh
     };
 
+    /** Where the mesh lives. */
+    enum class TriangulationKind
+    {
+      /** distributed when the program runs on more than one MPI rank */
+      automatic,
+      /** one process holds the whole mesh (every feature) */
+      serial,
+      /** parallel::distributed::Triangulation (p4est) over the ranks */
+      distributed
+    };
+
     /** Mesh of the V-wound: structured mapped blocks or a gmsh .geo file. */
     struct Mesh
     {
-      MeshGenerator generator;
-      unsigned int  elements_along_flank;
-      unsigned int  elements_below_apex;
-      unsigned int  elements_along_half_length;
-      double        grading;
-      std::string   gmsh_file;
-      double        gmsh_size_at_wound;
-      double        gmsh_size_far;
-      unsigned int  elements_along_wound_length;
-      unsigned int  global_refinements;
+      TriangulationKind triangulation = TriangulationKind::automatic;
+      MeshGenerator     generator;
+      unsigned int      elements_along_flank;
+      unsigned int      elements_below_apex;
+      unsigned int      elements_along_half_length;
+      double            grading;
+      std::string       gmsh_file;
+      double            gmsh_size_at_wound;
+      double            gmsh_size_far;
+      unsigned int      elements_along_wound_length;
+      unsigned int      global_refinements;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -158,14 +158,9 @@ namespace Suture
     solve_step(const dealii::AffineConstraints<double> &step,
                const dealii::AffineConstraints<double> &correction);
     /**
-     * Go from @p a to @p b (a load, or a closure fraction) in sub-steps,
-     * each solved by @p attempt: the whole step first; a sub-step that
-     * fails is halved and retried, at most 'Max increment cuts' times in a
-     * row, printing why; after a sub-step that converged within 'Easy step
-     * iterations' the next is doubled (up to the whole step).  When the
-     * cuts run out, @p give_up is called with the last report, the failed
-     * sub-step and the cuts in a row; it throws.  On return the solution
-     * is the converged state at @p b.
+     * march_load_steps() from @p a to @p b, the solution restored after
+     * every failed @p attempt; the cuts are counted in the increment's.  On
+     * return the solution is the converged state at @p b.
      */
     void
     march(const double                                     a,

@@ -118,9 +118,19 @@ namespace Suture
     /** the partner is the mirror image of the node (half domain) */
     bool mirrored = false;
 
-    /** u_dof - sum_j w_j u_j of the displacement @p u */
+    /** u_dof - sum_j w_j u_j of the displacement @p u (distributed: with
+     * the tied DoFs as ghosts) */
+    template <class VectorType>
     double
-    offset(const dealii::Vector<double> &u) const;
+    offset(const VectorType &u) const
+    {
+      if (mirrored)
+        return 2 * u(dof);
+      double c = u(dof);
+      for (const auto &[j, w] : partners)
+        c -= w * u(j);
+      return c;
+    }
   };
 
   /**
@@ -130,7 +140,9 @@ namespace Suture
    * point at its reference height (and z) on the right flank.  The left
    * flank gets the constraints, so a line's DoF never appears as another
    * line's partner.  Throws if a site has no node or a partner lies off the
-   * mesh.  In 3D with @p suture_z (interrupted sutures) only the nodes
+   * mesh.  On a distributed mesh every rank gets every line: the flank
+   * nodes and the partners each rank finds on its own cells are gathered.
+   * In 3D with @p suture_z (interrupted sutures) only the nodes
    * within half the bite of one of these z take part (the node layer at
    * each z for bite width 0); throws if a suture finds none.
    * With @p half_domain the lines are mirrored ones of the x

@@ -10,6 +10,9 @@ function(suture_input_test name prm)
     COMMAND bash ${_drv} $<TARGET_FILE:suture> ${_work}/${name} ${prm} ${ARGN})
 endfunction()
 
+suture_input_test(distributed_contact ${_dir}/distributed_contact.prm
+  "Mesh/Triangulation" "distributed" "'Contact/Mode' is not off"
+  "without contact")
 suture_input_test(unknown_entry ${_dir}/unknown_entry.prm
   "unknown_entry.prm" "Poisson ratio" "was declared")
 suture_input_test(out_of_range ${_dir}/out_of_range.prm

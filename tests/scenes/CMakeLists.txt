@@ -285,3 +285,12 @@ set_tests_properties(scenes/hard_svk_coarse.${SUTURE_BUILD_SUFFIX}
   PROPERTIES FIXTURES_SETUP scene_hard_svk_coarse)
 suture_hard_checks(hard_svk_coarse "rows == 11" ${_equilibrium}
   "all([final(f'gap_{k}') <= 1e-11 * 0.1 for k in range(1, 11)])")
+
+# MPI (issue #6): the p4est mesh with Trilinos on 1 and 2 ranks gives the
+# serial run's stitch forces, energy and displacements to 1e-7 (Newton to
+# 1e-10 of the reactions), in 2D (AMG-CG and Amesos KLU) and 3D, balances,
+# and writes one .pvtu per increment naming one .vtu per rank
+add_test(NAME scenes/mpi_v_wound
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/mpi_v_wound.py
+    $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC} ${_scene_dir}/mpi_v_wound)
+set_tests_properties(scenes/mpi_v_wound PROPERTIES PROCESSORS 2)
