@@ -1,20 +1,26 @@
 #!/usr/bin/python3
 """Speed and scale of the suture program: one invocation, Release build.
 
-  benchmarks/scale.py [--levels 2,3,4,5] [--levels-3d 1,2] [--direct-max N]
+  benchmarks/scale.py [--levels 3,4,5,6] [--levels-3d 1,2] [--direct-max N]
+                      [--direct-max-3d N]
+                      [--first-stitch-levels 6]
                       [--exe build/release/suture] [--work output/benchmarks]
 
 For every level of the 2D V-wound (Q1, neo-Hookean, node pairs, the lowest 7
-stitches one after the other, one increment each, contact off) and of the
-3D interrupted-suture scene (Q1 hexahedra, the lowest 3 stitch rows) it runs
+stitches one after the other, one increment each, contact off; the first
+stitch alone on --first-stitch-levels) and of the 3D interrupted-suture scene
+(Q1 hexahedra, the lowest 3 stitch rows) it runs
 
   sim-1    the whole sequence on 1 core (serial mesh, DEAL_II_NUM_THREADS=1),
            AMG-CG with AMG reuse and Eisenstat-Walker forcing terms,
   sim-2    the same on 2 MPI ranks (distributed mesh, 1 thread each),
   lin-amg  one linear-elastic solve on the same mesh (small strain, all
-           stitches at once, one increment of the incremental scheme),
+           stitches at once, one increment of the incremental scheme, 1% of
+           the closure: the same matrix and iterations as the whole, whose
+           linear solution would invert elements at the node pairs),
            AMG-CG to 1e-8, 1 core,
-  lin-lu   the same solve with UMFPACK (up to --direct-max DoFs),
+  lin-lu   the same solve with UMFPACK (up to --direct-max DoFs, in 3D
+           --direct-max-3d),
 
 and prints per level: DoFs, Newton iterations (linear solves), CG iterations
 per solve, assembly DoFs/s, time per Newton iteration, core-microseconds per
@@ -53,9 +59,10 @@ subsection Finite element
 end
 {model}
 subsection Stitches
-  set Stitches inserted     = 7
+  set Stitches inserted     = {stitches}
   set Increments per stitch = 1
   set Insertion mode        = {mode}
+  set Closure fraction      = {closure}
 end
 """
 
@@ -77,10 +84,11 @@ subsection Finite element
 end
 {model}
 subsection Stitches
-  set Stitches inserted      = 3
+  set Stitches inserted      = {stitches}
   set Increments per stitch  = 1
   set Suture spacing along z = 0.01
   set Insertion mode         = {mode}
+  set Closure fraction       = {closure}
 end
 """
 
@@ -101,7 +109,7 @@ end
 LINEAR_ELASTIC = """
 subsection Material
   set Constitutive law = neo_hookean
-  set Small strain     = true
+  set Kinematics       = small_strain
 end
 subsection Solver
   set Solution mode = incremental
@@ -121,12 +129,19 @@ end
 """
 
 
-def run(args, scene, name, level, triangulation, model, mode, ranks):
+def run(args, scene, name, level, triangulation, model, mode, ranks,
+        stitches):
     """Run one case; return its figures (dict)."""
     prm = os.path.join(args.work, name + ".prm")
     with open(prm, "w") as f:
+        # the linear-elastic solve closes 1% of the gaps: the same matrix
+        # and CG iterations as the whole closure, whose linear solution
+        # inverts elements at the node-pair ties of fine meshes (and is
+        # then rejected)
+        closure = 1 if mode == "sequential" else 0.01
         f.write(scene.format(level=level, triangulation=triangulation,
-                             model=model, mode=mode))
+                             model=model, mode=mode, stitches=stitches,
+                             closure=closure))
         f.write(OUTPUT.format(name=name))
     env = dict(os.environ, DEAL_II_NUM_THREADS="1",
                OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
@@ -172,27 +187,29 @@ def fmt(x, digits=3):
     return f"{x:.{digits}g}"
 
 
-def level_row(args, dim, scene, level):
+def level_row(args, dim, scene, level, stitches):
     tag = f"{dim}d_l{level}"
-    print(f"{dim}D level {level}:", flush=True)
+    print(f"{dim}D level {level}, {stitches} stitches:", flush=True)
     sim1 = run(args, scene, f"sim1_{tag}", level, "serial", FINITE_STRAIN,
-               "sequential", 1)
+               "sequential", 1, stitches)
     print(f"  sim-1: {sim1['dofs']} DoFs, {sim1.get('solves')} solves, "
           f"{sim1['wall']:.1f} s", flush=True)
     sim2 = run(args, scene, f"sim2_{tag}", level, "distributed",
-               FINITE_STRAIN, "sequential", 2)
+               FINITE_STRAIN, "sequential", 2, stitches)
     print(f"  sim-2: {sim2['wall']:.1f} s", flush=True)
     amg = run(args, scene, f"lin_amg_{tag}", level, "serial",
-              LINEAR_ELASTIC.format(solver="amg_cg"), "simultaneous", 1)
+              LINEAR_ELASTIC.format(solver="amg_cg"), "simultaneous", 1,
+              stitches)
     lu = None
-    if sim1["dofs"] <= args.direct_max:
+    if sim1["dofs"] <= (args.direct_max if dim == 2 else args.direct_max_3d):
         lu = run(args, scene, f"lin_lu_{tag}", level, "serial",
-                 LINEAR_ELASTIC.format(solver="direct"), "simultaneous", 1)
+                 LINEAR_ELASTIC.format(solver="direct"), "simultaneous", 1,
+                 stitches)
     print(f"  linear-elastic: AMG {amg.get('solve')} s"
           + (f", UMFPACK {lu.get('solve')} s" if lu else ""), flush=True)
 
     n = sim1["dofs"]
-    row = {"dim": dim, "level": level, "dofs": n}
+    row = {"dim": dim, "level": level, "dofs": n, "stitches": stitches}
     if "solves" in sim1:
         per_newton = (sim1["assembly"] + sim1["solve"]) / sim1["solves"]
         row.update(
@@ -222,7 +239,7 @@ def level_row(args, dim, scene, level):
 
 
 def print_table(rows, out):
-    head = ("| dim | level | DoFs | Newton its | cuts | CG its/solve | AMG setups "
+    head = ("| dim | level | DoFs | stitches | Newton its | cuts | CG its/solve | AMG setups "
             "| assembly DoFs/s | s per Newton it | core-us/DoF/Newton it "
             "| bytes/DoF | lin. AMG solve (CG its) | UMFPACK "
             "| sim / lin | Newton it / lin | AMG / LU | 2 ranks / 1 rank |")
@@ -231,7 +248,7 @@ def print_table(rows, out):
     for r in rows:
         cells = [
             str(r["dim"]), str(r["level"]), str(r["dofs"]),
-            fmt(r.get("newton")), fmt(r.get("cuts")), fmt(r.get("cg")),
+            str(r["stitches"]), fmt(r.get("newton")), fmt(r.get("cuts")), fmt(r.get("cg")),
             fmt(r.get("setups")), fmt(r.get("assembly_rate")),
             fmt(r.get("per_newton")), fmt(r.get("core_us")),
             fmt(r.get("bytes_per_dof")),
@@ -240,7 +257,7 @@ def print_table(rows, out):
             fmt(r.get("sim_over_lin")), fmt(r.get("newton_over_lin")),
             fmt(r.get("amg_over_lu")), fmt(r.get("ranks_ratio"))]
         if not r["ok"]:
-            cells[3] += " (failed)"
+            cells[4] += " (failed)"
         print("| " + " | ".join(cells) + " |", file=out)
 
 
@@ -248,9 +265,14 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(here)
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--levels", default="2,3,4,5")
+    p.add_argument("--levels", default="3,4,5,6")
     p.add_argument("--levels-3d", default="1,2")
-    p.add_argument("--direct-max", type=int, default=2_000_000)
+    p.add_argument("--direct-max", type=int, default=4_000_000)
+    p.add_argument("--direct-max-3d", type=int, default=50_000,
+                   help="UMFPACK in 3D: at 183k DoFs it runs > 9 minutes")
+    p.add_argument("--first-stitch-levels", default="6",
+                   help="2D levels that tie the first stitch only (the "
+                   "whole sequence there takes hours on 2 cores)")
     p.add_argument("--exe", default=os.path.join(root, "build/release/suture"))
     p.add_argument("--mpiexec", default="mpiexec")
     p.add_argument("--work", default=os.path.join(root, "output/benchmarks"))
@@ -259,10 +281,12 @@ def main():
     os.makedirs(args.work, exist_ok=True)
 
     rows = []
+    partial = [int(x) for x in args.first_stitch_levels.split(",") if x]
     for level in [int(x) for x in args.levels.split(",") if x]:
-        rows.append(level_row(args, 2, SCENE_2D, level))
+        rows.append(level_row(args, 2, SCENE_2D, level,
+                              1 if level in partial else 7))
     for level in [int(x) for x in args.levels_3d.split(",") if x]:
-        rows.append(level_row(args, 3, SCENE_3D, level))
+        rows.append(level_row(args, 3, SCENE_3D, level, 3))
 
     with open(os.path.join(args.work, "results.md"), "w") as f:
         cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")

@@ -2,7 +2,7 @@
 # Make sure the Debian 12 packages this project needs are installed.
 # Sourced by scripts/run.sh and scripts/test.sh.  Installs what is missing when
 # run as root; otherwise prints the exact apt-get line and stops.
-SUTURE_PACKAGES=(libdeal.ii-dev libeigen3-dev gmsh numdiff cmake g++ ccache
+SUTURE_PACKAGES=(libdeal.ii-dev openmpi-bin libeigen3-dev gmsh numdiff cmake g++ ccache
                  python3-meshio python3-matplotlib clang-format)
 
 suture_ensure_dependencies()

@@ -291,6 +291,7 @@ namespace Suture
         increment_iterations += report.iterations;
         assembly_time += report.assembly_time;
         solve_time += report.solve_time;
+        assemblies += report.assemblies;
         if (report.converged)
           last_step = report;
         else
@@ -492,16 +493,20 @@ namespace Suture
             << std::endl;
     if (!test_mode)
       {
-        pcout << "Newton: " << total_iterations << " linear solves; "
-              << "assembly " << std::setprecision(3) << assembly_time
-              << " s, linear solves (" << linear_solver.name() << ") "
-              << solve_time << " s";
+        pcout << "Newton: " << total_iterations << " linear solves, "
+              << assemblies << " assemblies; assembly " << std::setprecision(3)
+              << assembly_time << " s, linear solves " << solve_time << " s ("
+              << linear_solver.name() << ")";
         if (ls.solves > ls.direct_solves)
           pcout << "; " << std::setprecision(3) << ls.iterations_per_solve()
                 << " CG iterations per solve, " << ls.amg_setups
                 << " AMG setups (" << ls.setup_time << " s)";
         pcout << std::endl;
       }
+    // collective: every rank measures its own
+    const std::string memory = memory_summary(comm, dof_handler.n_dofs());
+    if (!test_mode)
+      pcout << memory << std::endl;
   }
 
   template class DistributedSolid<2>;

@@ -129,6 +129,7 @@ namespace Suture
       Timer t;
       report.state = system.assemble(u, c, with_tangent, with_residual);
       report.assembly_time += t.wall_time();
+      ++report.assemblies;
     };
     // the last update: the state before it and its constraints
     VectorType u_before;

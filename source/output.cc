@@ -1,5 +1,6 @@
 #include <deal.II/base/data_out_base.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
 #include <deal.II/distributed/tria_base.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
@@ -52,6 +53,20 @@ namespace Suture
            "used.\n";
     prm.print_parameters(out, ParameterHandler::Text);
     AssertThrow(out, ExcIO());
+  }
+
+  std::string
+  memory_summary(const MPI_Comm comm, const std::size_t n_dofs)
+  {
+    Utilities::System::MemoryStats stats;
+    Utilities::System::get_memory_stats(stats);
+    const double       mb    = Utilities::MPI::sum(stats.VmHWM / 1024.0, comm);
+    const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
+    std::ostringstream out;
+    out << "Memory: peak " << std::setprecision(4) << mb << " MB over " << ranks
+        << (ranks == 1 ? " rank (" : " ranks (") << std::setprecision(3)
+        << mb * 1048576.0 / n_dofs << " bytes per DoF)";
+    return out.str();
   }
 
   // --------------------------------------------------------- OutputSeries

@@ -458,6 +458,7 @@ namespace Suture
     increment_iterations += report.iterations;
     assembly_time += report.assembly_time;
     solve_time += report.solve_time;
+    assemblies += report.assemblies;
     if (report.converged)
       last_step = report;
     return report;
@@ -1109,10 +1110,10 @@ namespace Suture
     if (!test_mode)
       {
         const LinearSolverStatistics &ls = linear_solver.statistics();
-        pcout << "Newton: " << total_iterations << " linear solves; "
-              << "assembly " << std::setprecision(3) << assembly_time
-              << " s, linear solves (" << linear_solver.name() << ") "
-              << solve_time << " s";
+        pcout << "Newton: " << total_iterations << " linear solves, "
+              << assemblies << " assemblies; assembly " << std::setprecision(3)
+              << assembly_time << " s, linear solves " << solve_time << " s ("
+              << linear_solver.name() << ")";
         if (ls.solves > ls.direct_solves)
           pcout << "; " << std::setprecision(3) << ls.iterations_per_solve()
                 << " CG iterations per solve, " << ls.amg_setups
@@ -1120,6 +1121,8 @@ namespace Suture
         if (ls.fallbacks > 0)
           pcout << ", " << ls.fallbacks << " CG solves repeated";
         pcout << std::endl;
+        pcout << memory_summary(MPI_COMM_SELF, dof_handler.n_dofs())
+              << std::endl;
       }
   }
 

@@ -126,6 +126,7 @@ namespace Suture
     unsigned int increment_iterations = 0, increment_cuts = 0;
     unsigned int total_iterations = 0;
     double       assembly_time = 0, solve_time = 0;
+    unsigned int assemblies = 0;
     StepReport   last_step;
 
     std::string                   run_directory;

@@ -56,6 +56,8 @@ namespace Suture
     StateSummary state;
     /** wall time spent in assembly and in linear solves [s] */
     double assembly_time = 0, solve_time = 0;
+    /** assemblies of the system (with or without tangent) */
+    unsigned int assemblies = 0;
     /** Newton updates shortened because the full one inverted elements */
     unsigned int backtracks = 0;
     /** Newton corrections shortened by the energy line search */

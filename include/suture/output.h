@@ -1,6 +1,7 @@
 #ifndef suture_output_h
 #define suture_output_h
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/table_handler.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -120,6 +121,13 @@ namespace Suture
     const std::string    file_name;
     dealii::TableHandler table;
   };
+
+  /**
+   * "Memory: peak X MB over R ranks (B bytes per DoF)": the peak resident
+   * memory (VmHWM) summed over the ranks of @p comm (collective).
+   */
+  std::string
+  memory_summary(const MPI_Comm comm, const std::size_t n_dofs);
 
   /** "1m 05s" style duration for progress lines. */
   std::string

@@ -289,6 +289,7 @@ namespace Suture
     unsigned int total_iterations = 0;
     double       max_overlap      = 0;
     double       assembly_time = 0, solve_time = 0;
+    unsigned int assemblies = 0;
 
     /** the displacement when each stitch was inserted (adaptivity) */
     std::map<unsigned int, dealii::Vector<double>> insertion_states;
