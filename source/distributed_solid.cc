@@ -239,26 +239,8 @@ namespace Suture
       if (load.progress(line.site, t_a) == 0 &&
           load.progress(line.site, t_b) > 0)
         line.insertion_offset = line.offset(u); // inserted now
-    const auto active = [&](const TieLine &line) {
-      return load.progress(line.site, t_b) > 0;
-    };
-    step.clear();
-    step.copy_from(supports);
-    add_tie_constraints(
-      ties,
-      active,
-      [&](const TieLine &line) {
-        const double dtau =
-          load.progress(line.site, t_b) - load.progress(line.site, t_a);
-        return f * dtau * (line.reference_gap - line.insertion_offset);
-      },
-      step);
-    step.close();
-    correction.clear();
-    correction.copy_from(supports);
-    add_tie_constraints(
-      ties, active, [](const TieLine &) { return 0.0; }, correction);
-    correction.close();
+    make_step_tie_constraints(
+      ties, load, f, t_a, t_b, supports, step, correction);
   }
 
   template <int dim>
@@ -480,29 +462,17 @@ namespace Suture
         print_progress(i);
       }
 
-    const LinearSolverStatistics &ls = linear_solver.statistics();
     pcout << "Final state: strain energy " << std::setprecision(6)
           << last_step.state.energy << (dim == 2 ? " J/m" : " J")
           << ", min det F " << last_step.state.min_det_F << std::endl;
     if (test_mode && linear_solver.iterative())
-      pcout << "Linear solves: "
-            << (ls.fallbacks == 0 && ls.direct_solves == 0 ?
-                  "every CG solve converged" :
-                  std::to_string(ls.fallbacks) + " CG solves failed, " +
-                    std::to_string(ls.direct_solves) + " solved directly")
-            << std::endl;
+      pcout << "Linear solves: " << linear_solver.verdict() << std::endl;
     if (!test_mode)
-      {
-        pcout << "Newton: " << total_iterations << " linear solves, "
-              << assemblies << " assemblies; assembly " << std::setprecision(3)
-              << assembly_time << " s, linear solves " << solve_time << " s ("
-              << linear_solver.name() << ")";
-        if (ls.solves > ls.direct_solves)
-          pcout << "; " << std::setprecision(3) << ls.iterations_per_solve()
-                << " CG iterations per solve, " << ls.amg_setups
-                << " AMG setups (" << ls.setup_time << " s)";
-        pcout << std::endl;
-      }
+      pcout << linear_solver.cost_summary(total_iterations,
+                                          assemblies,
+                                          assembly_time,
+                                          solve_time)
+            << std::endl;
     // collective: every rank measures its own
     const std::string memory = memory_summary(comm, dof_handler.n_dofs());
     if (!test_mode)

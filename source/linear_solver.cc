@@ -19,7 +19,9 @@ DEAL_II_ENABLE_EXTRA_DIAGNOSTICS
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
+#include <sstream>
 
 namespace Suture
 {
@@ -298,6 +300,34 @@ namespace Suture
   LinearSolver::statistics() const
   {
     return stats;
+  }
+
+  std::string
+  LinearSolver::verdict() const
+  {
+    return stats.fallbacks == 0 && stats.direct_solves == 0 ?
+             "every CG solve converged" :
+             std::to_string(stats.fallbacks) + " CG solves failed, " +
+               std::to_string(stats.direct_solves) + " solved directly";
+  }
+
+  std::string
+  LinearSolver::cost_summary(const unsigned int newton_iterations,
+                             const unsigned int assemblies,
+                             const double       assembly_time,
+                             const double       solve_time) const
+  {
+    std::ostringstream out;
+    out << "Newton: " << newton_iterations << " linear solves, " << assemblies
+        << " assemblies; assembly " << std::setprecision(3) << assembly_time
+        << " s, linear solves " << solve_time << " s (" << name() << ")";
+    if (stats.solves > stats.direct_solves)
+      out << "; " << stats.iterations_per_solve()
+          << " CG iterations per solve, " << stats.amg_setups << " AMG setups ("
+          << stats.setup_time << " s)";
+    if (stats.fallbacks > 0)
+      out << ", " << stats.fallbacks << " CG solves repeated";
+    return out.str();
   }
 
   const Parameters::LinearSolver &

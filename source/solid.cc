@@ -262,26 +262,8 @@ namespace Suture
               Parameters::AdaptiveRefinement::none)
             insertion_states[line.site] = solution;
         }
-    const auto active = [&](const TieLine &line) {
-      return load.progress(line.site, t_b) > 0;
-    };
-    step.clear();
-    step.copy_from(base_constraints);
-    add_tie_constraints(
-      ties,
-      active,
-      [&](const TieLine &line) {
-        const double dtau =
-          load.progress(line.site, t_b) - load.progress(line.site, t_a);
-        return f * dtau * (line.reference_gap - line.insertion_offset);
-      },
-      step);
-    step.close();
-    correction.clear();
-    correction.copy_from(base_constraints);
-    add_tie_constraints(
-      ties, active, [](const TieLine &) { return 0.0; }, correction);
-    correction.close();
+    make_step_tie_constraints(
+      ties, load, f, t_a, t_b, base_constraints, step, correction);
   }
 
   template <int dim>
@@ -1098,32 +1080,14 @@ namespace Suture
         parameters.adaptivity.mode != Parameters::AdaptiveRefinement::none)
       compare_with_fresh_solve();
     if (test_mode && linear_solver.iterative())
-      {
-        const LinearSolverStatistics &ls = linear_solver.statistics();
-        pcout << "Linear solves: "
-              << (ls.fallbacks == 0 && ls.direct_solves == 0 ?
-                    "every CG solve converged" :
-                    std::to_string(ls.fallbacks) + " CG solves failed, " +
-                      std::to_string(ls.direct_solves) + " solved directly")
-              << std::endl;
-      }
+      pcout << "Linear solves: " << linear_solver.verdict() << std::endl;
     if (!test_mode)
-      {
-        const LinearSolverStatistics &ls = linear_solver.statistics();
-        pcout << "Newton: " << total_iterations << " linear solves, "
-              << assemblies << " assemblies; assembly " << std::setprecision(3)
-              << assembly_time << " s, linear solves " << solve_time << " s ("
-              << linear_solver.name() << ")";
-        if (ls.solves > ls.direct_solves)
-          pcout << "; " << std::setprecision(3) << ls.iterations_per_solve()
-                << " CG iterations per solve, " << ls.amg_setups
-                << " AMG setups (" << ls.setup_time << " s)";
-        if (ls.fallbacks > 0)
-          pcout << ", " << ls.fallbacks << " CG solves repeated";
-        pcout << std::endl;
-        pcout << memory_summary(MPI_COMM_SELF, dof_handler.n_dofs())
-              << std::endl;
-      }
+      pcout << linear_solver.cost_summary(total_iterations,
+                                          assemblies,
+                                          assembly_time,
+                                          solve_time)
+            << std::endl
+            << memory_summary(MPI_COMM_SELF, dof_handler.n_dofs()) << std::endl;
   }
 
   template <int dim>

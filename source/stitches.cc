@@ -308,6 +308,38 @@ namespace Suture
   }
 
   void
+  make_step_tie_constraints(const std::vector<TieLine>      &lines,
+                            const LoadSequence              &load,
+                            const double                     f,
+                            const double                     t_a,
+                            const double                     t_b,
+                            const AffineConstraints<double> &base,
+                            AffineConstraints<double>       &step,
+                            AffineConstraints<double>       &correction)
+  {
+    const auto active = [&](const TieLine &line) {
+      return load.progress(line.site, t_b) > 0;
+    };
+    step.clear();
+    step.copy_from(base);
+    add_tie_constraints(
+      lines,
+      active,
+      [&](const TieLine &line) {
+        const double dtau =
+          load.progress(line.site, t_b) - load.progress(line.site, t_a);
+        return f * dtau * (line.reference_gap - line.insertion_offset);
+      },
+      step);
+    step.close();
+    correction.clear();
+    correction.copy_from(base);
+    add_tie_constraints(
+      lines, active, [](const TieLine &) { return 0.0; }, correction);
+    correction.close();
+  }
+
+  void
   add_tie_constraints(const std::vector<TieLine>                   &lines,
                       const std::function<bool(const TieLine &)>   &active,
                       const std::function<double(const TieLine &)> &value,

@@ -108,6 +108,24 @@ namespace Suture
     const LinearSolverStatistics &
     statistics() const;
 
+    /**
+     * "every CG solve converged", or how many failed and were solved
+     * directly: the deterministic verdict of a test-mode run.
+     */
+    std::string
+    verdict() const;
+
+    /**
+     * The cost line at the end of a run: "Newton: N linear solves, A
+     * assemblies; assembly X s, linear solves Y s (name)", then the CG
+     * iterations per solve, the AMG setups and the repeated solves.
+     */
+    std::string
+    cost_summary(const unsigned int newton_iterations,
+                 const unsigned int assemblies,
+                 const double       assembly_time,
+                 const double       solve_time) const;
+
     const Parameters::LinearSolver &
     parameters() const;
 

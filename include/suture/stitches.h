@@ -166,6 +166,24 @@ namespace Suture
    * stitch and the node, if a DoF is already constrained (by a support or a
    * hanging node): a tie may not override another constraint.
    */
+  /**
+   * The constraints of the load step from @p t_a to @p t_b: @p base (open)
+   * with the lines of every stitch inserted by @p t_b, in @p step with the
+   * gap increment the step prescribes, closure_fraction * (progress(t_b) -
+   * progress(t_a)) * (reference gap - insertion offset), as inhomogeneity
+   * (for the first solve), in @p correction homogeneous (for the Newton
+   * corrections).  Both are closed.
+   */
+  void
+  make_step_tie_constraints(const std::vector<TieLine> &lines,
+                            const LoadSequence         &load,
+                            const double                closure_fraction,
+                            const double                t_a,
+                            const double                t_b,
+                            const dealii::AffineConstraints<double> &base,
+                            dealii::AffineConstraints<double>       &step,
+                            dealii::AffineConstraints<double> &correction);
+
   void
   add_tie_constraints(
     const std::vector<TieLine>                   &lines,
