@@ -3,7 +3,8 @@
 
   benchmarks/scale.py [--levels 3,4,5,6] [--levels-3d 1,2] [--direct-max N]
                       [--direct-max-3d N]
-                      [--first-stitch-levels 6]
+                      [--first-stitch-levels 6] [--half-length-elements 12]
+                      [--one-rank-only]
                       [--exe build/release/suture] [--work output/benchmarks]
 
 For every level of the 2D V-wound (Q1, neo-Hookean, node pairs, the lowest 7
@@ -49,7 +50,7 @@ SCENE_2D = """
 subsection Mesh
   set Elements along flank       = 10
   set Elements below apex        = 4
-  set Elements along half-length = 12
+  set Elements along half-length = {half_length}
   set Grading toward wound       = 4
   set Global refinements         = {level}
   set Triangulation              = {triangulation}
@@ -141,7 +142,8 @@ def run(args, scene, name, level, triangulation, model, mode, ranks,
         closure = 1 if mode == "sequential" else 0.01
         f.write(scene.format(level=level, triangulation=triangulation,
                              model=model, mode=mode, stitches=stitches,
-                             closure=closure))
+                             closure=closure,
+                             half_length=args.half_length_elements))
         f.write(OUTPUT.format(name=name))
     env = dict(os.environ, DEAL_II_NUM_THREADS="1",
                OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
@@ -189,14 +191,18 @@ def fmt(x, digits=3):
 
 def level_row(args, dim, scene, level, stitches):
     tag = f"{dim}d_l{level}"
+    if dim == 2 and args.half_length_elements != 12:
+        tag += f"_h{args.half_length_elements}"
     print(f"{dim}D level {level}, {stitches} stitches:", flush=True)
     sim1 = run(args, scene, f"sim1_{tag}", level, "serial", FINITE_STRAIN,
                "sequential", 1, stitches)
     print(f"  sim-1: {sim1['dofs']} DoFs, {sim1.get('solves')} solves, "
           f"{sim1['wall']:.1f} s", flush=True)
-    sim2 = run(args, scene, f"sim2_{tag}", level, "distributed",
-               FINITE_STRAIN, "sequential", 2, stitches)
-    print(f"  sim-2: {sim2['wall']:.1f} s", flush=True)
+    sim2 = None
+    if not args.one_rank_only:
+        sim2 = run(args, scene, f"sim2_{tag}", level, "distributed",
+                   FINITE_STRAIN, "sequential", 2, stitches)
+        print(f"  sim-2: {sim2['wall']:.1f} s", flush=True)
     amg = run(args, scene, f"lin_amg_{tag}", level, "serial",
               LINEAR_ELASTIC.format(solver="amg_cg"), "simultaneous", 1,
               stitches)
@@ -209,7 +215,10 @@ def level_row(args, dim, scene, level, stitches):
           + (f", UMFPACK {lu.get('solve')} s" if lu else ""), flush=True)
 
     n = sim1["dofs"]
-    row = {"dim": dim, "level": level, "dofs": n, "stitches": stitches}
+    label = str(level)
+    if dim == 2 and args.half_length_elements != 12:
+        label += f" ({args.half_length_elements} along half-length)"
+    row = {"dim": dim, "level": label, "dofs": n, "stitches": stitches}
     if "solves" in sim1:
         per_newton = (sim1["assembly"] + sim1["solve"]) / sim1["solves"]
         row.update(
@@ -222,9 +231,8 @@ def level_row(args, dim, scene, level, stitches):
             memory=sim1.get("memory"))
         if row["memory"]:
             row["bytes_per_dof"] = row["memory"] * 2**20 / n
-    row["ok"] = sim1["ok"] and sim2["ok"]
-    row["wall2"] = sim2["wall"]
-    if "wall1" in row:
+    row["ok"] = sim1["ok"] and (sim2 is None or sim2["ok"])
+    if sim2 is not None and "wall1" in row:
         row["ranks_ratio"] = sim2["wall"] / row["wall1"]
     if "solve" in amg:
         row["lin_amg"] = amg["solve"]
@@ -273,6 +281,12 @@ def main():
     p.add_argument("--first-stitch-levels", default="6",
                    help="2D levels that tie the first stitch only (the "
                    "whole sequence there takes hours on 2 cores)")
+    p.add_argument("--half-length-elements", type=int, default=12,
+                   help="2D base mesh: elements along each half-length "
+                   "(20 puts 1.14M DoFs on level 5 with the flank and tie "
+                   "resolution of the default mesh's level 5)")
+    p.add_argument("--one-rank-only", action="store_true",
+                   help="skip the 2-rank runs")
     p.add_argument("--exe", default=os.path.join(root, "build/release/suture"))
     p.add_argument("--mpiexec", default="mpiexec")
     p.add_argument("--work", default=os.path.join(root, "output/benchmarks"))

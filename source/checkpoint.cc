@@ -4,6 +4,11 @@
 // in one boost binary archive written through a temporary file and a
 // rename, so that a run killed at any moment leaves a complete checkpoint.
 
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <suture/distributed_solid.h>
 #include <suture/solid.h>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -74,6 +79,49 @@ namespace Suture
       ar &r.state.max_stretch &r.state.max_strain;
     }
 
+    /** Throw InputError naming the difference when the checkpointed
+     * parameter listing @p listing is not this run's @p resolved. */
+    void
+    check_same_parameters(const std::string &listing,
+                          const std::string &resolved)
+    {
+      if (const std::string diff = first_difference(listing, resolved);
+          !diff.empty())
+        throw InputError("--restart: the parameter file differs from the "
+                         "checkpointed run's (" +
+                         diff +
+                         "); restart with the same parameters, or run it "
+                         "anew without --restart");
+    }
+
+    /** "--restart: there is no checkpoint ...", thrown. */
+    [[noreturn]] void
+    throw_no_checkpoint(const std::string &file)
+    {
+      throw InputError("--restart: there is no checkpoint '" + file +
+                       "' of this run ('Output/Checkpoint every' = 0 when it "
+                       "ran, or it stopped before its first checkpoint); run "
+                       "it without --restart");
+    }
+
+    /** Remove the mesh files of the distributed checkpoints in
+     * @p directory other than those of @p keep (empty: all of them). */
+    void
+    remove_checkpoint_meshes(const std::string &directory,
+                             const std::string &keep)
+    {
+      namespace fs = std::filesystem;
+      if (!fs::is_directory(directory))
+        return;
+      for (const auto &entry : fs::directory_iterator(directory))
+        {
+          const std::string name = entry.path().filename().string();
+          if (name.rfind("checkpoint-", 0) == 0 &&
+              (keep.empty() || name.rfind(keep, 0) != 0))
+            fs::remove(entry.path());
+        }
+    }
+
     template <class Archive>
     void
     serialize_history(Archive &ar, RunHistory &h)
@@ -132,10 +180,7 @@ namespace Suture
     const std::string file = checkpoint_file();
     std::ifstream     in(file, std::ios::binary);
     if (!in)
-      throw InputError("--restart: there is no checkpoint '" + file +
-                       "' of this run ('Output/Checkpoint every' = 0 when it "
-                       "ran, or it stopped before its first checkpoint); run "
-                       "it without --restart");
+      throw_no_checkpoint(file);
     unsigned int increment = 0;
     try
       {
@@ -146,14 +191,7 @@ namespace Suture
         if (m != magic)
           throw InputError("--restart: '" + file + "' is not a checkpoint");
         ar >> listing >> d >> increment >> n;
-        if (const std::string diff =
-              first_difference(listing, resolved_parameters());
-            !diff.empty())
-          throw InputError("--restart: the parameter file differs from the "
-                           "checkpointed run's (" +
-                           diff +
-                           "); restart with the same parameters, or run it "
-                           "anew without --restart");
+        check_same_parameters(listing, resolved_parameters());
         AssertThrow(d == dim && n == dof_handler.n_dofs() &&
                       increment <= load.n_increments(),
                     ExcMessage("checkpoint '" + file +
@@ -184,6 +222,160 @@ namespace Suture
     system->assemble(solution, correction, false, true);
     return increment;
   }
+
+
+  // ---------------------------------------------------- DistributedSolid
+  namespace
+  {
+    const std::string distributed_magic = "suture distributed checkpoint 1";
+  }
+
+  template <int dim>
+  std::string
+  DistributedSolid<dim>::checkpoint_file() const
+  {
+    return (std::filesystem::path(run_directory) / "checkpoint").string();
+  }
+
+  template <int dim>
+  void
+  DistributedSolid<dim>::write_checkpoint(const unsigned int increment)
+  {
+    const std::string mesh =
+      "checkpoint-" + Utilities::int_to_string(increment, 4) + ".mesh";
+    // the fields with ghosts, in the order the archive lists them
+    std::vector<VectorType>   fields(1, ghosted_solution());
+    std::vector<unsigned int> inserted;
+    for (const auto &[k, v] : insertion_states)
+      {
+        fields.emplace_back(owned, relevant, comm);
+        fields.back() = v;
+        inserted.push_back(k);
+      }
+    std::vector<const VectorType *> pointers;
+    for (const VectorType &v : fields)
+      pointers.push_back(&v);
+    parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+      dof_handler);
+    transfer.prepare_for_serialization(pointers);
+    triangulation.save((std::filesystem::path(run_directory) / mesh).string());
+
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        const std::string file = checkpoint_file();
+        const std::string tmp  = file + ".tmp";
+        {
+          std::ofstream                   out(tmp, std::ios::binary);
+          boost::archive::binary_oarchive ar(out);
+          std::ostringstream              listing;
+          prm.print_parameters(listing, ParameterHandler::Text);
+          const std::string  m = distributed_magic, l = listing.str();
+          const unsigned int d = dim, i = increment, n = dof_handler.n_dofs();
+          ar << m << l << d << i << n << mesh << inserted;
+          serialize_step(ar, last_step);
+          ar << total_iterations << assembly_time << solve_time << assemblies
+             << *table << series->records();
+          AssertThrow(out, ExcIO());
+        }
+        std::filesystem::rename(tmp, file);
+        // the archive names the new mesh: the older ones can go
+        remove_checkpoint_meshes(run_directory, mesh);
+      }
+    MPI_Barrier(comm);
+  }
+
+  template <int dim>
+  unsigned int
+  DistributedSolid<dim>::read_checkpoint(
+    std::vector<std::pair<double, std::string>> &records)
+  {
+    const std::string file = checkpoint_file();
+    std::ifstream     in(file, std::ios::binary);
+    if (!in)
+      throw_no_checkpoint(file);
+    unsigned int              increment = 0, n = 0;
+    std::vector<unsigned int> inserted;
+    try
+      {
+        boost::archive::binary_iarchive ar(in);
+        std::string                     m, listing, mesh;
+        unsigned int                    d = 0;
+        ar >> m;
+        if (m != distributed_magic)
+          throw InputError(
+            "--restart: '" + file +
+            "' is not the checkpoint of a distributed run (a serial run's "
+            "checkpoint resumes with 'Mesh/Triangulation' = serial on one "
+            "rank)");
+        ar >> listing >> d >> increment >> n >> mesh >> inserted;
+        std::ostringstream resolved;
+        prm.print_parameters(resolved, ParameterHandler::Text);
+        check_same_parameters(listing, resolved.str());
+        AssertThrow(d == dim && increment <= load.n_increments(),
+                    ExcMessage("checkpoint '" + file +
+                               "' does not fit this run"));
+
+        // the coarse mesh, then p4est's refinement and partition from the
+        // checkpoint (on any number of ranks)
+        Triangulation<dim> coarse;
+        make_coarse_mesh(parameters, coarse);
+        triangulation.copy_triangulation(coarse);
+        triangulation.load(
+          (std::filesystem::path(run_directory) / mesh).string());
+        pcout << "Mesh: " << triangulation.n_global_active_cells()
+              << " cells over " << Utilities::MPI::n_mpi_processes(comm)
+              << " MPI ranks (p4est, from " << mesh << ")" << std::endl;
+        setup_system();
+        AssertThrow(n == dof_handler.n_dofs(),
+                    ExcMessage("checkpoint '" + file +
+                               "' does not fit this run's mesh"));
+
+        serialize_step(ar, last_step);
+        ar >> total_iterations >> assembly_time >> solve_time >> assemblies >>
+          *table >> records;
+      }
+    catch (const boost::archive::archive_exception &e)
+      {
+        throw InputError("--restart: the checkpoint '" + file +
+                         "' cannot be read (" + e.what() + ")");
+      }
+
+    std::vector<VectorType>   fields(1 + inserted.size(),
+                                   VectorType(owned, comm));
+    std::vector<VectorType *> pointers;
+    for (VectorType &v : fields)
+      pointers.push_back(&v);
+    parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+      dof_handler);
+    transfer.deserialize(pointers);
+    solution = fields[0];
+    // each stitch's offset at its insertion, for this partition's tie lines
+    for (unsigned int j = 0; j < inserted.size(); ++j)
+      {
+        insertion_states[inserted[j]] = fields[j + 1];
+        ghosted                       = fields[j + 1];
+        for (TieLine &line : ties)
+          if (line.site == inserted[j])
+            line.insertion_offset = line.offset(ghosted);
+      }
+    // the internal force of the state, for the reactions of the next output
+    AffineConstraints<double> unused, correction;
+    make_step_constraints(load.time(increment),
+                          load.time(increment),
+                          unused,
+                          correction);
+    system->assemble(solution, correction, false, true);
+    return increment;
+  }
+
+#define SUTURE_INSTANTIATE(dim)                                              \
+  template std::string DistributedSolid<dim>::checkpoint_file() const;       \
+  template void DistributedSolid<dim>::write_checkpoint(const unsigned int); \
+  template unsigned int DistributedSolid<dim>::read_checkpoint(              \
+    std::vector<std::pair<double, std::string>> &);
+  SUTURE_INSTANTIATE(2)
+  SUTURE_INSTANTIATE(3)
+#undef SUTURE_INSTANTIATE
 
   template void
   Solid<2>::write_checkpoint(const unsigned int);

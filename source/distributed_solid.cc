@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/grid/tria.h>
@@ -8,15 +9,69 @@
 #include <suture/diagnostics.h>
 #include <suture/distributed_solid.h>
 #include <suture/postprocess.h>
+#include <suture/refinement.h>
+
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
 
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 namespace Suture
 {
   using namespace dealii;
+
+  namespace
+  {
+    using Entries = std::vector<std::pair<types::global_dof_index, double>>;
+
+    /**
+     * The hanging-node lines of the stitch partners of @p ties that other
+     * ranks own, and of the DoFs these lines hang from, found by their
+     * owners: a tie through a hanging partner (3D: an edge node of a
+     * refined flank face) resolves to the partner's parents on every rank
+     * that assembles the tied DoF, which need not see the partner's cells.
+     * Every rank gets the same lines.
+     */
+    template <int dim>
+    std::map<types::global_dof_index, Entries>
+    remote_hanging_lines(const DoFHandler<dim>      &dof_handler,
+                         const std::vector<TieLine> &ties,
+                         const IndexSet             &relevant)
+    {
+      AffineConstraints<double> local(relevant);
+      DoFTools::make_hanging_node_constraints(dof_handler, local);
+      const IndexSet &owned = dof_handler.locally_owned_dofs();
+      std::set<types::global_dof_index> wanted, asked;
+      for (const TieLine &line : ties)
+        for (const auto &p : line.partners)
+          wanted.insert(p.first);
+      std::map<types::global_dof_index, Entries> found;
+      while (!wanted.empty())
+        {
+          std::vector<std::pair<types::global_dof_index, Entries>> mine;
+          for (const auto j : wanted)
+            if (owned.is_element(j) && local.is_constrained(j))
+              mine.emplace_back(j, *local.get_constraint_entries(j));
+          asked.insert(wanted.begin(), wanted.end());
+          wanted.clear();
+          // every rank gathers the same lines: the loop ends on all at once
+          for (const auto &theirs :
+               Utilities::MPI::all_gather(dof_handler.get_communicator(), mine))
+            for (const auto &[j, entries] : theirs)
+              {
+                found[j] = entries;
+                for (const auto &e : entries)
+                  if (!asked.count(e.first))
+                    wanted.insert(e.first);
+              }
+        }
+      return found;
+    }
+  } // namespace
 
   std::string
   distributed_restriction(const Parameters::AllParameters &p)
@@ -28,11 +83,9 @@ namespace Suture
       asked.emplace_back("'Material/Formulation' = mixed");
     if (p.geometry.domain == Parameters::Domain::left_half)
       asked.emplace_back("'Geometry/Domain' = left_half");
-    if (p.adaptivity.mode != Parameters::AdaptiveRefinement::none)
-      asked.emplace_back("'Adaptivity/Mode' is not none");
-    if (p.output.checkpoint_every > 0 || p.output.restart)
-      asked.emplace_back("checkpoints ('Output/Checkpoint every' > 0 or "
-                         "--restart)");
+    if (p.adaptivity.mode != Parameters::AdaptiveRefinement::none &&
+        p.adaptivity.compare_fresh_solve)
+      asked.emplace_back("'Adaptivity/Compare with a fresh solve' = true");
     if (p.verification.domain != Parameters::ManufacturedDomain::none ||
         !p.model_reductions.reductions.empty() ||
         !p.refinement_study.discretisations.empty() ||
@@ -60,7 +113,19 @@ namespace Suture
       kind == Parameters::TriangulationKind::distributed ||
       (kind == Parameters::TriangulationKind::automatic && ranks > 1);
     if (!distributed)
-      return false;
+      {
+        if (p.output.checkpoint_every > 0 &&
+            p.adaptivity.mode != Parameters::AdaptiveRefinement::none)
+          throw InputError(
+            "parameter 'Output/Checkpoint every' = " +
+            std::to_string(p.output.checkpoint_every) +
+            " is not allowed: on the serial mesh it needs "
+            "'Adaptivity/Refinement = none' (its checkpoints do not hold a "
+            "refined mesh); set it to 0, or run on the distributed mesh "
+            "('Mesh/Triangulation = distributed'), whose checkpoints hold "
+            "the refined p4est mesh");
+        return false;
+      }
     const std::string restriction = distributed_restriction(p);
     if (!restriction.empty())
       throw InputError(
@@ -69,7 +134,8 @@ namespace Suture
                       "auto on " + std::to_string(ranks) + " MPI ranks" :
                       "distributed") +
         ") runs single scenes without contact, the mixed formulation, the "
-        "half domain, adaptivity and checkpoints, but this file asks for " +
+        "half domain and the fresh-solve comparison, but this file asks "
+        "for " +
         restriction +
         "; run it on one rank with 'Mesh/Triangulation' = "
         "serial or auto");
@@ -140,6 +206,29 @@ namespace Suture
       }
     relevant.compress();
 
+    // hanging partners of other ranks: their lines and what they hang from
+    const auto remote = remote_hanging_lines(dof_handler, ties, relevant);
+    for (const auto &[j, entries] : remote)
+      {
+        relevant.add_index(j);
+        for (const auto &e : entries)
+          relevant.add_index(e.first);
+      }
+    relevant.compress();
+
+    base.clear();
+    base.reinit(relevant);
+    DoFTools::make_hanging_node_constraints(dof_handler, base);
+    for (const auto &[j, entries] : remote)
+      if (!base.is_constrained(j))
+        {
+          base.add_line(j);
+          base.add_entries(j, entries);
+        }
+    hanging.clear();
+    hanging.copy_from(base);
+    hanging.close();
+
     supports.clear();
     supports.reinit(relevant);
     const auto support = [&](const types::boundary_id      id,
@@ -161,20 +250,27 @@ namespace Suture
     support(BoundaryIds::bottom, bc.bottom, 1);
     support(BoundaryIds::left_side, bc.sides, 0);
     support(BoundaryIds::right_side, bc.sides, 0);
-    // supports stays open: the stitches are added to copies of it
-    closed_supports.copy_from(supports);
-    closed_supports.close();
+    // the supports are homogeneous: merging them keeps base open (the
+    // stitches are added to copies of it)
+    for (const auto &line : supports.get_lines())
+      if (!base.is_constrained(line.index))
+        base.add_line(line.index);
+    supports.close();
+    closed_base.clear();
+    closed_base.copy_from(base);
+    closed_base.close();
 
     AffineConstraints<double> all;
-    all.copy_from(supports);
+    all.copy_from(base);
     add_tie_constraints(
       ties,
       [](const TieLine &) { return true; },
       [](const TieLine &) { return 0.0; },
       all);
     all.close();
+    // the DoFs whose force is a reaction: supports and tied stitch nodes
     reaction_dofs.assign(dof_handler.n_dofs(), false);
-    for (const auto &line : closed_supports.get_lines())
+    for (const auto &line : supports.get_lines())
       reaction_dofs[line.index] = true;
     for (const TieLine &line : ties)
       reaction_dofs[line.dof] = true;
@@ -184,7 +280,7 @@ namespace Suture
                                                                    quadrature,
                                                                    *material);
     system->set_small_strain(parameters.material.small_strain);
-    system->reinit(all, nullptr, &relevant);
+    system->reinit(all, &closed_base, &relevant);
     solution.reinit(owned, comm);
     ghosted.reinit(owned, relevant, comm);
     linear_solver.configure(parameters.linear_solver, mapping, dof_handler);
@@ -214,7 +310,10 @@ namespace Suture
                   " mm" :
                 std::string("node pairs"))
           << ", " << ties.size() << " tie lines (" << across
-          << " with partners on another rank)" << std::endl;
+          << " with partners on another rank";
+    if (!remote.empty())
+      pcout << "; " << remote.size() << " hanging-node lines of partners";
+    pcout << ")" << std::endl;
   }
 
   template <int dim>
@@ -238,9 +337,158 @@ namespace Suture
     for (TieLine &line : ties)
       if (load.progress(line.site, t_a) == 0 &&
           load.progress(line.site, t_b) > 0)
-        line.insertion_offset = line.offset(u); // inserted now
-    make_step_tie_constraints(
-      ties, load, f, t_a, t_b, supports, step, correction);
+        {
+          line.insertion_offset = line.offset(u); // inserted now
+          // kept for a refined mesh or a checkpoint (which another
+          // partition may read, with other tie lines)
+          if (parameters.adaptivity.mode !=
+                Parameters::AdaptiveRefinement::none ||
+              parameters.output.checkpoint_every > 0)
+            insertion_states[line.site] = solution;
+        }
+    make_step_tie_constraints(ties, load, f, t_a, t_b, base, step, correction);
+  }
+
+  template <int dim>
+  StepReport
+  DistributedSolid<dim>::solve_step(const AffineConstraints<double> &step,
+                                    const AffineConstraints<double> &correction)
+  {
+    std::ostream *log =
+      (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
+    const VectorType converged = solution;
+    const StepReport report    = solve_load_step(*system,
+                                              linear_solver,
+                                              step,
+                                              correction,
+                                              parameters.solver,
+                                              solution,
+                                              log,
+                                              &reaction_dofs);
+    increment_iterations += report.iterations;
+    assembly_time += report.assembly_time;
+    solve_time += report.solve_time;
+    assemblies += report.assemblies;
+    if (report.converged)
+      last_step = report;
+    else
+      solution = converged;
+    return report;
+  }
+
+  template <int dim>
+  void
+  DistributedSolid<dim>::refine_mesh(const double t)
+  {
+    mark_cells_for_refinement(mapping,
+                              dof_handler,
+                              ghosted_solution(),
+                              parameters.adaptivity,
+                              geometry,
+                              load,
+                              t,
+                              triangulation);
+
+    // the displacement and every stitch's insertion state move along
+    std::vector<VectorType>   in(1, ghosted_solution());
+    std::vector<unsigned int> inserted;
+    for (const auto &[k, v] : insertion_states)
+      {
+        in.emplace_back(owned, relevant, comm);
+        in.back() = v;
+        inserted.push_back(k);
+      }
+    std::vector<const VectorType *> in_pointers;
+    for (const VectorType &v : in)
+      in_pointers.push_back(&v);
+    parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+      dof_handler);
+    triangulation.prepare_coarsening_and_refinement();
+    transfer.prepare_for_coarsening_and_refinement(in_pointers);
+    triangulation.execute_coarsening_and_refinement();
+    setup_system();
+    std::vector<VectorType>   out(in.size(), VectorType(owned, comm));
+    std::vector<VectorType *> out_pointers;
+    for (VectorType &v : out)
+      out_pointers.push_back(&v);
+    transfer.interpolate(out_pointers);
+    for (VectorType &v : out)
+      hanging.distribute(v);
+    solution = out[0];
+    for (unsigned int j = 0; j < inserted.size(); ++j)
+      insertion_states[inserted[j]] = out[j + 1];
+    for (const auto &[k, v] : insertion_states)
+      {
+        ghosted = v;
+        for (TieLine &line : ties)
+          if (line.site == k)
+            line.insertion_offset = line.offset(ghosted);
+      }
+
+    // re-equilibrate on the new mesh, as the serial Solid does
+    std::vector<double> start, target;
+    reequilibration_offsets(ties,
+                            load,
+                            parameters.stitches.closure_fraction,
+                            t,
+                            ghosted_solution(),
+                            start,
+                            target);
+    AffineConstraints<double> unused, correction;
+    make_step_constraints(t, t, unused, correction);
+    std::ostream discard(nullptr);
+    increment_cuts += march_load_steps(
+      0,
+      1,
+      "re-equilibration after refinement",
+      parameters.solver,
+      pcout.is_active() ? pcout.get_stream() : discard,
+      [&](const double a, const double b) {
+        AffineConstraints<double> step;
+        make_reequilibration_constraints(
+          ties, load, t, start, target, a, b, base, step);
+        return solve_step(step, correction);
+      },
+      [&](const StepReport  &report,
+          const double       a,
+          const double       b,
+          const unsigned int cuts) {
+        std::ostringstream m;
+        m << "re-equilibration after mesh refinement at load " << t
+          << " failed on the closure step " << a << " .. " << b << " after "
+          << cuts << " cuts: " << report.failure << ".";
+        throw SolveFailure(m.str());
+      });
+  }
+
+  template <int dim>
+  typename DistributedSolid<dim>::VectorType
+  DistributedSolid<dim>::condensed_force() const
+  {
+    const VectorType &f = system->internal_force;
+    // writable at the relevant DoFs of other ranks: a hanging node's
+    // parents may be owned elsewhere
+    VectorType sum;
+    sum.reinit(owned, relevant, comm, true);
+    std::vector<types::global_dof_index> rows;
+    std::vector<double>                  values;
+    for (const auto i : owned)
+      if (const auto *entries = hanging.get_constraint_entries(i))
+        for (const auto &[p, w] : *entries)
+          {
+            rows.push_back(p);
+            values.push_back(w * f(i));
+          }
+      else
+        {
+          rows.push_back(i);
+          values.push_back(f(i));
+        }
+    sum.add(rows, values);
+    sum.compress(VectorOperation::add);
+    VectorType out(owned, relevant, comm);
+    out = sum;
+    return out;
   }
 
   template <int dim>
@@ -249,9 +497,7 @@ namespace Suture
                                  const double       t_a,
                                  const double       t_b)
   {
-    std::ostream  discard(nullptr);
-    std::ostream *log =
-      (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
+    std::ostream discard(nullptr);
     increment_cuts += march_load_steps(
       t_a,
       t_b,
@@ -259,26 +505,9 @@ namespace Suture
       parameters.solver,
       pcout.is_active() ? pcout.get_stream() : discard,
       [&](const double a, const double b) {
-        const VectorType          converged = solution;
         AffineConstraints<double> step, correction;
         make_step_constraints(a, b, step, correction);
-        const StepReport report = solve_load_step(*system,
-                                                  linear_solver,
-                                                  step,
-                                                  correction,
-                                                  parameters.solver,
-                                                  solution,
-                                                  log,
-                                                  &reaction_dofs);
-        increment_iterations += report.iterations;
-        assembly_time += report.assembly_time;
-        solve_time += report.solve_time;
-        assemblies += report.assemblies;
-        if (report.converged)
-          last_step = report;
-        else
-          solution = converged;
-        return report;
+        return solve_step(step, correction);
       },
       [&](const StepReport  &report,
           const double       a,
@@ -339,8 +568,7 @@ namespace Suture
                       t_now,
                       parameters.finite_element.polynomial_degree);
       }
-    VectorType force(owned, relevant, comm);
-    force                             = system->internal_force;
+    const VectorType          force   = condensed_force();
     std::vector<unsigned int> by_site = load.sequence();
     std::sort(by_site.begin(), by_site.end());
     const auto forces  = stitch_forces<dim>(ties, by_site, force, u);
@@ -355,8 +583,7 @@ namespace Suture
             std::max(tie_balance,
                      (s.on_left + s.on_right).norm() / s.on_left.norm());
       }
-    const auto [net, scale] =
-      support_reaction(dof_handler, closed_supports, system->internal_force);
+    const auto [net, scale] = support_reaction(dof_handler, supports, force);
     Point<dim> corner;
     corner[0]                     = geometry.centre - geometry.left_half_width;
     corner[1]                     = geometry.height;
@@ -432,14 +659,22 @@ namespace Suture
           << "D V-wound on a distributed mesh, L = " << geometry.length
           << " m, H = " << geometry.height << " m, d = " << geometry.depth
           << " m" << std::endl;
-    make_grid();
-    setup_system();
-
     run_directory = parameters.output.run_directory();
     series        = std::make_unique<OutputSeries>(run_directory, "solution");
     table         = std::make_unique<RunTable>(
       (std::filesystem::path(run_directory) / "increments.txt").string());
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
+    // a restart takes the mesh and the state of the checkpoint
+    std::vector<std::pair<double, std::string>> records;
+    unsigned int                                first = 1;
+    if (parameters.output.restart)
+      first = read_checkpoint(records) + 1;
+    else
+      {
+        make_grid();
+        setup_system();
+      }
+    const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+    if (root)
       {
         prepare_run_directory(run_directory);
         write_resolved_parameters(prm, run_directory);
@@ -449,17 +684,49 @@ namespace Suture
     if (!test_mode)
       pcout << "Writing to " << run_directory << "/" << std::endl;
 
-    last_step.state = system->assemble(solution, closed_supports, false, true);
-    output_results(0);
-    print_progress(0);
-    for (unsigned int i = 1; i <= load.n_increments(); ++i)
+    const unsigned int every = parameters.output.checkpoint_every;
+    if (parameters.output.restart)
+      {
+        // the table and the series as they were at the checkpoint
+        if (root)
+          {
+            table->write();
+            series->restore(records);
+          }
+        pcout << "Restarted from the checkpoint of increment " << first - 1
+              << " (load " << load.time(first - 1) << ") on "
+              << Utilities::MPI::n_mpi_processes(comm)
+              << (Utilities::MPI::n_mpi_processes(comm) == 1 ? " MPI rank" :
+                                                               " MPI ranks")
+              << std::endl;
+      }
+    else
+      {
+        // a checkpoint of an earlier run in this folder is not this run's
+        if (root)
+          std::filesystem::remove(checkpoint_file());
+        last_step.state = system->assemble(solution, closed_base, false, true);
+        output_results(0);
+        print_progress(0);
+      }
+    for (unsigned int i = first; i <= load.n_increments(); ++i)
       {
         increment_iterations = 0;
         increment_cuts       = 0;
         advance(i, load.time(i - 1), load.time(i));
+        const auto mode = parameters.adaptivity.mode;
+        if (mode == Parameters::AdaptiveRefinement::between_increments &&
+            i < load.n_increments())
+          refine_mesh(load.time(i));
+        if (mode == Parameters::AdaptiveRefinement::final_state &&
+            i == load.n_increments())
+          for (unsigned int c = 0; c < parameters.adaptivity.cycles; ++c)
+            refine_mesh(load.time(i));
         total_iterations += increment_iterations;
         output_results(i);
         print_progress(i);
+        if (every > 0 && (i % every == 0 || i == load.n_increments()))
+          write_checkpoint(i);
       }
 
     pcout << "Final state: strain energy " << std::setprecision(6)

@@ -178,14 +178,21 @@ namespace Suture
     namespace fs    = std::filesystem;
     times_and_names = records;
     write_pvd();
-    const std::string prefix = base_name + '-';
+    // a file of increment NNNN: <base>-NNNN.vtu (serial), or
+    // <base>_NNNN.pvtu and its pieces <base>_NNNN.R.vtu (distributed)
+    const auto increment_of = [](const std::string &name) {
+      return name.substr(0, name.find('.'));
+    };
     for (const auto &entry : fs::directory_iterator(directory))
       {
         const std::string name = entry.path().filename().string();
-        if (name.rfind(prefix, 0) != 0 || entry.path().extension() != ".vtu")
+        const std::string ext  = entry.path().extension().string();
+        if (name.rfind(base_name, 0) != 0 || name.size() <= base_name.size() ||
+            (name[base_name.size()] != '-' && name[base_name.size()] != '_') ||
+            (ext != ".vtu" && ext != ".pvtu"))
           continue;
         if (std::none_of(records.begin(), records.end(), [&](const auto &r) {
-              return r.second == name;
+              return increment_of(r.second) == increment_of(name);
             }))
           fs::remove(entry.path());
       }

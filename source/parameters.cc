@@ -232,8 +232,8 @@ namespace Suture
           "available. 'distributed': a p4est parallel::distributed::"
           "Triangulation split over the MPI ranks (mpirun -np N), with "
           "Trilinos vectors and matrices and a parallel VTU (.pvtu) per "
-          "increment; it runs single scenes without contact, the mixed "
-          "formulation, the half domain, adaptivity, checkpoints or "
+          "increment; it runs single scenes, adaptive ones too, without "
+          "contact, the mixed formulation, the half domain, checkpoints or "
           "studies. 'auto': distributed on more than one rank, else serial.");
       }
       prm.leave_subsection();
@@ -1576,14 +1576,6 @@ namespace Suture
                    BoundaryIds::name(contact.slave),
                    "needs two different surfaces");
         }
-
-      if (output.checkpoint_every > 0 &&
-          adaptivity.mode != AdaptiveRefinement::none)
-        reject("Output",
-               "Checkpoint every",
-               std::to_string(output.checkpoint_every),
-               "needs 'Adaptivity/Refinement = none': checkpoints do not "
-               "hold a refined mesh yet; set it to 0");
 
       const RefinementStudy &rs = refinement_study;
       if (!rs.discretisations.empty())

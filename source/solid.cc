@@ -4,12 +4,11 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values_extractors.h>
-#include <deal.II/grid/grid_refinement.h>
-#include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/solution_transfer.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <suture/postprocess.h>
+#include <suture/refinement.h>
 #include <suture/solid.h>
 
 #include <algorithm>
@@ -267,15 +266,6 @@ namespace Suture
   }
 
   template <int dim>
-  double
-  Solid<dim>::tie_target(const TieLine &line, const double t) const
-  {
-    return line.insertion_offset +
-           parameters.stitches.closure_fraction * load.progress(line.site, t) *
-             (line.reference_gap - line.insertion_offset);
-  }
-
-  template <int dim>
   Vector<double>
   Solid<dim>::condensed_force() const
   {
@@ -301,51 +291,8 @@ namespace Suture
     const auto &a = parameters.adaptivity;
     {
       TimerOutput::Scope timer_scope(timer, "refinement");
-      Vector<float>      indicator(triangulation.n_active_cells());
-      KellyErrorEstimator<dim>::estimate(mapping,
-                                         dof_handler,
-                                         QGauss<dim - 1>(fe.degree + 1),
-                                         {},
-                                         solution,
-                                         indicator);
-      if (a.indicator == Parameters::RefinementIndicator::stitch_weighted)
-        {
-          std::vector<Point<dim>> tied;
-          for (const StitchSite &site : sites)
-            if (load.progress(site.k, t) > 0)
-              for (const auto &p : {site.left_position, site.right_position})
-                {
-                  Point<dim> q;
-                  q[0] = p[0];
-                  q[1] = p[1];
-                  tied.push_back(q);
-                }
-          const double spacing = geometry.depth / geometry.n_sites;
-          for (const auto &cell : triangulation.active_cell_iterators())
-            {
-              double r = std::numeric_limits<double>::max();
-              for (const auto &q : tied)
-                {
-                  Point<dim> c = cell->center();
-                  if (dim == 3)
-                    c[dim - 1] = q[dim - 1];
-                  r = std::min(r, c.distance(q));
-                }
-              if (!tied.empty())
-                indicator[cell->active_cell_index()] *=
-                  1 + 9 * std::exp(-(r / spacing) * (r / spacing));
-            }
-        }
-      GridRefinement::refine_and_coarsen_fixed_fraction(triangulation,
-                                                        indicator,
-                                                        a.refine_fraction,
-                                                        a.coarsen_fraction);
-      for (const auto &cell : triangulation.active_cell_iterators())
-        if (cell->level() >= int(a.max_level))
-          cell->clear_refine_flag();
-      if (triangulation.n_active_cells() >= a.max_cells)
-        for (const auto &cell : triangulation.active_cell_iterators())
-          cell->clear_refine_flag();
+      mark_cells_for_refinement(
+        mapping, dof_handler, solution, a, geometry, load, t, triangulation);
 
       // the displacement and every stitch's insertion state move along
       std::vector<Vector<double>> in = {solution};
@@ -375,15 +322,14 @@ namespace Suture
     // meet (nodes that refinement brought into a bite) are pulled to their
     // target through the tangent, along a pseudo load path that is halved
     // when Newton fails, never by moving single nodes.
-    std::vector<double> start(ties.size()), target(ties.size());
-    for (unsigned int i = 0; i < ties.size(); ++i)
-      {
-        start[i]  = ties[i].offset(solution);
-        target[i] = tie_target(ties[i], t);
-      }
-    const auto active = [&](const TieLine &line) {
-      return load.progress(line.site, t) > 0;
-    };
+    std::vector<double> start, target;
+    reequilibration_offsets(ties,
+                            load,
+                            parameters.stitches.closure_fraction,
+                            t,
+                            solution,
+                            start,
+                            target);
     AffineConstraints<double> unused, correction;
     make_step_constraints(t, t, unused, correction);
 
@@ -393,16 +339,8 @@ namespace Suture
       "re-equilibration after refinement",
       [&](const double a, const double b) {
         AffineConstraints<double> step;
-        step.copy_from(base_constraints);
-        add_tie_constraints(
-          ties,
-          active,
-          [&](const TieLine &line) {
-            const unsigned int i = &line - ties.data();
-            return (b - a) * (target[i] - start[i]);
-          },
-          step);
-        step.close();
+        make_reequilibration_constraints(
+          ties, load, t, start, target, a, b, base_constraints, step);
         return solve_step(step, correction);
       },
       [&](const StepReport  &report,

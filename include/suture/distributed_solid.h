@@ -22,6 +22,7 @@
 #include <suture/parameters.h>
 #include <suture/stitches.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,8 +46,9 @@ namespace Suture
   /**
    * Whether 'Mesh/Triangulation' puts this run on a distributed mesh
    * ('auto': more than one MPI rank).  Throws InputError when 'serial' is
-   * asked of more than one rank, or a distributed run of a scene
-   * distributed_restriction() refuses.
+   * asked of more than one rank, a distributed run of a scene
+   * distributed_restriction() refuses, or a serial run of checkpoints
+   * with adaptivity (which only p4est's checkpoints hold).
    */
   bool
   use_distributed_mesh(const Parameters::AllParameters &parameters);
@@ -82,9 +84,26 @@ namespace Suture
                           const double                       t_b,
                           dealii::AffineConstraints<double> &step,
                           dealii::AffineConstraints<double> &correction);
+    /** One load step by solve_load_step(), the converged state restored
+     * when it fails. */
+    StepReport
+    solve_step(const dealii::AffineConstraints<double> &step,
+               const dealii::AffineConstraints<double> &correction);
     /** Solve [t_a, t_b] of @p increment with march_load_steps(). */
     void
     advance(const unsigned int increment, const double t_a, const double t_b);
+    /**
+     * As Solid::refine_mesh(): mark by mark_cells_for_refinement(), move
+     * the displacement and the insertion states to the new mesh with
+     * p4est's SolutionTransfer, and re-equilibrate the ties stitched by
+     * load @p t.
+     */
+    void
+    refine_mesh(const double t);
+    /** The internal force with each hanging node's share moved to the
+     * DoFs it hangs from (as AffineConstraints::condense), ghosted. */
+    VectorType
+    condensed_force() const;
     /** The solution with the relevant DoFs as ghosts. */
     const VectorType &
     ghosted_solution();
@@ -94,6 +113,26 @@ namespace Suture
     vertex_displacement(const dealii::Point<dim> &p);
     void
     output_results(const unsigned int increment);
+    /** The run folder's checkpoint archive ('checkpoint'). */
+    std::string
+    checkpoint_file() const;
+    /**
+     * The converged state after @p increment: the mesh with the
+     * displacement and the insertion states (triangulation.save(), p4est's
+     * SolutionTransfer; any number of ranks can read it) and, from rank 0,
+     * an archive with the parameters, the tie offsets, the table and the
+     * series.  The archive is renamed into place last and names its mesh
+     * files: a run killed at any moment leaves a complete checkpoint.
+     */
+    void
+    write_checkpoint(const unsigned int increment);
+    /**
+     * Build the mesh and the state of the checkpoint (InputError when there
+     * is none, it is not this run's, or the parameters differ); the
+     * checkpointed @p records of the series.  Returns its increment.
+     */
+    unsigned int
+    read_checkpoint(std::vector<std::pair<double, std::string>> &records);
     void
     print_progress(const unsigned int increment) const;
 
@@ -115,11 +154,20 @@ namespace Suture
     const dealii::QGauss<dim>                         quadrature;
     /** this rank's DoFs; and those it reads, every tied DoF among them */
     dealii::IndexSet owned, relevant;
-    /** the supports, open (the stitches are added per step), and closed */
-    dealii::AffineConstraints<double> supports, closed_supports;
+    /** the hanging nodes (closed; with the lines of hanging stitch partners
+     * that other ranks own) */
+    dealii::AffineConstraints<double> hanging;
+    /** the supports alone (closed), whose forces are the reactions */
+    dealii::AffineConstraints<double> supports;
+    /** hanging nodes and supports: open (the stitches are added per step)
+     * and closed */
+    dealii::AffineConstraints<double> base, closed_base;
     VectorType                        solution, ghosted;
     std::vector<TieLine>              ties;
-    std::vector<bool>                 reaction_dofs;
+    /** with adaptivity: the displacement at each stitch's insertion, to
+     * recompute its insertion offset on a refined mesh */
+    std::map<unsigned int, VectorType> insertion_states;
+    std::vector<bool>                  reaction_dofs;
     std::unique_ptr<EquilibriumSystem<dim, DistributedAlgebra>> system;
     LinearSolver                                                linear_solver;
 

@@ -179,13 +179,6 @@ namespace Suture
      */
     void
     refine_mesh(const double t);
-    /**
-     * The value u_dof - sum w u_j a tie line prescribes at load @p t: from
-     * its insertion offset toward the reference gap, by the closure
-     * fraction times the stitch's progress.
-     */
-    double
-    tie_target(const TieLine &line, const double t) const;
     /** The internal force with the hanging nodes' share moved to their
      * parents: its entries at supports and ties are the reactions. */
     dealii::Vector<double>

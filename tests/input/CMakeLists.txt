@@ -76,7 +76,7 @@ suture_input_test(restart_without_checkpoint --restart
   ${_dir}/restart_without_checkpoint.prm
   "--restart" "there is no checkpoint" "Output/Checkpoint every")
 suture_input_test(checkpoint_adaptive ${_dir}/checkpoint_adaptive.prm
-  "Output/Checkpoint every" "= 3" "needs 'Adaptivity/Refinement = none'")
+  "Output/Checkpoint every" "= 3" "needs 'Adaptivity/Refinement = none' (its checkpoints")
 suture_input_test(contact_incremental ${_dir}/contact_incremental.prm
   "Contact/Mode" "= on" "Solution mode = newton")
 suture_input_test(contact_half_domain ${_dir}/contact_half_domain.prm

@@ -294,3 +294,11 @@ add_test(NAME scenes/mpi_v_wound
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/mpi_v_wound.py
     $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC} ${_scene_dir}/mpi_v_wound)
 set_tests_properties(scenes/mpi_v_wound PROPERTIES PROCESSORS 2)
+# Adaptive refinement and checkpoint/restart on the p4est mesh: 1 and 2
+# ranks refine alike and agree, a killed 2-rank run resumes exactly (also
+# on 1 rank), the 3D final state refines alike (mpi_adaptive_restart.py).
+add_test(NAME scenes/mpi_adaptive_restart
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/mpi_adaptive_restart.py
+    $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC}
+    ${_scene_dir}/mpi_adaptive_restart)
+set_tests_properties(scenes/mpi_adaptive_restart PROPERTIES PROCESSORS 2)
