@@ -292,6 +292,7 @@ def main():
     p.add_argument("--work", default=os.path.join(root, "output/benchmarks"))
     args = p.parse_args()
     args.exe = os.path.abspath(args.exe)
+    args.work = os.path.abspath(args.work)
     os.makedirs(args.work, exist_ok=True)
 
     rows = []
