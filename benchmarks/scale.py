@@ -3,14 +3,18 @@
 
   benchmarks/scale.py [--levels 3,4,5,6] [--levels-3d 1,2] [--direct-max N]
                       [--direct-max-3d N]
-                      [--first-stitch-levels 6] [--half-length-elements 12]
-                      [--one-rank-only]
+                      [--first-stitch-levels 6] [--wide-levels 5]
+                      [--wide-half-length 20]
                       [--exe build/release/suture] [--work output/benchmarks]
 
 For every level of the 2D V-wound (Q1, neo-Hookean, node pairs, the lowest 7
 stitches one after the other, one increment each, contact off; the first
 stitch alone on --first-stitch-levels) and of the 3D interrupted-suture scene
-(Q1 hexahedra, the lowest 3 stitch rows) it runs
+(Q1 hexahedra, the lowest 3 stitch rows) it runs the cases below; the
+--wide-levels run the whole 2D sequence again on a base mesh with
+--wide-half-length elements along each half-length (20: 1.15M DoFs on
+level 5, the default mesh's flank and tie resolution there), sim-1 and the
+linear-elastic solves only,
 
   sim-1    the whole sequence on 1 core (serial mesh, DEAL_II_NUM_THREADS=1),
            AMG-CG with AMG reuse and Eisenstat-Walker forcing terms,
@@ -131,7 +135,7 @@ end
 
 
 def run(args, scene, name, level, triangulation, model, mode, ranks,
-        stitches):
+        stitches, half_length):
     """Run one case; return its figures (dict)."""
     prm = os.path.join(args.work, name + ".prm")
     with open(prm, "w") as f:
@@ -143,7 +147,7 @@ def run(args, scene, name, level, triangulation, model, mode, ranks,
         f.write(scene.format(level=level, triangulation=triangulation,
                              model=model, mode=mode, stitches=stitches,
                              closure=closure,
-                             half_length=args.half_length_elements))
+                             half_length=half_length))
         f.write(OUTPUT.format(name=name))
     env = dict(os.environ, DEAL_II_NUM_THREADS="1",
                OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
@@ -189,35 +193,39 @@ def fmt(x, digits=3):
     return f"{x:.{digits}g}"
 
 
-def level_row(args, dim, scene, level, stitches):
+def level_row(args, dim, scene, level, stitches, half_length=12,
+              two_ranks=True):
+    """Run the cases of one level; @p half_length: 2D base-mesh elements
+    along each half-length (12: the default mesh)."""
     tag = f"{dim}d_l{level}"
-    if dim == 2 and args.half_length_elements != 12:
-        tag += f"_h{args.half_length_elements}"
-    print(f"{dim}D level {level}, {stitches} stitches:", flush=True)
+    if dim == 2 and half_length != 12:
+        tag += f"_h{half_length}"
+    print(f"{dim}D level {tag.split('_l')[1]}, {stitches} stitches:",
+          flush=True)
     sim1 = run(args, scene, f"sim1_{tag}", level, "serial", FINITE_STRAIN,
-               "sequential", 1, stitches)
+               "sequential", 1, stitches, half_length)
     print(f"  sim-1: {sim1['dofs']} DoFs, {sim1.get('solves')} solves, "
           f"{sim1['wall']:.1f} s", flush=True)
     sim2 = None
-    if not args.one_rank_only:
+    if two_ranks:
         sim2 = run(args, scene, f"sim2_{tag}", level, "distributed",
-                   FINITE_STRAIN, "sequential", 2, stitches)
+                   FINITE_STRAIN, "sequential", 2, stitches, half_length)
         print(f"  sim-2: {sim2['wall']:.1f} s", flush=True)
     amg = run(args, scene, f"lin_amg_{tag}", level, "serial",
               LINEAR_ELASTIC.format(solver="amg_cg"), "simultaneous", 1,
-              stitches)
+              stitches, half_length)
     lu = None
     if sim1["dofs"] <= (args.direct_max if dim == 2 else args.direct_max_3d):
         lu = run(args, scene, f"lin_lu_{tag}", level, "serial",
                  LINEAR_ELASTIC.format(solver="direct"), "simultaneous", 1,
-                 stitches)
+                 stitches, half_length)
     print(f"  linear-elastic: AMG {amg.get('solve')} s"
           + (f", UMFPACK {lu.get('solve')} s" if lu else ""), flush=True)
 
     n = sim1["dofs"]
     label = str(level)
-    if dim == 2 and args.half_length_elements != 12:
-        label += f" ({args.half_length_elements} along half-length)"
+    if dim == 2 and half_length != 12:
+        label += f" ({half_length} along half-length)"
     row = {"dim": dim, "level": label, "dofs": n, "stitches": stitches}
     if "solves" in sim1:
         per_newton = (sim1["assembly"] + sim1["solve"]) / sim1["solves"]
@@ -281,12 +289,13 @@ def main():
     p.add_argument("--first-stitch-levels", default="6",
                    help="2D levels that tie the first stitch only (the "
                    "whole sequence there takes hours on 2 cores)")
-    p.add_argument("--half-length-elements", type=int, default=12,
-                   help="2D base mesh: elements along each half-length "
-                   "(20 puts 1.14M DoFs on level 5 with the flank and tie "
-                   "resolution of the default mesh's level 5)")
-    p.add_argument("--one-rank-only", action="store_true",
-                   help="skip the 2-rank runs")
+    p.add_argument("--wide-levels", default="5",
+                   help="2D levels of the whole sequence on the wide base "
+                   "mesh, 1 core only (level 5: 1.15M DoFs with the flank "
+                   "and tie resolution of the default mesh's level 5)")
+    p.add_argument("--wide-half-length", type=int, default=20,
+                   help="elements along each half-length of the wide base "
+                   "mesh (the default mesh has 12)")
     p.add_argument("--exe", default=os.path.join(root, "build/release/suture"))
     p.add_argument("--mpiexec", default="mpiexec")
     p.add_argument("--work", default=os.path.join(root, "output/benchmarks"))
@@ -300,6 +309,10 @@ def main():
     for level in [int(x) for x in args.levels.split(",") if x]:
         rows.append(level_row(args, 2, SCENE_2D, level,
                               1 if level in partial else 7))
+    for level in [int(x) for x in args.wide_levels.split(",") if x]:
+        rows.append(level_row(args, 2, SCENE_2D, level, 7,
+                              half_length=args.wide_half_length,
+                              two_ranks=False))
     for level in [int(x) for x in args.levels_3d.split(",") if x]:
         rows.append(level_row(args, 3, SCENE_3D, level, 3))
 
