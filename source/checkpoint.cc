@@ -105,19 +105,16 @@ namespace Suture
     }
 
     /** Remove the mesh files of the distributed checkpoints in
-     * @p directory other than those of @p keep (empty: all of them). */
+     * @p directory other than those of @p keep. */
     void
     remove_checkpoint_meshes(const std::string &directory,
                              const std::string &keep)
     {
       namespace fs = std::filesystem;
-      if (!fs::is_directory(directory))
-        return;
       for (const auto &entry : fs::directory_iterator(directory))
         {
           const std::string name = entry.path().filename().string();
-          if (name.rfind("checkpoint-", 0) == 0 &&
-              (keep.empty() || name.rfind(keep, 0) != 0))
+          if (name.rfind("checkpoint-", 0) == 0 && name.rfind(keep, 0) != 0)
             fs::remove(entry.path());
         }
     }
@@ -244,14 +241,8 @@ namespace Suture
     const std::string mesh =
       "checkpoint-" + Utilities::int_to_string(increment, 4) + ".mesh";
     // the fields with ghosts, in the order the archive lists them
-    std::vector<VectorType>   fields(1, ghosted_solution());
-    std::vector<unsigned int> inserted;
-    for (const auto &[k, v] : insertion_states)
-      {
-        fields.emplace_back(owned, relevant, comm);
-        fields.back() = v;
-        inserted.push_back(k);
-      }
+    std::vector<unsigned int>       inserted;
+    const std::vector<VectorType>   fields = carried_fields(inserted);
     std::vector<const VectorType *> pointers;
     for (const VectorType &v : fields)
       pointers.push_back(&v);
@@ -348,16 +339,7 @@ namespace Suture
     parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
       dof_handler);
     transfer.deserialize(pointers);
-    solution = fields[0];
-    // each stitch's offset at its insertion, for this partition's tie lines
-    for (unsigned int j = 0; j < inserted.size(); ++j)
-      {
-        insertion_states[inserted[j]] = fields[j + 1];
-        ghosted                       = fields[j + 1];
-        for (TieLine &line : ties)
-          if (line.site == inserted[j])
-            line.insertion_offset = line.offset(ghosted);
-      }
+    take_carried_fields(fields, inserted);
     // the internal force of the state, for the reactions of the next output
     AffineConstraints<double> unused, correction;
     make_step_constraints(load.time(increment),

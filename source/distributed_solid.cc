@@ -390,14 +390,8 @@ namespace Suture
                               triangulation);
 
     // the displacement and every stitch's insertion state move along
-    std::vector<VectorType>   in(1, ghosted_solution());
-    std::vector<unsigned int> inserted;
-    for (const auto &[k, v] : insertion_states)
-      {
-        in.emplace_back(owned, relevant, comm);
-        in.back() = v;
-        inserted.push_back(k);
-      }
+    std::vector<unsigned int>       sites;
+    const std::vector<VectorType>   in = carried_fields(sites);
     std::vector<const VectorType *> in_pointers;
     for (const VectorType &v : in)
       in_pointers.push_back(&v);
@@ -414,16 +408,7 @@ namespace Suture
     transfer.interpolate(out_pointers);
     for (VectorType &v : out)
       hanging.distribute(v);
-    solution = out[0];
-    for (unsigned int j = 0; j < inserted.size(); ++j)
-      insertion_states[inserted[j]] = out[j + 1];
-    for (const auto &[k, v] : insertion_states)
-      {
-        ghosted = v;
-        for (TieLine &line : ties)
-          if (line.site == k)
-            line.insertion_offset = line.offset(ghosted);
-      }
+    take_carried_fields(out, sites);
 
     // re-equilibrate on the new mesh, as the serial Solid does
     std::vector<double> start, target;
@@ -459,6 +444,39 @@ namespace Suture
           << cuts << " cuts: " << report.failure << ".";
         throw SolveFailure(m.str());
       });
+  }
+
+  template <int dim>
+  std::vector<typename DistributedSolid<dim>::VectorType>
+  DistributedSolid<dim>::carried_fields(std::vector<unsigned int> &sites)
+  {
+    std::vector<VectorType> fields(1, ghosted_solution());
+    sites.clear();
+    for (const auto &[k, v] : insertion_states)
+      {
+        fields.emplace_back(owned, relevant, comm);
+        fields.back() = v;
+        sites.push_back(k);
+      }
+    return fields;
+  }
+
+  template <int dim>
+  void
+  DistributedSolid<dim>::take_carried_fields(
+    const std::vector<VectorType>   &fields,
+    const std::vector<unsigned int> &sites)
+  {
+    AssertDimension(fields.size(), 1 + sites.size());
+    solution = fields[0];
+    for (unsigned int j = 0; j < sites.size(); ++j)
+      {
+        insertion_states[sites[j]] = fields[j + 1];
+        ghosted                    = fields[j + 1];
+        for (TieLine &line : ties)
+          if (line.site == sites[j])
+            line.insertion_offset = line.offset(ghosted);
+      }
   }
 
   template <int dim>

@@ -100,6 +100,22 @@ namespace Suture
      */
     void
     refine_mesh(const double t);
+    /**
+     * The fields a mesh change or a checkpoint carries, ghosted: the
+     * displacement, then the insertion state of each stitch of @p sites
+     * (set to the inserted ones, ascending).
+     */
+    std::vector<VectorType>
+    carried_fields(std::vector<unsigned int> &sites);
+    /**
+     * Take carried @p fields (owned, in carried_fields() order for the
+     * stitches @p sites) as the state on this mesh; each tie's insertion
+     * offset is recomputed from its stitch's state (a new mesh or
+     * partition has other tie lines).
+     */
+    void
+    take_carried_fields(const std::vector<VectorType>   &fields,
+                        const std::vector<unsigned int> &sites);
     /** The internal force with each hanging node's share moved to the
      * DoFs it hangs from (as AffineConstraints::condense), ghosted. */
     VectorType
