@@ -16,8 +16,8 @@ stitches) refined between increments (stitch-weighted Kelly, fraction 0.2,
   - The serial mesh refines the same scene by the same indicator, but
     without p4est's 2:1 balance and with its own fixed-fraction threshold,
     so its mesh differs; its stitch tensions must still lie within 1% of the
-    largest tension (measured 0.4%) and its energy within 0.5% (measured
-    0.1%): the two adaptive meshes resolve the same solution.
+    largest tension (measured 0.62%) and its energy within 0.5% (measured
+    0.25%): the two adaptive meshes resolve the same solution.
   - Killed (SIGKILL to both ranks) after 5 table rows and resumed with
     --restart on 2 ranks, the run repeats the uninterrupted one exactly: the
     table line by line, the .pvd, every .pvtu, and in every .vtu piece
