@@ -16,9 +16,9 @@ stitch alone on --first-stitch-levels) and of the 3D interrupted-suture scene
 level 5, the default mesh's flank and tie resolution there), sim-1 and the
 linear-elastic solves only,
 
-  sim-1    the whole sequence on 1 core (serial mesh, DEAL_II_NUM_THREADS=1),
+  sim-1    the whole sequence on 1 core (deal.II matrices, DEAL_II_NUM_THREADS=1),
            AMG-CG with AMG reuse and Eisenstat-Walker forcing terms,
-  sim-2    the same on 2 MPI ranks (distributed mesh, 1 thread each),
+  sim-2    the same on 2 MPI ranks (Trilinos matrices, 1 thread each),
   lin-amg  one linear-elastic solve on the same mesh (small strain, all
            stitches at once, one increment of the incremental scheme, 1% of
            the closure: the same matrix and iterations as the whole, whose
@@ -57,7 +57,6 @@ subsection Mesh
   set Elements along half-length = {half_length}
   set Grading toward wound       = 4
   set Global refinements         = {level}
-  set Triangulation              = {triangulation}
 end
 subsection Finite element
   set Polynomial degree = 1
@@ -82,7 +81,6 @@ subsection Mesh
   set Elements along half-length  = 6
   set Elements along wound length = 6
   set Global refinements          = {level}
-  set Triangulation               = {triangulation}
 end
 subsection Finite element
   set Polynomial degree = 1
@@ -144,10 +142,13 @@ def run(args, scene, name, level, triangulation, model, mode, ranks,
         # inverts elements at the node-pair ties of fine meshes (and is
         # then rejected)
         closure = 1 if mode == "sequential" else 0.01
-        f.write(scene.format(level=level, triangulation=triangulation,
-                             model=model, mode=mode, stitches=stitches,
-                             closure=closure,
+        f.write(scene.format(level=level, model=model, mode=mode,
+                             stitches=stitches, closure=closure,
                              half_length=half_length))
+        # 'serial': deal.II's matrices on one rank; 'distributed': Trilinos'
+        f.write("subsection Linear solver\n  set Back end = " +
+                ("deal.II" if triangulation == "serial" else "trilinos") +
+                "\nend\n")
         f.write(OUTPUT.format(name=name))
     env = dict(os.environ, DEAL_II_NUM_THREADS="1",
                OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",

@@ -1,14 +1,15 @@
 // Checkpoint and restart of a run (Solid::write_checkpoint and
 // Solid::read_checkpoint): the converged state after an increment, with
-// everything the rest of the run and its table and VTU series depend on,
-// in one boost binary archive written through a temporary file and a
-// rename, so that a run killed at any moment leaves a complete checkpoint.
+// everything the rest of the run and its table and VTU series depend on:
+// p4est's mesh files with the fields (any number of ranks reads them) and
+// one boost binary archive from rank 0, written through a temporary file
+// and a rename, so that a run killed at any moment leaves a complete
+// checkpoint.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/distributed/solution_transfer.h>
 
-#include <suture/distributed_solid.h>
 #include <suture/solid.h>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -27,7 +28,7 @@ namespace Suture
 
   namespace
   {
-    const std::string magic = "suture checkpoint 2";
+    const std::string magic = "suture checkpoint 3";
 
     /**
      * The first entry where two parameter listings (ParameterHandler::Text)
@@ -127,118 +128,19 @@ namespace Suture
     }
   } // namespace
 
-  template <int dim>
+  template <int dim, class LA>
   std::string
-  Solid<dim>::checkpoint_file() const
+  Solid<dim, LA>::checkpoint_file() const
   {
     return (std::filesystem::path(run_directory) / "checkpoint").string();
   }
 
-  template <int dim>
-  std::string
-  Solid<dim>::resolved_parameters() const
-  {
-    std::ostringstream listing;
-    prm.print_parameters(listing, ParameterHandler::Text);
-    return listing.str();
-  }
-
-  template <int dim>
+  template <int dim, class LA>
   void
-  Solid<dim>::write_checkpoint(const unsigned int increment)
+  Solid<dim, LA>::write_checkpoint(const unsigned int increment)
   {
     TimerOutput::Scope t(timer, "checkpoint");
-    const std::string  file = checkpoint_file();
-    const std::string  tmp  = file + ".tmp";
-    {
-      std::ofstream                   out(tmp, std::ios::binary);
-      boost::archive::binary_oarchive ar(out);
-      const std::string  m = magic, listing = resolved_parameters();
-      const unsigned int d = dim, i = increment, n = dof_handler.n_dofs();
-      ar << m << listing << d << i << n << solution;
-      std::vector<double> offsets;
-      for (const TieLine &line : ties)
-        offsets.push_back(line.insertion_offset);
-      ar << offsets;
-      serialize_history(ar, run_history);
-      serialize_step(ar, last_step);
-      ar << total_iterations << max_overlap << assembly_time << solve_time
-         << contact_active << *table << series->records();
-      AssertThrow(out, ExcIO());
-    }
-    std::filesystem::rename(tmp, file);
-  }
-
-  template <int dim>
-  unsigned int
-  Solid<dim>::read_checkpoint(
-    std::vector<std::pair<double, std::string>> &records)
-  {
-    const std::string file = checkpoint_file();
-    std::ifstream     in(file, std::ios::binary);
-    if (!in)
-      throw_no_checkpoint(file);
-    unsigned int increment = 0;
-    try
-      {
-        boost::archive::binary_iarchive ar(in);
-        std::string                     m, listing;
-        unsigned int                    d = 0, n = 0;
-        ar >> m;
-        if (m != magic)
-          throw InputError("--restart: '" + file + "' is not a checkpoint");
-        ar >> listing >> d >> increment >> n;
-        check_same_parameters(listing, resolved_parameters());
-        AssertThrow(d == dim && n == dof_handler.n_dofs() &&
-                      increment <= load.n_increments(),
-                    ExcMessage("checkpoint '" + file +
-                               "' does not fit this run's mesh"));
-        std::vector<double> offsets;
-        ar >> solution >> offsets;
-        AssertThrow(offsets.size() == ties.size(), ExcInternalError());
-        for (unsigned int j = 0; j < ties.size(); ++j)
-          ties[j].insertion_offset = offsets[j];
-        serialize_history(ar, run_history);
-        serialize_step(ar, last_step);
-        ar >> total_iterations >> max_overlap >> assembly_time >> solve_time >>
-          contact_active >> *table >> records;
-        if (contact != nullptr)
-          system->enable_contact(contact_active);
-      }
-    catch (const boost::archive::archive_exception &e)
-      {
-        throw InputError("--restart: the checkpoint '" + file +
-                         "' cannot be read (" + e.what() + ")");
-      }
-    // the internal force of the state, for the reactions of the next output
-    AffineConstraints<double> unused, correction;
-    make_step_constraints(load.time(increment),
-                          load.time(increment),
-                          unused,
-                          correction);
-    system->assemble(solution, correction, false, true);
-    return increment;
-  }
-
-
-  // ---------------------------------------------------- DistributedSolid
-  namespace
-  {
-    const std::string distributed_magic = "suture distributed checkpoint 1";
-  }
-
-  template <int dim>
-  std::string
-  DistributedSolid<dim>::checkpoint_file() const
-  {
-    return (std::filesystem::path(run_directory) / "checkpoint").string();
-  }
-
-  template <int dim>
-  void
-  DistributedSolid<dim>::write_checkpoint(const unsigned int increment)
-  {
-    const std::string mesh =
+    const std::string  mesh =
       "checkpoint-" + Utilities::int_to_string(increment, 4) + ".mesh";
     // the fields with ghosts, in the order the archive lists them
     std::vector<unsigned int>       inserted;
@@ -251,7 +153,7 @@ namespace Suture
     transfer.prepare_for_serialization(pointers);
     triangulation.save((std::filesystem::path(run_directory) / mesh).string());
 
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
+    if (root())
       {
         const std::string file = checkpoint_file();
         const std::string tmp  = file + ".tmp";
@@ -260,12 +162,13 @@ namespace Suture
           boost::archive::binary_oarchive ar(out);
           std::ostringstream              listing;
           prm.print_parameters(listing, ParameterHandler::Text);
-          const std::string  m = distributed_magic, l = listing.str();
+          const std::string  m = magic, l = listing.str();
           const unsigned int d = dim, i = increment, n = dof_handler.n_dofs();
           ar << m << l << d << i << n << mesh << inserted;
+          serialize_history(ar, run_history);
           serialize_step(ar, last_step);
-          ar << total_iterations << assembly_time << solve_time << assemblies
-             << *table << series->records();
+          ar << total_iterations << max_overlap << assembly_time << solve_time
+             << assemblies << contact_active << *table << series->records();
           AssertThrow(out, ExcIO());
         }
         std::filesystem::rename(tmp, file);
@@ -275,9 +178,9 @@ namespace Suture
     MPI_Barrier(comm);
   }
 
-  template <int dim>
+  template <int dim, class LA>
   unsigned int
-  DistributedSolid<dim>::read_checkpoint(
+  Solid<dim, LA>::read_checkpoint(
     std::vector<std::pair<double, std::string>> &records)
   {
     const std::string file = checkpoint_file();
@@ -292,12 +195,9 @@ namespace Suture
         std::string                     m, listing, mesh;
         unsigned int                    d = 0;
         ar >> m;
-        if (m != distributed_magic)
-          throw InputError(
-            "--restart: '" + file +
-            "' is not the checkpoint of a distributed run (a serial run's "
-            "checkpoint resumes with 'Mesh/Triangulation' = serial on one "
-            "rank)");
+        if (m != magic)
+          throw InputError("--restart: '" + file +
+                           "' is not a checkpoint of this program version");
         ar >> listing >> d >> increment >> n >> mesh >> inserted;
         std::ostringstream resolved;
         prm.print_parameters(resolved, ParameterHandler::Text);
@@ -310,20 +210,23 @@ namespace Suture
         // checkpoint (on any number of ranks)
         Triangulation<dim> coarse;
         make_coarse_mesh(parameters, coarse);
+        sites = locate_stitch_sites(coarse, geometry, half_domain);
         triangulation.copy_triangulation(coarse);
         triangulation.load(
           (std::filesystem::path(run_directory) / mesh).string());
         pcout << "Mesh: " << triangulation.n_global_active_cells()
-              << " cells over " << Utilities::MPI::n_mpi_processes(comm)
-              << " MPI ranks (p4est, from " << mesh << ")" << std::endl;
+              << " cells (p4est, from " << mesh << ")" << std::endl;
         setup_system();
         AssertThrow(n == dof_handler.n_dofs(),
                     ExcMessage("checkpoint '" + file +
                                "' does not fit this run's mesh"));
 
+        serialize_history(ar, run_history);
         serialize_step(ar, last_step);
-        ar >> total_iterations >> assembly_time >> solve_time >> assemblies >>
-          *table >> records;
+        ar >> total_iterations >> max_overlap >> assembly_time >> solve_time >>
+          assemblies >> contact_active >> *table >> records;
+        if (contact != nullptr)
+          system->enable_contact(contact_active);
       }
     catch (const boost::archive::archive_exception &e)
       {
@@ -331,8 +234,7 @@ namespace Suture
                          "' cannot be read (" + e.what() + ")");
       }
 
-    std::vector<VectorType>   fields(1 + inserted.size(),
-                                   VectorType(owned, comm));
+    std::vector<VectorType>   fields(1 + inserted.size(), solution);
     std::vector<VectorType *> pointers;
     for (VectorType &v : fields)
       pointers.push_back(&v);
@@ -350,21 +252,14 @@ namespace Suture
     return increment;
   }
 
-#define SUTURE_INSTANTIATE(dim)                                              \
-  template std::string DistributedSolid<dim>::checkpoint_file() const;       \
-  template void DistributedSolid<dim>::write_checkpoint(const unsigned int); \
-  template unsigned int DistributedSolid<dim>::read_checkpoint(              \
+#define SUTURE_INSTANTIATE(dim, LA)                                         \
+  template std::string Solid<dim, LA>::checkpoint_file() const;             \
+  template void Solid<dim, LA>::write_checkpoint(const unsigned int);       \
+  template unsigned int Solid<dim, LA>::read_checkpoint(                    \
     std::vector<std::pair<double, std::string>> &);
-  SUTURE_INSTANTIATE(2)
-  SUTURE_INSTANTIATE(3)
+  SUTURE_INSTANTIATE(2, SerialAlgebra)
+  SUTURE_INSTANTIATE(3, SerialAlgebra)
+  SUTURE_INSTANTIATE(2, DistributedAlgebra)
+  SUTURE_INSTANTIATE(3, DistributedAlgebra)
 #undef SUTURE_INSTANTIATE
-
-  template void
-  Solid<2>::write_checkpoint(const unsigned int);
-  template void
-  Solid<3>::write_checkpoint(const unsigned int);
-  template unsigned int
-  Solid<2>::read_checkpoint(std::vector<std::pair<double, std::string>> &);
-  template unsigned int
-  Solid<3>::read_checkpoint(std::vector<std::pair<double, std::string>> &);
 } // namespace Suture

@@ -3,7 +3,10 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <suture/contact.h>
+#include <suture/linear_algebra.h>
 
 #include <Sacado.hpp>
 
@@ -134,11 +137,13 @@ namespace Suture
                               QGauss<dim - 1>(n_points),
                               update_values | update_quadrature_points |
                                 update_JxW_values);
+    n_dofs = dof_handler.n_dofs();
+    comm   = dof_handler.get_communicator();
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto &cell : dof_handler.active_cell_iterators())
       for (const unsigned int f : cell->face_indices())
         {
-          if (!cell->face(f)->at_boundary())
+          if (!cell->is_locally_owned() || !cell->face(f)->at_boundary())
             continue;
           const types::boundary_id id = cell->face(f)->boundary_id();
           if (id != first && id != second)
@@ -147,10 +152,7 @@ namespace Suture
           std::vector<unsigned int> on_face;
           for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
             if (fe.has_support_on_face(i, f))
-              {
-                on_face.push_back(i);
-                surface_dofs.push_back(dofs[i]);
-              }
+              on_face.push_back(i);
           const double       h       = cell->face(f)->measure();
           const unsigned int surface = id == first ? 0 : 1;
           // the face's quadrature points, kept out of the other surface
@@ -224,6 +226,47 @@ namespace Suture
             signed_gap(1., xo, face_curve(face.s, X, 0.5)) > 0 ? 1. : -1.;
           faces.push_back(face);
         }
+
+    // every rank's faces: packed as the node count, then per node dim DoFs,
+    // dim coordinates and s, then the sign and the surface
+    std::vector<double> mine;
+    for (const Face &face : faces)
+      {
+        mine.push_back(face.X.size());
+        for (unsigned int a = 0; a < face.X.size(); ++a)
+          {
+            for (unsigned int c = 0; c < dim; ++c)
+              mine.push_back(face.dofs[a][c]);
+            for (unsigned int c = 0; c < dim; ++c)
+              mine.push_back(face.X[a][c]);
+            mine.push_back(face.s[a]);
+          }
+        mine.push_back(face.sign);
+        mine.push_back(face.surface);
+      }
+    faces.clear();
+    for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
+      for (std::size_t k = 0; k < theirs.size();)
+        {
+          Face               face;
+          const unsigned int m = theirs[k++];
+          face.dofs.resize(m);
+          face.X.resize(m);
+          face.s.resize(m);
+          for (unsigned int a = 0; a < m; ++a)
+            {
+              for (unsigned int c = 0; c < dim; ++c)
+                face.dofs[a][c] = types::global_dof_index(theirs[k++]);
+              for (unsigned int c = 0; c < dim; ++c)
+                face.X[a][c] = theirs[k++];
+              face.s[a] = theirs[k++];
+            }
+          face.sign    = theirs[k++];
+          face.surface = theirs[k++];
+          for (const auto &node : face.dofs)
+            surface_dofs.insert(surface_dofs.end(), node.begin(), node.end());
+          faces.push_back(face);
+        }
     std::sort(surface_dofs.begin(), surface_dofs.end());
     surface_dofs.erase(std::unique(surface_dofs.begin(), surface_dofs.end()),
                        surface_dofs.end());
@@ -242,19 +285,33 @@ namespace Suture
           coupled.push_back(e.first);
     std::sort(coupled.begin(), coupled.end());
     coupled.erase(std::unique(coupled.begin(), coupled.end()), coupled.end());
+    // distributed: the rows this rank stores (every surface DoF is one)
+    const IndexSet &rows = dsp.row_index_set();
     for (const auto i : coupled)
-      dsp.add_entries(i, coupled.begin(), coupled.end(), true);
+      if (rows.size() == 0 || rows.is_element(i))
+        dsp.add_entries(i, coupled.begin(), coupled.end(), true);
   }
 
   template <int dim>
+  IndexSet
+  ContactPair<dim>::surface_dof_set() const
+  {
+    IndexSet set(n_dofs);
+    set.add_indices(surface_dofs.begin(), surface_dofs.end());
+    set.compress();
+    return set;
+  }
+
+  template <int dim>
+  template <class MatrixType, class VectorType>
   ContactSummary<dim>
-  ContactPair<dim>::assemble(const Vector<double>            &u,
+  ContactPair<dim>::assemble(const VectorType                &u,
                              const AffineConstraints<double> &constraints,
                              const bool                       with_tangent,
                              const bool                       with_residual,
-                             SparseMatrix<double>            &tangent,
-                             Vector<double>                  &rhs,
-                             Vector<double> &internal_force) const
+                             MatrixType                      &tangent,
+                             VectorType                      &rhs,
+                             VectorType &internal_force) const
   {
     using AD1 = Sacado::Fad::DFad<double>;
     using AD2 = Sacado::Fad::DFad<AD1>;
@@ -375,11 +432,9 @@ namespace Suture
               for (unsigned int j = 0; j < n; ++j)
                 matrix(slot[k], slot[j]) += energy.dx(k).dx(j);
           }
+        internal_force.add(dofs, force);
         for (unsigned int k = 0; k < dofs.size(); ++k)
-          {
-            internal_force[dofs[k]] += force[k];
-            local_rhs[k] = with_residual ? -force[k] : 0.0;
-          }
+          local_rhs[k] = with_residual ? -force[k] : 0.0;
         if (with_tangent)
           constraints.distribute_local_to_global(
             matrix, local_rhs, dofs, tangent, rhs);
@@ -392,9 +447,30 @@ namespace Suture
           std::max(summary.max_relative_penetration, -gap / p.h);
         ++summary.active_points;
       }
+    summary.energy = Utilities::MPI::sum(summary.energy, comm);
+    summary.on_first  = Utilities::MPI::sum(summary.on_first, comm);
+    summary.on_second = Utilities::MPI::sum(summary.on_second, comm);
+    summary.max_penetration = Utilities::MPI::max(summary.max_penetration, comm);
+    summary.max_relative_penetration =
+      Utilities::MPI::max(summary.max_relative_penetration, comm);
+    summary.active_points = Utilities::MPI::sum(summary.active_points, comm);
     return summary;
   }
 
   template class ContactPair<2>;
   template class ContactPair<3>;
+#define SUTURE_INSTANTIATE(dim, LA)                                        \
+  template ContactSummary<dim> ContactPair<dim>::assemble(                 \
+    const LA::Vector &,                                                    \
+    const AffineConstraints<double> &,                                     \
+    const bool,                                                            \
+    const bool,                                                            \
+    LA::Matrix &,                                                          \
+    LA::Vector &,                                                          \
+    LA::Vector &) const;
+  SUTURE_INSTANTIATE(2, SerialAlgebra)
+  SUTURE_INSTANTIATE(3, SerialAlgebra)
+  SUTURE_INSTANTIATE(2, DistributedAlgebra)
+  SUTURE_INSTANTIATE(3, DistributedAlgebra)
+#undef SUTURE_INSTANTIATE
 } // namespace Suture

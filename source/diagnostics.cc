@@ -1,6 +1,8 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/fe/fe.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <suture/diagnostics.h>
@@ -50,44 +52,73 @@ namespace Suture
   NodalGeometry<dim>::NodalGeometry(const Mapping<dim>    &mapping,
                                     const DoFHandler<dim> &dof_handler)
   {
-    const FiniteElement<dim> &fe = dof_handler.get_fe();
-    std::vector<Point<dim>>   X(dof_handler.n_dofs());
-    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+    // the nodes of this rank's cells, packed as dim coordinates, dim DoFs
+    // and a flank flag (1 left, 2 right), then gathered from every rank
+    const FiniteElement<dim>            &fe = dof_handler.get_fe();
+    FEValues<dim>                        fe_values(mapping,
+                            fe,
+                            Quadrature<dim>(fe.get_unit_support_points()),
+                            update_quadrature_points);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    std::vector<double>                  mine;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell->get_dof_indices(dofs);
+          std::map<unsigned int, Node> per_base_index;
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            {
+              const auto [c, b]         = fe.system_to_component_index(i);
+              per_base_index[b].X       = fe_values.quadrature_point(i);
+              per_base_index[b].dofs[c] = dofs[i];
+            }
+          std::set<types::global_dof_index> on_left, on_right;
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                (cell->face(f)->boundary_id() == BoundaryIds::left_flank ||
+                 cell->face(f)->boundary_id() == BoundaryIds::right_flank))
+              {
+                const bool is_left =
+                  cell->face(f)->boundary_id() == BoundaryIds::left_flank;
+                for (unsigned int i = 0; i < fe.n_dofs_per_face(); ++i)
+                  if (fe.face_system_to_component_index(i).first == 0)
+                    (is_left ? on_left : on_right)
+                      .insert(dofs[fe.face_to_cell_index(i, f)]);
+              }
+          for (const auto &[b, node] : per_base_index)
+            {
+              for (unsigned int c = 0; c < dim; ++c)
+                mine.push_back(node.X[c]);
+              for (unsigned int c = 0; c < dim; ++c)
+                mine.push_back(node.dofs[c]);
+              mine.push_back((on_left.count(node.dofs[0]) ? 1 : 0) +
+                             (on_right.count(node.dofs[0]) ? 2 : 0));
+            }
+        }
 
-    double extent = 0;
-    for (const auto &p : X)
-      extent = std::max(extent, p.norm());
-    tolerance = 1e-9 * extent;
-
-    // a node per cell support point: the DoFs of its components
     std::map<types::global_dof_index, Node> by_first_dof;
     std::set<types::global_dof_index>       on_left, on_right;
-    std::vector<types::global_dof_index>    dofs(fe.n_dofs_per_cell());
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      {
-        cell->get_dof_indices(dofs);
-        std::map<unsigned int, Node> per_base_index;
-        for (unsigned int i = 0; i < dofs.size(); ++i)
-          {
-            const auto [c, b]         = fe.system_to_component_index(i);
-            per_base_index[b].X       = X[dofs[i]];
-            per_base_index[b].dofs[c] = dofs[i];
-          }
-        for (const auto &[b, node] : per_base_index)
-          by_first_dof[node.dofs[0]] = node;
-        for (const auto f : cell->face_indices())
-          if (cell->face(f)->at_boundary() &&
-              (cell->face(f)->boundary_id() == BoundaryIds::left_flank ||
-               cell->face(f)->boundary_id() == BoundaryIds::right_flank))
+    double                                  extent = 0;
+    for (const auto &theirs :
+         Utilities::MPI::all_gather(dof_handler.get_communicator(), mine))
+      for (std::size_t k = 0; k + 2 * dim < theirs.size(); k += 2 * dim + 1)
+        {
+          Node node;
+          for (unsigned int c = 0; c < dim; ++c)
             {
-              const bool is_left =
-                cell->face(f)->boundary_id() == BoundaryIds::left_flank;
-              for (unsigned int i = 0; i < fe.n_dofs_per_face(); ++i)
-                if (fe.face_system_to_component_index(i).first == 0)
-                  (is_left ? on_left : on_right)
-                    .insert(dofs[fe.face_to_cell_index(i, f)]);
+              node.X[c]    = theirs[k + c];
+              node.dofs[c] = types::global_dof_index(theirs[k + dim + c]);
             }
-      }
+          const int flank = int(theirs[k + 2 * dim]);
+          if (flank & 1)
+            on_left.insert(node.dofs[0]);
+          if (flank & 2)
+            on_right.insert(node.dofs[0]);
+          by_first_dof[node.dofs[0]] = node;
+          extent                     = std::max(extent, node.X.norm());
+        }
+    tolerance = 1e-9 * extent;
     for (const auto &[d, node] : by_first_dof)
       {
         nodes.push_back(node);

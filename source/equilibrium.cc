@@ -114,6 +114,8 @@ namespace Suture
       {
         const IndexSet &owned = dof_handler.locally_owned_dofs();
         const MPI_Comm  comm  = get_communicator();
+        if (contact != nullptr)
+          contact->add_couplings(dsp, constraints);
         SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, *relevant);
         tangent.reinit(owned, owned, dsp, comm);
         rhs.reinit(owned, comm);
@@ -158,8 +160,6 @@ namespace Suture
   void
   EquilibriumSystem<dim, LA>::set_contact(const ContactPair<dim> *contact)
   {
-    AssertThrow(!LA::distributed || contact == nullptr,
-                ExcMessage("contact is not available on a distributed mesh"));
     this->contact = contact;
     contact_on    = contact != nullptr;
   }
@@ -431,6 +431,29 @@ namespace Suture
                     copier,
                     AssemblyScratch<dim>(mapping, fe, quadrature, flags, psi),
                     AssemblyCopy(n_dofs));
+    // contact: each rank its own cells' surface points, before the
+    // compression that sends the entries of other ranks' rows
+    if (contact_on)
+      {
+        const ContactSummary<dim> c = contact->assemble(u,
+                                                        constraints,
+                                                        with_tangent,
+                                                        with_residual,
+                                                        tangent,
+                                                        rhs,
+                                                        internal_force);
+        // summed over the ranks below with the cells' energy
+        if (Utilities::MPI::this_mpi_process(get_communicator()) == 0)
+          summary.energy += c.energy;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            summary.contact_on_first[d]  = c.on_first[d];
+            summary.contact_on_second[d] = c.on_second[d];
+          }
+        summary.max_penetration          = c.max_penetration;
+        summary.max_relative_penetration = c.max_relative_penetration;
+        summary.contact_points           = c.active_points;
+      }
     if (with_tangent)
       tangent.compress(VectorOperation::add);
     rhs.compress(VectorOperation::add);
@@ -443,28 +466,6 @@ namespace Suture
         summary.min_stretch = Utilities::MPI::min(summary.min_stretch, comm);
         summary.max_stretch = Utilities::MPI::max(summary.max_stretch, comm);
         summary.max_strain  = Utilities::MPI::max(summary.max_strain, comm);
-      }
-    else
-      {
-        if (contact_on)
-          {
-            const ContactSummary<dim> c = contact->assemble(u,
-                                                            constraints,
-                                                            with_tangent,
-                                                            with_residual,
-                                                            tangent,
-                                                            rhs,
-                                                            internal_force);
-            summary.energy += c.energy;
-            for (unsigned int d = 0; d < dim; ++d)
-              {
-                summary.contact_on_first[d]  = c.on_first[d];
-                summary.contact_on_second[d] = c.on_second[d];
-              }
-            summary.max_penetration          = c.max_penetration;
-            summary.max_relative_penetration = c.max_relative_penetration;
-            summary.contact_points           = c.active_points;
-          }
       }
     return summary;
   }

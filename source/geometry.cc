@@ -557,9 +557,14 @@ namespace Suture
   MeshStatistics
   compute_mesh_statistics(const Triangulation<dim> &tria)
   {
+    // over the cells of every rank (on a distributed mesh each rank
+    // measures its own and the extremes are reduced)
     MeshStatistics s;
-    s.n_active_cells = tria.n_active_cells();
-    s.n_vertices     = tria.n_used_vertices();
+    s.n_active_cells = tria.n_global_active_cells();
+    const std::vector<bool> owned_vertices =
+      GridTools::get_locally_owned_vertices(tria);
+    s.n_vertices =
+      std::count(owned_vertices.begin(), owned_vertices.end(), true);
 
     const Vector<double> ar =
       GridTools::compute_aspect_ratio_of_cells(MappingQ1<dim>(),
@@ -567,31 +572,38 @@ namespace Suture
                                                QGauss<dim>(2));
     s.min_aspect_ratio = std::numeric_limits<double>::max();
     s.max_aspect_ratio = 0;
-    for (const double a : ar)
-      {
-        s.min_aspect_ratio = std::min(s.min_aspect_ratio, a);
-        s.max_aspect_ratio = std::max(s.max_aspect_ratio, a);
-      }
-
-    // Angles between the edges meeting at each vertex of a cell: in the
-    // reference hypercube the neighbours of vertex v are v ^ (1 << d).
-    s.min_angle = 180;
-    s.max_angle = 0;
+    s.min_angle        = 180;
+    s.max_angle        = 0;
     for (const auto &cell : tria.active_cell_iterators())
-      for (const unsigned int v : cell->vertex_indices())
-        for (unsigned int a = 0; a < dim; ++a)
-          for (unsigned int b = a + 1; b < dim; ++b)
-            {
-              const Tensor<1, dim> ea =
-                cell->vertex(v ^ (1u << a)) - cell->vertex(v);
-              const Tensor<1, dim> eb =
-                cell->vertex(v ^ (1u << b)) - cell->vertex(v);
-              const double c = ea * eb / (ea.norm() * eb.norm());
-              const double angle =
-                std::acos(std::max(-1.0, std::min(1.0, c))) * 180. / M_PI;
-              s.min_angle = std::min(s.min_angle, angle);
-              s.max_angle = std::max(s.max_angle, angle);
-            }
+      if (cell->is_locally_owned())
+        {
+          const double a     = ar[cell->active_cell_index()];
+          s.min_aspect_ratio = std::min(s.min_aspect_ratio, a);
+          s.max_aspect_ratio = std::max(s.max_aspect_ratio, a);
+          // Angles between the edges meeting at each vertex of a cell: in
+          // the reference hypercube the neighbours of vertex v are
+          // v ^ (1 << d).
+          for (const unsigned int v : cell->vertex_indices())
+            for (unsigned int a = 0; a < dim; ++a)
+              for (unsigned int b = a + 1; b < dim; ++b)
+                {
+                  const Tensor<1, dim> ea =
+                    cell->vertex(v ^ (1u << a)) - cell->vertex(v);
+                  const Tensor<1, dim> eb =
+                    cell->vertex(v ^ (1u << b)) - cell->vertex(v);
+                  const double c = ea * eb / (ea.norm() * eb.norm());
+                  const double angle =
+                    std::acos(std::max(-1.0, std::min(1.0, c))) * 180. / M_PI;
+                  s.min_angle = std::min(s.min_angle, angle);
+                  s.max_angle = std::max(s.max_angle, angle);
+                }
+        }
+    const MPI_Comm comm = tria.get_communicator();
+    s.n_vertices        = Utilities::MPI::sum(s.n_vertices, comm);
+    s.min_aspect_ratio  = Utilities::MPI::min(s.min_aspect_ratio, comm);
+    s.max_aspect_ratio  = Utilities::MPI::max(s.max_aspect_ratio, comm);
+    s.min_angle         = Utilities::MPI::min(s.min_angle, comm);
+    s.max_angle         = Utilities::MPI::max(s.max_angle, comm);
     return s;
   }
 

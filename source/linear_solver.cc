@@ -122,7 +122,8 @@ namespace Suture
   void
   LinearSolver::configure(const Parameters::LinearSolver &parameters,
                           const Mapping<dim>             &mapping,
-                          const DoFHandler<dim>          &dof_handler)
+                          const DoFHandler<dim>          &dof_handler,
+                          const bool                      trilinos)
   {
     settings = parameters;
     use_amg  = parameters.type == Parameters::LinearSolverType::amg_cg ||
@@ -131,10 +132,7 @@ namespace Suture
     amg.reset();
     modes.clear();
     owned = dof_handler.locally_owned_dofs();
-    distributed_mesh =
-      Utilities::MPI::n_mpi_processes(dof_handler.get_communicator()) > 1 ||
-      dynamic_cast<const parallel::TriangulationBase<dim> *>(
-        &dof_handler.get_triangulation()) != nullptr;
+    distributed_mesh = trilinos;
     if (use_amg)
       modes =
         rigid_body_modes(mapping, dof_handler, parameters.rigid_body_modes);
@@ -343,9 +341,11 @@ namespace Suture
   template void
   LinearSolver::configure(const Parameters::LinearSolver &,
                           const Mapping<2> &,
-                          const DoFHandler<2> &);
+                          const DoFHandler<2> &,
+                          const bool);
   template void
   LinearSolver::configure(const Parameters::LinearSolver &,
                           const Mapping<3> &,
-                          const DoFHandler<3> &);
+                          const DoFHandler<3> &,
+                          const bool);
 } // namespace Suture

@@ -1,7 +1,6 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
-#include <suture/distributed_solid.h>
 #include <suture/model_reductions.h>
 #include <suture/newton.h>
 #include <suture/parameters.h>
@@ -11,6 +10,7 @@
 #include <suture/verification.h>
 
 #include <iostream>
+#include <streambuf>
 #include <string>
 
 namespace
@@ -45,6 +45,20 @@ main(int argc, char *argv[])
   // them
   const bool first_rank =
     dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  // rank 0 speaks for all: the other ranks run the same scenes and studies,
+  // and what they print is discarded (by a buffer that takes everything, so
+  // that the stream stays good for the libraries that write to it too)
+  struct Discard : std::streambuf
+  {
+    int
+    overflow(int c) override
+    {
+      return traits_type::not_eof(c);
+    }
+  };
+  static Discard discard;
+  if (!first_rank)
+    std::cout.rdbuf(&discard);
   try
     {
       const bool check_only = argc == 3 && std::string(argv[1]) == "--check";
@@ -81,7 +95,8 @@ main(int argc, char *argv[])
         throw InputError("--restart resumes a single run; '" + arg +
                          "' describes a study (a manufactured-solution, "
                          "model-reduction, refinement or sequence study)");
-      const bool distributed = use_distributed_mesh(parameters);
+      // checks the back end against the rank count
+      use_trilinos(parameters);
       if (where_only)
         {
           if (first_rank)
@@ -89,21 +104,10 @@ main(int argc, char *argv[])
         }
       else if (check_only)
         {
-          if (distributed && parameters.geometry.dimension == 2)
-            DistributedSolid<2>(parameters, prm).check();
-          else if (distributed)
-            DistributedSolid<3>(parameters, prm).check();
-          else if (parameters.geometry.dimension == 2)
-            Solid<2>(parameters, prm).check();
-          else
-            Solid<3>(parameters, prm).check();
+          with_solid(parameters, prm, [](auto &solid) { solid.check(); });
           if (first_rank)
             std::cout << arg << ": parameters and mesh OK" << std::endl;
         }
-      else if (distributed && parameters.geometry.dimension == 2)
-        DistributedSolid<2>(parameters, prm).run();
-      else if (distributed)
-        DistributedSolid<3>(parameters, prm).run();
       else if (parameters.verification.domain !=
                Parameters::ManufacturedDomain::none)
         run_manufactured_study(parameters, prm);
@@ -113,10 +117,8 @@ main(int argc, char *argv[])
         run_refinement_study(parameters, prm);
       else if (!parameters.sequence_study.orders.empty())
         run_sequence_study(parameters, prm);
-      else if (parameters.geometry.dimension == 2)
-        Solid<2>(parameters, prm).run();
       else
-        Solid<3>(parameters, prm).run();
+        with_solid(parameters, prm, [](auto &solid) { solid.run(); });
     }
   catch (const InputError &e)
     {

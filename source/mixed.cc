@@ -1,3 +1,5 @@
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
@@ -127,11 +129,12 @@ namespace Suture
   }
 
   template <int dim>
+  template <class VectorType>
   PressureField<dim>::PressureField(const DilatationProjection<dim> &projection,
                                     const Mapping<dim>              &mapping,
                                     const DoFHandler<dim> &dof_handler,
                                     const Quadrature<dim> &quadrature,
-                                    const Vector<double>  &u)
+                                    const VectorType      &u)
     : projection(projection)
     , coefficients(dof_handler.get_triangulation().n_active_cells())
   {
@@ -146,6 +149,7 @@ namespace Suture
     std::vector<double>              J(n_q), JxW(n_q);
     const FEValuesExtractors::Vector displacement(0);
     for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
       {
         fe_values.reinit(cell);
         fe_values[displacement].get_function_gradients(u, grad);
@@ -173,4 +177,15 @@ namespace Suture
   template class DilatationProjection<3>;
   template class PressureField<2>;
   template class PressureField<3>;
+#define SUTURE_INSTANTIATE(dim, VectorType)                                \
+  template PressureField<dim>::PressureField(const DilatationProjection<dim> &, \
+                                             const Mapping<dim> &,         \
+                                             const DoFHandler<dim> &,      \
+                                             const Quadrature<dim> &,      \
+                                             const VectorType &);
+  SUTURE_INSTANTIATE(2, Vector<double>)
+  SUTURE_INSTANTIATE(3, Vector<double>)
+  SUTURE_INSTANTIATE(2, TrilinosWrappers::MPI::Vector)
+  SUTURE_INSTANTIATE(3, TrilinosWrappers::MPI::Vector)
+#undef SUTURE_INSTANTIATE
 } // namespace Suture

@@ -28,19 +28,19 @@ namespace Suture
       std::string not_applicable;
     };
 
-    template <int dim>
     void
     run_model(const Parameters::AllParameters &p,
               ParameterHandler                &prm,
               ModelRun                        &run)
     {
-      Solid<dim> solid(p, prm);
-      solid.sample_final_states(p.refinement_study.surface_points,
-                                p.refinement_study.exclusion_radius);
-      run.failure = solid.run_reporting_failure();
-      if (!solid.samples().empty())
-        run.sample = solid.samples().back();
-      run.max_strain = solid.max_strain();
+      with_solid(p, prm, [&](auto &solid) {
+        solid.sample_final_states(p.refinement_study.surface_points,
+                                  p.refinement_study.exclusion_radius);
+        run.failure = solid.run_reporting_failure();
+        if (!solid.samples().empty())
+          run.sample = solid.samples().back();
+        run.max_strain = solid.max_strain();
+      });
     }
 
     /** a stitch tension, not their sum */
@@ -82,10 +82,7 @@ namespace Suture
         std::cout << "=== Model reductions: " << name << std::endl;
       ModelRun r;
       r.name = name;
-      if (parameters.geometry.dimension == 2)
-        run_model<2>(p, prm, r);
-      else
-        run_model<3>(p, prm, r);
+      run_model(p, prm, r);
       runs.push_back(r);
     };
 
@@ -234,7 +231,7 @@ namespace Suture
 
     const fs::path report = fs::path(folder) / "model_reductions.txt";
     {
-      std::ofstream f(report);
+      std::ofstream f(rank_file(report));
       f << out.str();
       AssertThrow(f, ExcIO());
     }

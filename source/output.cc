@@ -20,34 +20,63 @@ namespace Suture
 {
   using namespace dealii;
 
+  bool
+  writing_rank()
+  {
+    return Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  }
+
+  std::string
+  rank_file(const std::string &path)
+  {
+    return writing_rank() ? path : "/dev/null";
+  }
+
+  namespace
+  {
+    /** Why @p directory cannot be the run folder, empty if it can. */
+    std::string
+    unusable(const std::string &directory)
+    {
+      namespace fs = std::filesystem;
+      std::error_code error;
+      fs::create_directories(directory, error);
+      if (error || !fs::is_directory(directory))
+        return "output folder '" + directory +
+               "' (parameters 'Output/Directory' and 'Output/Run name') "
+               "cannot be created: " +
+               (error ? error.message() : "not a directory") +
+               ". Choose a writable folder.";
+      const fs::path probe = fs::path(directory) / ".write-test";
+      {
+        std::ofstream out(probe);
+        out << "x";
+        if (!out)
+          return "output folder '" + directory +
+                 "' (parameters 'Output/Directory' and 'Output/Run name') "
+                 "is not writable. Choose a writable folder.";
+      }
+      fs::remove(probe, error);
+      return "";
+    }
+  } // namespace
+
   void
   prepare_run_directory(const std::string &directory)
   {
-    namespace fs = std::filesystem;
-    std::error_code error;
-    fs::create_directories(directory, error);
-    if (error || !fs::is_directory(directory))
-      throw InputError("output folder '" + directory +
-                       "' (parameters 'Output/Directory' and 'Output/Run "
-                       "name') cannot be created: " +
-                       (error ? error.message() : "not a directory") +
-                       ". Choose a writable folder.");
-    const fs::path probe = fs::path(directory) / ".write-test";
-    {
-      std::ofstream out(probe);
-      out << "x";
-      if (!out)
-        throw InputError("output folder '" + directory +
-                         "' (parameters 'Output/Directory' and 'Output/Run "
-                         "name') is not writable. Choose a writable folder.");
-    }
-    fs::remove(probe, error);
+    // rank 0 makes the folder; every rank learns whether it could
+    std::string why = writing_rank() ? unusable(directory) : "";
+    why             = Utilities::MPI::broadcast(MPI_COMM_WORLD, why, 0);
+    if (!why.empty())
+      throw InputError(why);
   }
 
   void
   write_resolved_parameters(const ParameterHandler &prm,
                             const std::string      &directory)
   {
+    if (!writing_rank())
+      return;
     std::ofstream out(std::filesystem::path(directory) / "parameters.prm");
     out << "# Resolved parameters of this run: every entry with the value "
            "used.\n";
@@ -87,9 +116,9 @@ namespace Suture
     const unsigned int                                 subdivisions)
   {
     namespace fs = std::filesystem;
+    // one .vtu per rank and a .pvtu on more than one rank
     const bool distributed =
-      dynamic_cast<const parallel::TriangulationBase<dim> *>(
-        &dof_handler.get_triangulation()) != nullptr;
+      Utilities::MPI::n_mpi_processes(dof_handler.get_communicator()) > 1;
     DataOut<dim> data_out;
     data_out.attach_dof_handler(dof_handler);
     data_out.add_data_vector(

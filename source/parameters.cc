@@ -224,17 +224,6 @@ namespace Suture
                           "Uniform refinements of the coarse mesh; each "
                           "halves the element size and keeps the stitch "
                           "sites vertices.");
-        prm.declare_entry(
-          "Triangulation",
-          "auto",
-          Patterns::Selection("auto|serial|distributed"),
-          "'serial': one process holds the whole mesh; every feature is "
-          "available. 'distributed': a p4est parallel::distributed::"
-          "Triangulation split over the MPI ranks (mpirun -np N), with "
-          "Trilinos vectors and matrices and a parallel VTU (.pvtu) per "
-          "increment; it runs single scenes, adaptive ones too, without "
-          "contact, the mixed formulation, the half domain, checkpoints or "
-          "studies. 'auto': distributed on more than one rank, else serial.");
       }
       prm.leave_subsection();
     }
@@ -257,10 +246,6 @@ namespace Suture
         elements_along_wound_length =
           prm.get_integer("Elements along wound length");
         global_refinements  = prm.get_integer("Global refinements");
-        const std::string t = prm.get("Triangulation");
-        triangulation       = t == "serial"      ? TriangulationKind::serial :
-                              t == "distributed" ? TriangulationKind::distributed :
-                                                   TriangulationKind::automatic;
       }
       prm.leave_subsection();
     }
@@ -946,7 +931,9 @@ namespace Suture
                           "a stopped or killed run from it: the table and "
                           "the VTU series go on from the checkpointed "
                           "increment, and the result is the uninterrupted "
-                          "run's. Runs without adaptive refinement only.");
+                          "run's. The checkpoint holds the (adaptively "
+                          "refined) p4est mesh and resumes on any number "
+                          "of MPI ranks.");
       }
       prm.leave_subsection();
     }
@@ -1165,6 +1152,18 @@ namespace Suture
       prm.enter_subsection("Linear solver");
       {
         prm.declare_entry(
+          "Back end",
+          "auto",
+          Patterns::Selection("auto|deal.II|trilinos"),
+          "Whose vectors and matrices hold the equilibrium system.  The mesh "
+          "is always a p4est parallel::distributed::Triangulation, split "
+          "over the MPI ranks (mpirun -np N), and every feature runs on any "
+          "number of ranks.  'deal.II': deal.II's sparse matrices, direct "
+          "solves by UMFPACK; one MPI rank only (UMFPACK is serial). "
+          "'trilinos': Trilinos' distributed matrices, direct solves by "
+          "Amesos KLU, a parallel VTU (.pvtu) per increment on more than "
+          "one rank. 'auto': deal.II on one rank, trilinos on more.");
+        prm.declare_entry(
           "Type",
           "auto",
           Patterns::Selection("auto|direct|amg_cg"),
@@ -1222,6 +1221,10 @@ namespace Suture
     {
       prm.enter_subsection("Linear solver");
       {
+        const std::string b = prm.get("Back end");
+        back_end            = b == "deal.II"  ? BackEnd::dealii :
+                              b == "trilinos" ? BackEnd::trilinos :
+                                                BackEnd::automatic;
         const std::string t   = prm.get("Type");
         type                  = t == "auto"   ? LinearSolverType::automatic :
                                 t == "direct" ? LinearSolverType::direct :

@@ -1,3 +1,5 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
@@ -122,13 +124,13 @@ namespace Suture
       }
   }
 
-  template <int dim>
+  template <int dim, class VectorType>
   double
   max_first_principal_stress(const Mapping<dim>            &mapping,
                              const DoFHandler<dim>         &dof_handler,
                              const Quadrature<dim>         &quadrature,
                              const Material<dim>           &material,
-                             const Vector<double>          &u,
+                             const VectorType              &u,
                              const std::vector<Point<dim>> &excluded,
                              const double                   radius,
                              const PressureField<dim>      *pressure)
@@ -141,6 +143,7 @@ namespace Suture
     std::vector<Tensor<2, dim>>      grad(quadrature.size());
     double max_stress = -std::numeric_limits<double>::infinity();
     for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
       {
         fe_values.reinit(cell);
         fe_values[displacement].get_function_gradients(u, grad);
@@ -166,27 +169,23 @@ namespace Suture
             max_stress = std::max(max_stress, eigenvalues(sigma)[0]);
           }
       }
-    return max_stress;
+    return Utilities::MPI::max(max_stress, dof_handler.get_communicator());
   }
 
-  template double
-  max_first_principal_stress(const Mapping<2> &,
-                             const DoFHandler<2> &,
-                             const Quadrature<2> &,
-                             const Material<2> &,
-                             const Vector<double> &,
-                             const std::vector<Point<2>> &,
-                             double,
-                             const PressureField<2> *);
-  template double
-  max_first_principal_stress(const Mapping<3> &,
-                             const DoFHandler<3> &,
-                             const Quadrature<3> &,
-                             const Material<3> &,
-                             const Vector<double> &,
-                             const std::vector<Point<3>> &,
-                             double,
-                             const PressureField<3> *);
+#define SUTURE_INSTANTIATE(dim, VectorType)                                  \
+  template double max_first_principal_stress(const Mapping<dim> &,           \
+                                             const DoFHandler<dim> &,        \
+                                             const Quadrature<dim> &,        \
+                                             const Material<dim> &,          \
+                                             const VectorType &,             \
+                                             const std::vector<Point<dim>> &, \
+                                             double,                         \
+                                             const PressureField<dim> *);
+  SUTURE_INSTANTIATE(2, Vector<double>)
+  SUTURE_INSTANTIATE(3, Vector<double>)
+  SUTURE_INSTANTIATE(2, TrilinosWrappers::MPI::Vector)
+  SUTURE_INSTANTIATE(3, TrilinosWrappers::MPI::Vector)
+#undef SUTURE_INSTANTIATE
   template class StressPostprocessor<2>;
   template class StressPostprocessor<3>;
 } // namespace Suture

@@ -39,17 +39,18 @@ namespace Suture
       std::string  message;
     };
 
-    template <int dim>
     std::string
     run_one(const Parameters::AllParameters &p,
             ParameterHandler                &prm,
             std::vector<StudySample>        &samples)
     {
-      Solid<dim> solid(p, prm);
-      solid.sample_final_states(p.refinement_study.surface_points,
-                                p.refinement_study.exclusion_radius);
-      const std::string failure = solid.run_reporting_failure();
-      samples                   = solid.samples();
+      std::string failure;
+      with_solid(p, prm, [&](auto &solid) {
+        solid.sample_final_states(p.refinement_study.surface_points,
+                                  p.refinement_study.exclusion_radius);
+        failure = solid.run_reporting_failure();
+        samples = solid.samples();
+      });
       return failure;
     }
 
@@ -139,9 +140,7 @@ namespace Suture
                             std::string())
                       << std::endl;
           std::vector<StudySample> samples;
-          const std::string failure = parameters.geometry.dimension == 2 ?
-                                        run_one<2>(p, prm, samples) :
-                                        run_one<3>(p, prm, samples);
+          const std::string failure = run_one(p, prm, samples);
           for (const StudySample &s : samples)
             rows.push_back({&d, level, s, {}});
           if (!failure.empty())
@@ -366,7 +365,7 @@ namespace Suture
     // ---- the table
     const fs::path csv = fs::path(study_directory) / "refinement_study.csv";
     {
-      std::ofstream f(csv);
+      std::ofstream f(rank_file(csv));
       f << "discretisation,degree,refinement,level,cycle,cells,dofs,"
            "newton_iterations,wall_time,assembly_time,solve_time,output_time";
       for (const std::string &n : names)
@@ -394,7 +393,7 @@ namespace Suture
       AssertThrow(f, ExcIO());
     }
     {
-      std::ofstream f(fs::path(study_directory) / "reference.csv");
+      std::ofstream f(rank_file(fs::path(study_directory) / "reference.csv"));
       f << "quantity,value,uncertainty,order,converged" << std::endl
         << std::setprecision(12);
       for (unsigned int i = 0; i < names.size(); ++i)
@@ -405,7 +404,7 @@ namespace Suture
     }
     const fs::path report = fs::path(study_directory) / "refinement_study.txt";
     {
-      std::ofstream f(report);
+      std::ofstream f(rank_file(report));
       f << out.str();
       AssertThrow(f, ExcIO());
     }

@@ -39,18 +39,19 @@ namespace Suture
       return l;
     }
 
-    template <int dim>
     void
     run_order(const Parameters::AllParameters &p,
               ParameterHandler                &prm,
               OrderRun                        &run)
     {
-      Solid<dim> solid(p, prm);
-      run.failure = solid.run_reporting_failure();
-      if (!run.failure.empty())
+      with_solid(p, prm, [&](auto &solid) {
+        run.failure = solid.run_reporting_failure();
+        run.history = solid.history();
+      });
+      if (!run.failure.empty() &&
+          dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cerr << "Solve failed (order " << run.label << "): " << run.failure
                   << std::endl;
-      run.history = solid.history();
     }
   } // namespace
 
@@ -90,10 +91,7 @@ namespace Suture
         if (parameters.output.verbosity != Parameters::Verbosity::quiet)
           std::cout << "=== Sequence study: order " << run.label << " ("
                     << order_list << ")" << std::endl;
-        if (parameters.geometry.dimension == 2)
-          run_order<2>(p, prm, run);
-        else
-          run_order<3>(p, prm, run);
+        run_order(p, prm, run);
         runs.push_back(run);
       }
 
@@ -190,7 +188,7 @@ namespace Suture
 
     const fs::path report = fs::path(study_directory) / "sequence_study.txt";
     {
-      std::ofstream f(report);
+      std::ofstream f(rank_file(report));
       f << out.str();
       AssertThrow(f, ExcIO());
     }

@@ -1,39 +1,108 @@
+// The driver (Solid): the mesh, the DoFs and constraints of every rank, the
+// load steps and their equilibrium iterations, adaptive refinement and the
+// run.  What a converged state writes and says is in solid_output.cc, the
+// checkpoints in checkpoint.cc.
+
 #include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_values_extractors.h>
-#include <deal.II/numerics/solution_transfer.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <suture/postprocess.h>
 #include <suture/refinement.h>
 #include <suture/solid.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <functional>
 #include <iomanip>
-#include <limits>
+#include <set>
 #include <sstream>
 
 namespace Suture
 {
   using namespace dealii;
 
-  // ---------------------------------------------------------------- Solid
-  template <int dim>
-  Solid<dim>::Solid(const Parameters::AllParameters &parameters,
-                    const ParameterHandler          &prm)
+  namespace
+  {
+    using Entries = std::vector<std::pair<types::global_dof_index, double>>;
+
+    /**
+     * The hanging-node lines of the stitch partners of @p ties that other
+     * ranks own, and of the DoFs these lines hang from, found by their
+     * owners: a tie through a hanging partner (3D: an edge node of a
+     * refined flank face) resolves to the partner's parents on every rank
+     * that assembles the tied DoF, which need not see the partner's cells.
+     * Every rank gets the same lines.
+     */
+    template <int dim>
+    std::map<types::global_dof_index, Entries>
+    remote_hanging_lines(const DoFHandler<dim>      &dof_handler,
+                         const std::vector<TieLine> &ties,
+                         const IndexSet             &relevant)
+    {
+      AffineConstraints<double> local(relevant);
+      DoFTools::make_hanging_node_constraints(dof_handler, local);
+      const IndexSet &owned = dof_handler.locally_owned_dofs();
+      std::set<types::global_dof_index> wanted, asked;
+      for (const TieLine &line : ties)
+        for (const auto &p : line.partners)
+          wanted.insert(p.first);
+      std::map<types::global_dof_index, Entries> found;
+      while (!wanted.empty())
+        {
+          std::vector<std::pair<types::global_dof_index, Entries>> mine;
+          for (const auto j : wanted)
+            if (owned.is_element(j) && local.is_constrained(j))
+              mine.emplace_back(j, *local.get_constraint_entries(j));
+          asked.insert(wanted.begin(), wanted.end());
+          wanted.clear();
+          // every rank gathers the same lines: the loop ends on all at once
+          for (const auto &theirs :
+               Utilities::MPI::all_gather(dof_handler.get_communicator(), mine))
+            for (const auto &[j, entries] : theirs)
+              {
+                found[j] = entries;
+                for (const auto &e : entries)
+                  if (!asked.count(e.first))
+                    wanted.insert(e.first);
+              }
+        }
+      return found;
+    }
+  } // namespace
+
+  bool
+  use_trilinos(const Parameters::AllParameters &p)
+  {
+    const unsigned int ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+    const auto         kind  = p.linear_solver.back_end;
+    if (kind == Parameters::BackEnd::dealii && ranks > 1)
+      throw InputError("parameter 'Linear solver/Back end' = deal.II holds "
+                       "the matrix on one process, but the program runs on " +
+                       std::to_string(ranks) +
+                       " MPI ranks; use 'trilinos' (or 'auto'), or run "
+                       "without mpirun");
+    return kind == Parameters::BackEnd::trilinos ||
+           (kind == Parameters::BackEnd::automatic && ranks > 1);
+  }
+
+  template <int dim, class LA>
+  Solid<dim, LA>::Solid(const Parameters::AllParameters &parameters,
+                        const ParameterHandler          &prm)
     : parameters(parameters)
     , prm(prm)
+    , comm(MPI_COMM_WORLD)
     , test_mode(parameters.output.test_mode)
     , pcout(std::cout,
-            parameters.output.verbosity != Parameters::Verbosity::quiet)
+            Utilities::MPI::this_mpi_process(comm) == 0 &&
+              parameters.output.verbosity != Parameters::Verbosity::quiet)
     , vout(std::cout,
-           parameters.output.verbosity == Parameters::Verbosity::verbose)
+           Utilities::MPI::this_mpi_process(comm) == 0 &&
+             parameters.output.verbosity == Parameters::Verbosity::verbose)
+    , wout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
     , timer(pcout,
             test_mode ||
                 parameters.output.verbosity == Parameters::Verbosity::quiet ?
@@ -43,73 +112,156 @@ namespace Suture
     , geometry(parameters.geometry, parameters.stitches.n_sites)
     , load(parameters.stitches)
     , material(create_material<dim>(parameters.material))
+    , triangulation(comm)
     , fe(FE_Q<dim>(parameters.finite_element.polynomial_degree), dim)
     , dof_handler(triangulation)
     , quadrature(parameters.finite_element.n_quadrature_points_1d())
     , half_domain(parameters.geometry.domain == Parameters::Domain::left_half)
   {}
 
-  template <int dim>
-  std::string
-  Solid<dim>::material_diagnosis(const StepReport &report) const
+  template <int dim, class LA>
+  bool
+  Solid<dim, LA>::root() const
   {
-    if (material->name() != "st_venant_kirchhoff" ||
-        !(report.state.min_stretch < 0.7))
-      return "";
-    std::ostringstream m;
-    m << " The smallest principal stretch reached " << report.state.min_stretch
-      << ": St. Venant-Kirchhoff softens in compression (its stress peaks at "
-         "a stretch of 1/sqrt(3) = 0.577), so this is likely the material, "
-         "not the solver; 'Constitutive law = neo_hookean' stays stable.";
-    return m.str();
+    return Utilities::MPI::this_mpi_process(comm) == 0;
   }
 
-  template <int dim>
-  double
-  Solid<dim>::section_energy() const
-  {
-    return (half_domain ? 2 : 1) * last_step.state.energy;
-  }
-
-  template <int dim>
+  template <int dim, class LA>
   void
-  Solid<dim>::make_grid()
+  Solid<dim, LA>::make_grid()
   {
     TimerOutput::Scope t(timer, "mesh");
-    make_mesh(parameters, triangulation);
-    sites = locate_stitch_sites(triangulation, geometry, half_domain);
+    // the coarse mesh on every rank (its stitch sites checked on it: the
+    // refinements keep them vertices), refined by p4est on each
+    Triangulation<dim> coarse;
+    make_coarse_mesh(parameters, coarse);
+    sites = locate_stitch_sites(coarse, geometry, half_domain);
+    triangulation.copy_triangulation(coarse);
+    triangulation.refine_global(parameters.mesh.global_refinements);
 
+    const MeshStatistics statistics = compute_mesh_statistics(triangulation);
     if (pcout.is_active())
-      compute_mesh_statistics(triangulation).print(pcout.get_stream());
-    if (vout.is_active())
-      {
-        std::map<types::boundary_id, double> measure;
-        for (const auto &cell : triangulation.active_cell_iterators())
-          for (const auto &face : cell->face_iterators())
-            if (face->at_boundary())
-              measure[face->boundary_id()] += face->measure();
-        for (const auto &[id, m] : measure)
-          vout << "  boundary " << int(id) << " (" << BoundaryIds::name(id)
-               << "): " << m << (dim == 2 ? " m" : " m^2") << std::endl;
-      }
+      statistics.print(pcout.get_stream());
+    // test mode: the same output on any number of ranks
+    const bool ranks_shown =
+      Utilities::MPI::n_mpi_processes(comm) > 1 && !test_mode;
+    if (ranks_shown)
+      pcout << "  over " << Utilities::MPI::n_mpi_processes(comm)
+            << " MPI ranks (p4est)" << std::endl;
+    std::map<types::boundary_id, double> measure;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary())
+            measure[face->boundary_id()] += face->measure();
+    // every rank sums every id, whether its cells touch it or not
+    unsigned int max_id = measure.empty() ? 0 : measure.rbegin()->first;
+    max_id              = Utilities::MPI::max(max_id, comm);
+    for (unsigned int id = 0; id <= max_id; ++id)
+      if (const double m = Utilities::MPI::sum(
+            measure.count(id) ? measure.at(id) : 0.0, comm);
+          m > 0)
+        vout << "  boundary " << id << " (" << BoundaryIds::name(id)
+             << "): " << m << (dim == 2 ? " m" : " m^2") << std::endl;
   }
 
-  template <int dim>
+  template <int dim, class LA>
+  std::map<types::global_dof_index, Entries>
+  Solid<dim, LA>::make_relevant_dofs()
+  {
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+    // a stitch couples DoFs of different ranks: every rank reads them all
+    for (const TieLine &line : ties)
+      {
+        relevant.add_index(line.dof);
+        for (const auto &[j, w] : line.partners)
+          relevant.add_index(j);
+      }
+    relevant.compress();
+    // hanging partners of other ranks: their lines and what they hang from
+    auto remote = remote_hanging_lines(dof_handler, ties, relevant);
+    for (const auto &[j, entries] : remote)
+      {
+        relevant.add_index(j);
+        for (const auto &e : entries)
+          relevant.add_index(e.first);
+      }
+    // any point of one wound face may meet any face of the other
+    if (contact)
+      relevant.add_indices(contact->surface_dof_set());
+    relevant.compress();
+    return remote;
+  }
+
+  template <int dim, class LA>
   void
-  Solid<dim>::setup_system()
+  Solid<dim, LA>::make_constraints(
+    const std::map<types::global_dof_index, Entries> &remote)
+  {
+    base.clear();
+    base.reinit(relevant);
+    DoFTools::make_hanging_node_constraints(dof_handler, base);
+    for (const auto &[j, entries] : remote)
+      if (!base.is_constrained(j))
+        {
+          base.add_line(j);
+          base.add_entries(j, entries);
+        }
+    hanging.clear();
+    hanging.copy_from(base);
+    hanging.close();
+
+    supports.clear();
+    supports.reinit(relevant);
+    const auto support = [&](const types::boundary_id      id,
+                             const Parameters::SideSupport s,
+                             const unsigned int            normal) {
+      if (s == Parameters::SideSupport::free)
+        return;
+      ComponentMask mask(dim, s == Parameters::SideSupport::clamped);
+      mask.set(normal, true);
+      VectorTools::interpolate_boundary_values(mapping,
+                                               dof_handler,
+                                               id,
+                                               Functions::ZeroFunction<dim>(
+                                                 dim),
+                                               supports,
+                                               mask);
+    };
+    const auto &bc = parameters.boundary_conditions;
+    support(BoundaryIds::bottom, bc.bottom, 1);
+    support(BoundaryIds::left_side, bc.sides, 0);
+    support(BoundaryIds::right_side, bc.sides, 0);
+    // the half domain's symmetry line
+    if (half_domain)
+      support(BoundaryIds::centre_line, Parameters::SideSupport::roller, 0);
+    // the supports are homogeneous: merging them keeps base open (the
+    // stitches are added to copies of it)
+    for (const auto &line : supports.get_lines())
+      if (!base.is_constrained(line.index))
+        base.add_line(line.index);
+    supports.close();
+    closed_base.clear();
+    closed_base.copy_from(base);
+    closed_base.close();
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::setup_system()
   {
     TimerOutput::Scope t(timer, "setup");
     dof_handler.distribute_dofs(fe);
-    DoFRenumbering::Cuthill_McKee(dof_handler);
-    solution.reinit(dof_handler.n_dofs());
-    make_constraints();
+    if constexpr (!LA::distributed)
+      DoFRenumbering::Cuthill_McKee(dof_handler);
+    owned = dof_handler.locally_owned_dofs();
 
     // every site, so that the open ones' gaps are measured too; only the
     // inserted ones are ever constrained
     std::vector<unsigned int> all_sites;
     for (unsigned int k = 1; k <= geometry.n_sites; ++k)
       all_sites.push_back(k);
-    ties            = make_tie_lines(mapping,
+    ties = make_tie_lines(mapping,
                           dof_handler,
                           geometry,
                           all_sites,
@@ -117,38 +269,7 @@ namespace Suture
                           half_domain,
                           dim == 3 ? parameters.stitches.suture_positions(
                                        parameters.geometry.wound_length) :
-                                                std::vector<double>());
-    const auto &seq = load.sequence();
-    const auto  n_inserted =
-      std::count_if(ties.begin(), ties.end(), [&](const TieLine &l) {
-        return std::find(seq.begin(), seq.end(), l.site) != seq.end();
-      });
-    // the pattern must hold every stitch that will be tied
-    AffineConstraints<double> all;
-    all.copy_from(base_constraints);
-    add_tie_constraints(
-      ties,
-      [](const TieLine &) { return true; },
-      [](const TieLine &) { return 0.0; },
-      all);
-    all.close();
-    // the DoFs whose force is a reaction: supports and tied stitch nodes
-    // (not hanging nodes, whose force the condensation passes on)
-    reaction_dofs.assign(dof_handler.n_dofs(), false);
-    for (const auto &line : support_constraints.get_lines())
-      reaction_dofs[line.index] = true;
-    for (const TieLine &line : ties)
-      reaction_dofs[line.dof] = true;
-    system = std::make_unique<EquilibriumSystem<dim>>(dof_handler,
-                                                      quadrature,
-                                                      *material);
-    system->set_small_strain(parameters.material.small_strain);
-    if (parameters.material.formulation == Parameters::Formulation::mixed)
-      {
-        mixed = std::make_unique<DilatationProjection<dim>>(
-          fe.degree, parameters.material.kappa());
-        system->set_mixed(mixed.get());
-      }
+                                     std::vector<double>());
     if (parameters.contact.mode != Parameters::ContactMode::off)
       {
         const auto  &m = parameters.material;
@@ -162,207 +283,215 @@ namespace Suture
                                              parameters.contact.penalty_factor,
                                              E1,
                                              fe.degree + 1);
+      }
+    const auto remote = make_relevant_dofs();
+    make_constraints(remote);
+
+    // the pattern must hold every stitch that will be tied
+    AffineConstraints<double> all;
+    all.copy_from(base);
+    add_tie_constraints(
+      ties,
+      [](const TieLine &) { return true; },
+      [](const TieLine &) { return 0.0; },
+      all);
+    all.close();
+    // the DoFs whose force is a reaction: supports and tied stitch nodes
+    // (not hanging nodes, whose force the condensation passes on)
+    reaction_dofs.assign(dof_handler.n_dofs(), false);
+    for (const auto &line : supports.get_lines())
+      reaction_dofs[line.index] = true;
+    for (const TieLine &line : ties)
+      reaction_dofs[line.dof] = true;
+
+    system = std::make_unique<EquilibriumSystem<dim, LA>>(dof_handler,
+                                                          quadrature,
+                                                          *material);
+    system->set_small_strain(parameters.material.small_strain);
+    if (parameters.material.formulation == Parameters::Formulation::mixed)
+      {
+        mixed = std::make_unique<DilatationProjection<dim>>(
+          fe.degree, parameters.material.kappa());
+        system->set_mixed(mixed.get());
+      }
+    if (contact)
+      {
         system->set_contact(contact.get());
         if (parameters.contact.mode == Parameters::ContactMode::on)
           contact_active = true;
         system->enable_contact(contact_active);
       }
-    AffineConstraints<double> without_ties;
-    without_ties.copy_from(base_constraints);
-    without_ties.close();
-    system->reinit(all, &without_ties);
+    system->reinit(all, &closed_base, &relevant);
+    if constexpr (LA::distributed)
+      {
+        solution.reinit(owned, comm);
+        ghosted.reinit(owned, relevant, comm);
+      }
+    else
+      solution.reinit(dof_handler.n_dofs());
     nodes = std::make_unique<NodalGeometry<dim>>(mapping, dof_handler);
-    linear_solver.configure(parameters.linear_solver, mapping, dof_handler);
+    linear_solver.configure(parameters.linear_solver,
+                            mapping,
+                            dof_handler,
+                            LA::distributed);
 
+    // ties whose two ends lie on different ranks (their partners are
+    // ghosts of the rank that owns the tied DoF)
+    unsigned int across = 0, tied = 0;
+    const auto  &seq = load.sequence();
+    for (const TieLine &line : ties)
+      {
+        if (std::find(seq.begin(), seq.end(), line.site) != seq.end())
+          ++tied;
+        if (owned.is_element(line.dof))
+          for (const auto &[j, w] : line.partners)
+            if (!owned.is_element(j))
+              {
+                ++across;
+                break;
+              }
+      }
+    across = Utilities::MPI::sum(across, comm);
+
+    // test mode: the same output on any number of ranks (verbose: with
+    // the partition's ties)
+    const bool several = Utilities::MPI::n_mpi_processes(comm) > 1;
     pcout << "Finite element: " << fe.get_name() << ", " << dof_handler.n_dofs()
-          << " DoFs, " << quadrature.size()
-          << " quadrature points per cell, law " << material->name();
+          << " DoFs";
+    if (several && !test_mode)
+      pcout << " (" << Utilities::MPI::min(owned.n_elements(), comm) << " .. "
+            << Utilities::MPI::max(owned.n_elements(), comm) << " per rank)";
+    pcout << ", " << quadrature.size() << " quadrature points per cell, law "
+          << material->name();
     if (mixed)
       pcout << " with a P" << fe.degree - 1 << " pressure condensed per cell"
             << " (kappa = " << mixed->bulk_modulus() << " Pa)";
     pcout << std::endl;
     if (!mixed && parameters.material.poissons_ratio >= 0.45 &&
         !parameters.material.small_strain)
-      pcout << "Warning: nu = " << parameters.material.poissons_ratio
-            << " with the displacement formulation: "
-            << (fe.degree == 1 ? "Q1 locks" :
-                                 "Q" + std::to_string(fe.degree) + " stiffens")
-            << " as nu -> 0.5 (far too stiff a response). 'Material/"
-               "Formulation = mixed' does not lock."
-            << std::endl;
-    const double b = parameters.stitches.bite_width;
-    if (linear_solver.iterative())
+      wout << "Warning: nu = " << parameters.material.poissons_ratio
+           << " with the displacement formulation: "
+           << (fe.degree == 1 ? "Q1 locks" :
+                                "Q" + std::to_string(fe.degree) + " stiffens")
+           << " as nu -> 0.5 (far too stiff a response). 'Material/"
+              "Formulation = mixed' does not lock."
+           << std::endl;
+    if (linear_solver.iterative() || (LA::distributed && !test_mode))
       pcout << "Linear solver: " << linear_solver.name() << std::endl;
+    const double b = parameters.stitches.bite_width;
     pcout << "Stitches: " << load.sequence().size() << " of "
           << geometry.n_sites << " sites, ";
     if (b > 0)
       pcout << "bite " << b * 1e3 << " mm";
     else
       pcout << "node pairs";
-    pcout << ", " << n_inserted << " tied DoFs" << std::endl;
+    pcout << ", " << tied << " tied DoFs" << std::endl;
+    if (several && (!test_mode || vout.is_active()))
+      {
+        pcout << "  ties across ranks: " << across
+              << " with partners on another rank";
+        if (!remote.empty())
+          pcout << "; " << remote.size() << " hanging-node lines of partners";
+        pcout << std::endl;
+      }
   }
 
-  template <int dim>
-  void
-  Solid<dim>::make_constraints()
+  template <int dim, class LA>
+  const typename Solid<dim, LA>::VectorType &
+  Solid<dim, LA>::ghosted_solution()
   {
-    hanging_constraints.clear();
-    DoFTools::make_hanging_node_constraints(dof_handler, hanging_constraints);
-    base_constraints.clear();
-    base_constraints.copy_from(hanging_constraints); // still open
-    hanging_constraints.close();
-    support_constraints.clear();
-
-    const FEValuesExtractors::Scalar ux(0), uy(1);
-    const auto                       support = [&](const types::boundary_id         id,
-                             const Parameters::SideSupport    s,
-                             const FEValuesExtractors::Scalar normal) {
-      if (s == Parameters::SideSupport::free)
-        return;
-      const ComponentMask mask = s == Parameters::SideSupport::clamped ?
-                                                         ComponentMask(dim, true) :
-                                                         fe.component_mask(normal);
-      VectorTools::interpolate_boundary_values(mapping,
-                                               dof_handler,
-                                               id,
-                                               Functions::ZeroFunction<dim>(
-                                                 dim),
-                                               support_constraints,
-                                               mask);
-    };
-    const auto &bc = parameters.boundary_conditions;
-    support(BoundaryIds::bottom, bc.bottom, uy);
-    support(BoundaryIds::left_side, bc.sides, ux);
-    support(BoundaryIds::right_side, bc.sides, ux);
-    // the half domain's symmetry line
-    if (half_domain)
-      support(BoundaryIds::centre_line, Parameters::SideSupport::roller, ux);
-    // the supports are homogeneous: merging them keeps base_constraints open
-    for (const auto &line : support_constraints.get_lines())
-      if (!base_constraints.is_constrained(line.index))
-        base_constraints.add_line(line.index);
-    support_constraints.close();
+    if constexpr (LA::distributed)
+      {
+        ghosted = solution;
+        return ghosted;
+      }
+    else
+      return solution;
   }
 
-  template <int dim>
-  void
-  Solid<dim>::make_step_constraints(const double               t_a,
-                                    const double               t_b,
-                                    AffineConstraints<double> &step,
-                                    AffineConstraints<double> &correction)
+  template <int dim, class LA>
+  const Vector<double> &
+  Solid<dim, LA>::localized_solution()
   {
-    const double f = parameters.stitches.closure_fraction;
+    if constexpr (LA::distributed)
+      {
+        localized = Vector<double>(solution);
+        return localized;
+      }
+    else
+      return solution;
+  }
+
+  template <int dim, class LA>
+  typename Solid<dim, LA>::VectorType
+  Solid<dim, LA>::condensed_force() const
+  {
+    const VectorType &f = system->internal_force;
+    if constexpr (LA::distributed)
+      {
+        // writable at the relevant DoFs of other ranks: a hanging node's
+        // parents may be owned elsewhere
+        VectorType sum;
+        sum.reinit(owned, relevant, comm, true);
+        std::vector<types::global_dof_index> rows;
+        std::vector<double>                  values;
+        for (const auto i : owned)
+          if (const auto *entries = hanging.get_constraint_entries(i))
+            for (const auto &[p, w] : *entries)
+              {
+                rows.push_back(p);
+                values.push_back(w * f(i));
+              }
+          else
+            {
+              rows.push_back(i);
+              values.push_back(f(i));
+            }
+        sum.add(rows, values);
+        sum.compress(VectorOperation::add);
+        VectorType out(owned, relevant, comm);
+        out = sum;
+        return out;
+      }
+    else
+      {
+        VectorType force = f;
+        hanging.condense(force);
+        return force;
+      }
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::make_step_constraints(const double               t_a,
+                                        const double               t_b,
+                                        AffineConstraints<double> &step,
+                                        AffineConstraints<double> &correction)
+  {
+    const double      f = parameters.stitches.closure_fraction;
+    const VectorType &u = ghosted_solution();
     for (TieLine &line : ties)
       if (load.progress(line.site, t_a) == 0 &&
           load.progress(line.site, t_b) > 0)
         {
-          line.insertion_offset = line.offset(solution); // inserted now
+          line.insertion_offset = line.offset(u); // inserted now
+          // kept for a refined mesh or a checkpoint (which another
+          // partition may read, with other tie lines)
           if (parameters.adaptivity.mode !=
-              Parameters::AdaptiveRefinement::none)
+                Parameters::AdaptiveRefinement::none ||
+              parameters.output.checkpoint_every > 0)
             insertion_states[line.site] = solution;
         }
-    make_step_tie_constraints(
-      ties, load, f, t_a, t_b, base_constraints, step, correction);
+    make_step_tie_constraints(ties, load, f, t_a, t_b, base, step, correction);
   }
 
-  template <int dim>
-  Vector<double>
-  Solid<dim>::condensed_force() const
-  {
-    Vector<double> force = system->internal_force;
-    hanging_constraints.condense(force);
-    return force;
-  }
-
-  template <int dim>
-  Point<dim>
-  Solid<dim>::left_flank_corner() const
-  {
-    Point<dim> corner;
-    corner[0] = geometry.centre - geometry.left_half_width;
-    corner[1] = geometry.height;
-    return corner;
-  }
-
-  template <int dim>
-  void
-  Solid<dim>::refine_mesh(const double t)
-  {
-    const auto &a = parameters.adaptivity;
-    {
-      TimerOutput::Scope timer_scope(timer, "refinement");
-      mark_cells_for_refinement(
-        mapping, dof_handler, solution, a, geometry, load, t, triangulation);
-
-      // the displacement and every stitch's insertion state move along
-      std::vector<Vector<double>> in = {solution};
-      std::vector<unsigned int>   inserted;
-      for (const auto &[k, v] : insertion_states)
-        {
-          in.push_back(v);
-          inserted.push_back(k);
-        }
-      SolutionTransfer<dim, Vector<double>> transfer(dof_handler);
-      triangulation.prepare_coarsening_and_refinement();
-      transfer.prepare_for_coarsening_and_refinement(in);
-      triangulation.execute_coarsening_and_refinement();
-      setup_system();
-      std::vector<Vector<double>> out(in.size(),
-                                      Vector<double>(dof_handler.n_dofs()));
-      transfer.interpolate(in, out);
-      solution = out[0];
-      for (unsigned int j = 0; j < inserted.size(); ++j)
-        insertion_states[inserted[j]] = out[j + 1];
-      for (TieLine &line : ties)
-        if (insertion_states.count(line.site))
-          line.insertion_offset = line.offset(insertion_states[line.site]);
-    }
-
-    // Re-equilibrate on the new mesh.  Ties the transferred field does not
-    // meet (nodes that refinement brought into a bite) are pulled to their
-    // target through the tangent, along a pseudo load path that is halved
-    // when Newton fails, never by moving single nodes.
-    std::vector<double> start, target;
-    reequilibration_offsets(ties,
-                            load,
-                            parameters.stitches.closure_fraction,
-                            t,
-                            solution,
-                            start,
-                            target);
-    AffineConstraints<double> unused, correction;
-    make_step_constraints(t, t, unused, correction);
-
-    march(
-      0,
-      1,
-      "re-equilibration after refinement",
-      [&](const double a, const double b) {
-        AffineConstraints<double> step;
-        make_reequilibration_constraints(
-          ties, load, t, start, target, a, b, base_constraints, step);
-        return solve_step(step, correction);
-      },
-      [&](const StepReport  &report,
-          const double       a,
-          const double       b,
-          const unsigned int cuts) {
-        std::ostringstream m;
-        m << "re-equilibration after mesh refinement at load " << t
-          << " failed on the closure step " << a << " .. " << b << " after "
-          << cuts << " cuts: " << report.failure << "."
-          << material_diagnosis(report);
-        throw SolveFailure(m.str());
-      });
-  }
-
-  template <int dim>
+  template <int dim, class LA>
   StepReport
-  Solid<dim>::solve_step(const AffineConstraints<double> &step,
-                         const AffineConstraints<double> &correction)
+  Solid<dim, LA>::solve_step(const AffineConstraints<double> &step,
+                             const AffineConstraints<double> &correction)
   {
     std::ostream *log =
-      (pcout.is_active() && !test_mode) ? &pcout.get_stream() : nullptr;
+      (vout.is_active() && !test_mode) ? &vout.get_stream() : nullptr;
     StepReport report;
     {
       TimerOutput::Scope t(timer, "equilibrium iterations");
@@ -384,9 +513,9 @@ namespace Suture
     return report;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  Solid<dim>::march(
+  Solid<dim, LA>::march(
     const double                                     a,
     const double                                     b,
     const std::string                               &what,
@@ -402,8 +531,8 @@ namespace Suture
       parameters.solver,
       pcout.is_active() ? pcout.get_stream() : discard,
       [&](const double t_a, const double t_b) {
-        const Vector<double> converged = solution;
-        const StepReport     report    = attempt(t_a, t_b);
+        const VectorType converged = solution;
+        const StepReport report    = attempt(t_a, t_b);
         if (!report.converged)
           solution = converged; // never keep a state that did not converge
         return report;
@@ -411,11 +540,11 @@ namespace Suture
       give_up);
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  Solid<dim>::advance(const unsigned int increment,
-                      const double       t_a,
-                      const double       t_b)
+  Solid<dim, LA>::advance(const unsigned int increment,
+                          const double       t_a,
+                          const double       t_b)
   {
     march(
       t_a,
@@ -448,468 +577,175 @@ namespace Suture
       });
   }
 
-  template <int dim>
-  void
-  Solid<dim>::output_results(const unsigned int increment)
+  template <int dim, class LA>
+  std::vector<typename Solid<dim, LA>::VectorType>
+  Solid<dim, LA>::carried_fields(std::vector<unsigned int> &carried_sites)
   {
-    TimerOutput::Scope t(timer, "output");
-    if (parameters.output.write_vtu)
+    std::vector<VectorType> fields(1, ghosted_solution());
+    carried_sites.clear();
+    for (const auto &[k, v] : insertion_states)
       {
-        std::unique_ptr<PressureField<dim>> pressure;
-        if (mixed)
-          pressure = std::make_unique<PressureField<dim>>(
-            *mixed, mapping, dof_handler, quadrature, solution);
-        const StressPostprocessor<dim> stress(*material, pressure.get());
-        series->write(dof_handler,
-                      solution,
-                      {&stress},
-                      increment,
-                      load.time(increment),
-                      parameters.finite_element.polynomial_degree);
-      }
-    const double                    t_now   = load.time(increment);
-    const std::vector<unsigned int> by_site = tied_sites();
-    // forces at hanging nodes belong to their parents
-    const Vector<double> force = condensed_force();
-    const auto forces  = stitch_forces<dim>(ties, by_site, force, solution);
-    double     max_gap = 0, tie_balance = 0;
-    for (const auto &s : forces)
-      {
-        if (load.progress(s.site, t_now) == 1 &&
-            parameters.stitches.closure_fraction == 1)
-          max_gap = std::max(max_gap, s.gap);
-        // on the half domain the right end is the mirror image of the left
-        Tensor<1, dim> on_right = s.on_right;
-        if (half_domain)
+        if constexpr (LA::distributed)
           {
-            on_right    = s.on_left;
-            on_right[0] = -s.on_left[0];
+            fields.emplace_back(owned, relevant, comm);
+            fields.back() = v;
           }
-        if (load.progress(s.site, t_now) > 0 && s.on_left.norm() > 0)
-          tie_balance =
-            std::max(tie_balance,
-                     (s.on_left + on_right).norm() / s.on_left.norm());
-      }
-    auto [net, scale] =
-      support_reaction(dof_handler, support_constraints, force);
-    // on the half domain the stitches are external forces on the body
-    if (half_domain)
-      for (const auto &s : forces)
-        {
-          net += s.on_left;
-          scale += s.on_left.norm();
-        }
-    const double overlap = half_domain ?
-                             nodes->mirror_overlap(solution, geometry.centre) :
-                             nodes->flank_overlap(solution);
-    max_overlap          = std::max(max_overlap, overlap);
-    const Tensor<1, dim> u_corner =
-      nodes->nodal_displacement(solution, left_flank_corner());
-
-    const StateSummary &q = last_step.state;
-    table->add("increment", increment);
-    table->add("load", t_now, 6);
-    table->add("cells", triangulation.n_active_cells());
-    table->add("dofs", dof_handler.n_dofs());
-    table->add("iterations", increment_iterations);
-    table->add("cuts", increment_cuts);
-    table->add("residual", last_step.residual(), 4);
-    table->add("reactions", last_step.reaction_norm, 6);
-    table->add("newton_rate", last_step.rate, 3);
-    table->add("energy", section_energy(), 10);
-    table->add("max_displacement", solution.linfty_norm(), 8);
-    // to round-off, for comparisons of whole states (restart)
-    table->add("displacement_norm", solution.l2_norm(), 16);
-    table->add("min_det_F", increment == 0 ? 1.0 : q.min_det_F, 6);
-    table->add("min_stretch", increment == 0 ? 1.0 : q.min_stretch, 6);
-    table->add("max_strain", q.max_strain, 6);
-    table->add("flank_overlap", overlap, 6);
-    table->add("max_closed_gap", max_gap, 4);
-    table->add("support_balance", scale > 0 ? net.norm() / scale : 0.0, 4);
-    table->add("tie_balance", tie_balance, 4);
-    // imposed exactly on the half domain
-    table->add("symmetry_defect",
-               half_domain ? 0.0 :
-                             nodes->symmetry_defect(solution, geometry.centre),
-               3);
-    table->add("corner_ux", u_corner[0], 8);
-    table->add("corner_uy", u_corner[1], 8);
-    if (contact != nullptr)
-      {
-        const auto  &f1 = q.contact_on_first, &f2 = q.contact_on_second;
-        const double on_first = std::hypot(f1[0], f1[1], f1[2]);
-        const double mismatch =
-          std::hypot(f1[0] + f2[0], f1[1] + f2[1], f1[2] + f2[2]);
-        table->add("contact_on", contact_active ? 1u : 0u);
-        table->add("contact_points", q.contact_points);
-        table->add("contact_force", on_first, 8);
-        table->add("contact_fx", f1[0], 8);
-        table->add("contact_fy", f1[1], 8);
-        table->add("contact_balance",
-                   on_first > 0 ? mismatch / on_first : 0.0,
-                   4);
-        table->add("max_penetration", q.max_penetration, 6);
-        table->add("relative_penetration", q.max_relative_penetration, 6);
-      }
-    for (const auto &s : forces)
-      table->add("tension_" + std::to_string(s.site), s.tension, 8);
-    std::vector<unsigned int> all_sites;
-    for (unsigned int k = 1; k <= geometry.n_sites; ++k)
-      all_sites.push_back(k);
-    const auto gaps = stitch_forces<dim>(ties, all_sites, force, solution);
-    for (const auto &s : gaps)
-      table->add("gap_" + std::to_string(s.site), s.gap, 8);
-    table->write();
-
-    run_history.sites = by_site;
-    run_history.load.push_back(t_now);
-    run_history.tension.emplace_back();
-    run_history.inserted.emplace_back();
-    for (const auto &s : forces)
-      {
-        run_history.tension.back().push_back(s.tension);
-        run_history.inserted.back().push_back(load.progress(s.site, t_now) > 0);
-      }
-    run_history.gap.emplace_back();
-    for (const auto &s : gaps)
-      run_history.gap.back().push_back(s.gap);
-  }
-
-  template <int dim>
-  void
-  Solid<dim>::print_progress(const unsigned int increment) const
-  {
-    const double elapsed = wall_clock.wall_time();
-    const double eta =
-      increment == 0 ? 0.0 :
-                       elapsed / increment * (load.n_increments() - increment);
-    const bool newton =
-      parameters.solver.mode == Parameters::SolutionMode::newton;
-    pcout << "Increment " << std::setw(3) << increment << " of "
-          << load.n_increments() << "  load " << std::fixed
-          << std::setprecision(3) << load.time(increment) << std::defaultfloat;
-    if (increment > 0)
-      {
-        pcout << (newton ? "  newton " : "  solves ") << increment_iterations;
-        if (increment_cuts > 0)
-          pcout << " (" << increment_cuts << " cuts)";
-        pcout << "  min det F " << std::setprecision(4)
-              << last_step.state.min_det_F;
-        if (!newton)
-          pcout << "  out-of-balance " << std::setprecision(3)
-                << last_step.residual() / last_step.reaction_norm
-                << " of the reactions";
-        pcout << std::defaultfloat << std::setprecision(6);
-      }
-    if (!test_mode)
-      pcout << "  elapsed " << format_duration(elapsed) << "  left "
-            << format_duration(eta);
-    pcout << std::endl;
-  }
-
-  template <int dim>
-  void
-  Solid<dim>::print_summary() const
-  {
-    const double                    t_end   = load.time(load.n_increments());
-    const std::vector<unsigned int> by_site = tied_sites();
-    const auto                      forces =
-      stitch_forces<dim>(ties, by_site, condensed_force(), solution);
-    const char *unit = dim == 2 ? " N/m" : " N";
-    pcout << "Final state (load " << t_end << "):" << std::endl;
-    std::vector<unsigned int> pushing;
-    for (const auto &s : forces)
-      {
-        pcout << "  stitch " << std::setw(2) << s.site << "  tension "
-              << std::setprecision(6) << s.tension << unit << std::endl;
-        if (s.tension < 0)
-          pushing.push_back(s.site);
-      }
-    const Tensor<1, dim> u =
-      nodes->nodal_displacement(solution, left_flank_corner());
-    pcout << "  strain energy " << std::setprecision(6) << section_energy()
-          << (dim == 2 ? " J/m" : " J")
-          << (half_domain ? " (of the whole section: twice the half's)" : "")
-          << std::endl
-          << "  top corner of the left flank moved by (" << u[0] << ", " << u[1]
-          << ") m" << std::endl
-          << "  min det F " << last_step.state.min_det_F
-          << ", principal stretches " << last_step.state.min_stretch << " .. "
-          << last_step.state.max_stretch << std::endl;
-    const double defect = nodes->symmetry_defect(solution, geometry.centre);
-    if (half_domain)
-      pcout << "  mirror symmetry about x = " << geometry.centre
-            << ": imposed (left half modelled)" << std::endl;
-    else if (defect >= 0 &&
-             geometry.left_half_width == geometry.right_half_width)
-      {
-        pcout << "  mirror symmetry about x = " << geometry.centre
-              << ": defect ";
-        if (test_mode)
-          pcout << (defect < 1e-10 ? "below" : "ABOVE") << " 1e-10";
         else
-          pcout << std::setprecision(2) << std::scientific << defect
-                << std::defaultfloat << std::setprecision(6);
-        pcout << " of max |u|" << std::endl;
+          fields.push_back(v);
+        carried_sites.push_back(k);
       }
-
-    // what the model leaves out, said by the run itself
-    if (contact_active)
-      {
-        const auto &f = last_step.state.contact_on_first;
-        const auto &q = last_step.state;
-        pcout << "  contact between the flanks: " << q.contact_points
-              << " points, force on the left flank (" << std::setprecision(6)
-              << f[0] << ", " << f[1] << ") N/m, |F| "
-              << std::hypot(f[0], f[1], f[2]) << " N/m; deepest penetration "
-              << std::setprecision(3) << q.max_penetration * 1e3 << " mm ("
-              << q.max_relative_penetration << " of a face)"
-              << std::setprecision(6) << std::endl;
-      }
-    if (max_overlap > 1e-6 * geometry.length && !contact_active)
-      pcout << "Warning: the deformed flanks cross each other by up to "
-            << std::setprecision(3) << max_overlap * 1e3
-            << " mm: tissue passes through tissue. 'Contact/Mode = on' (or "
-               "auto) keeps the wound faces apart."
-            << std::endl;
-    if (!pushing.empty())
-      {
-        pcout << (contact_active ? "Note" : "Warning") << ": stitch";
-        for (const unsigned int k : pushing)
-          pcout << ' ' << k;
-        if (contact_active)
-          pcout << " carr" << (pushing.size() == 1 ? "ies" : "y")
-                << " compression with contact on: its tie lies in the "
-                   "contact zone and, being rigid, takes a share of the "
-                   "contact pressure from the penalty; a suture would go "
-                   "slack there.";
-        else
-          pcout << " push" << (pushing.size() == 1 ? "es" : "")
-                << " (negative tension): closing the stitches above rotates "
-                   "each half about the ligament under the apex and presses "
-                   "the lower flanks together, which a suture cannot do; the "
-                   "scene needs contact between the wound faces.";
-        pcout << std::endl;
-      }
-    if (parameters.stitches.bite_width == 0 && !load.sequence().empty())
-      pcout << "Note: 'Bite width = 0' ties single node pairs; "
-            << (dim == 2 ? "in 2D such a point tie" :
-                           "in 3D such a tie (a point per interrupted suture, "
-                           "a line for a continuous one)")
-            << " has no mesh-converged force (it keeps changing under "
-               "refinement). A bite width > 0 converges."
-            << std::endl;
-    if (material->name() == "st_venant_kirchhoff" &&
-        (last_step.state.min_stretch < 0.8 || last_step.state.max_strain > 0.2))
-      pcout << "Warning: St. Venant-Kirchhoff used at principal stretch "
-            << std::setprecision(3) << last_step.state.min_stretch
-            << " / strain " << last_step.state.max_strain
-            << ", beyond its trustworthy range (stretch >= 0.8, strain <= "
-               "0.2): it softens in compression. 'Constitutive law = "
-               "neo_hookean' is the remedy."
-            << std::endl;
+    return fields;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  Solid<dim>::compare_with_fresh_solve()
+  Solid<dim, LA>::take_carried_fields(
+    std::vector<VectorType>         &fields,
+    const std::vector<unsigned int> &carried_sites)
   {
-    const std::vector<unsigned int> by_site     = tied_sites();
-    const Vector<double>            transferred = solution;
-    const auto                      tensions_of = [&]() {
-      std::vector<double> t;
-      for (const auto &f :
-           stitch_forces<dim>(ties, by_site, condensed_force(), solution))
-        t.push_back(f.tension);
-      return t;
-    };
-    const auto   transferred_tensions = tensions_of();
-    const double reactions            = last_step.reaction_norm;
-
-    // the same sequence from the undeformed state, on this mesh
-    solution = 0;
-    insertion_states.clear();
-    for (unsigned int i = 1; i <= load.n_increments(); ++i)
+    AssertDimension(fields.size(), 1 + carried_sites.size());
+    for (VectorType &v : fields)
+      hanging.distribute(v);
+    solution = fields[0];
+    for (unsigned int j = 0; j < carried_sites.size(); ++j)
       {
-        increment_iterations = 0;
-        advance(i, load.time(i - 1), load.time(i));
+        insertion_states[carried_sites[j]] = fields[j + 1];
+        const VectorType *state            = &fields[j + 1];
+        if constexpr (LA::distributed)
+          {
+            ghosted = fields[j + 1];
+            state   = &ghosted;
+          }
+        for (TieLine &line : ties)
+          if (line.site == carried_sites[j])
+            line.insertion_offset = line.offset(*state);
       }
-    const auto fresh_tensions = tensions_of();
-    // the residual of the transferred state in the fresh solve's system
-    const Vector<double> fresh = solution;
-    solution                   = transferred;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::refine_mesh(const double t)
+  {
+    {
+      TimerOutput::Scope timer_scope(timer, "refinement");
+      mark_cells_for_refinement(mapping,
+                                dof_handler,
+                                ghosted_solution(),
+                                parameters.adaptivity,
+                                geometry,
+                                load,
+                                t,
+                                triangulation);
+
+      // the displacement and every stitch's insertion state move along
+      std::vector<unsigned int>       carried_sites;
+      const std::vector<VectorType>   in = carried_fields(carried_sites);
+      std::vector<const VectorType *> in_pointers;
+      for (const VectorType &v : in)
+        in_pointers.push_back(&v);
+      parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+        dof_handler);
+      triangulation.prepare_coarsening_and_refinement();
+      transfer.prepare_for_coarsening_and_refinement(in_pointers);
+      triangulation.execute_coarsening_and_refinement();
+      setup_system();
+      std::vector<VectorType> out(in.size(), solution);
+      std::vector<VectorType *> out_pointers;
+      for (VectorType &v : out)
+        out_pointers.push_back(&v);
+      transfer.interpolate(out_pointers);
+      take_carried_fields(out, carried_sites);
+    }
+
+    // Re-equilibrate on the new mesh.  Ties the transferred field does not
+    // meet (nodes that refinement brought into a bite) are pulled to their
+    // target through the tangent, along a pseudo load path that is halved
+    // when Newton fails, never by moving single nodes.
+    std::vector<double> start, target;
+    reequilibration_offsets(ties,
+                            load,
+                            parameters.stitches.closure_fraction,
+                            t,
+                            ghosted_solution(),
+                            start,
+                            target);
     AffineConstraints<double> unused, correction;
-    make_step_constraints(load.time(load.n_increments()),
-                          load.time(load.n_increments()),
-                          unused,
-                          correction);
-    system->assemble(solution, correction, false, true);
-    const double residual = system->rhs.l2_norm();
-
-    Vector<double> difference = fresh;
-    difference -= transferred;
-    const double du = difference.l2_norm() / transferred.l2_norm();
-    double       dt = 0, scale = 0;
-    for (unsigned int j = 0; j < fresh_tensions.size(); ++j)
-      {
-        dt =
-          std::max(dt, std::abs(fresh_tensions[j] - transferred_tensions[j]));
-        scale = std::max(scale, std::abs(fresh_tensions[j]));
-      }
-    const auto shown = [&](const double x, const double bound) {
-      std::ostringstream s;
-      if (test_mode)
-        s << (x < bound ? "below " : "ABOVE ") << bound;
-      else
-        s << std::setprecision(2) << std::scientific << x;
-      return s.str();
-    };
-    pcout << "Fresh solve on the final mesh (" << dof_handler.n_dofs()
-          << " DoFs) against the transferred, re-equilibrated state: "
-          << "displacement differs by " << shown(du, 1e-8)
-          << " (relative), tensions by " << shown(dt / scale, 1e-8)
-          << " of the largest; residual of the transferred state "
-          << shown(residual / reactions, 1e-7) << " of the reactions "
-          << "(fresh solve " << shown(last_step.residual() / reactions, 1e-7)
-          << ")" << std::endl;
+    make_step_constraints(t, t, unused, correction);
+    march(
+      0,
+      1,
+      "re-equilibration after refinement",
+      [&](const double a, const double b) {
+        AffineConstraints<double> step;
+        make_reequilibration_constraints(
+          ties, load, t, start, target, a, b, base, step);
+        return solve_step(step, correction);
+      },
+      [&](const StepReport  &report,
+          const double       a,
+          const double       b,
+          const unsigned int cuts) {
+        std::ostringstream m;
+        m << "re-equilibration after mesh refinement at load " << t
+          << " failed on the closure step " << a << " .. " << b << " after "
+          << cuts << " cuts: " << report.failure << "."
+          << material_diagnosis(report);
+        throw SolveFailure(m.str());
+      });
   }
 
-  template <int dim>
-  const RunHistory &
-  Solid<dim>::history() const
+  template <int dim, class LA>
+  std::string
+  Solid<dim, LA>::material_diagnosis(const StepReport &report) const
   {
-    return run_history;
+    if (material->name() != "st_venant_kirchhoff" ||
+        !(report.state.min_stretch < 0.7))
+      return "";
+    std::ostringstream m;
+    m << " The smallest principal stretch reached " << report.state.min_stretch
+      << ": St. Venant-Kirchhoff softens in compression (its stress peaks at "
+         "a stretch of 1/sqrt(3) = 0.577), so this is likely the material, "
+         "not the solver; 'Constitutive law = neo_hookean' stays stable.";
+    return m.str();
   }
 
+  template <int dim, class LA>
   double
-  StudySample::quantity(const std::string &name) const
+  Solid<dim, LA>::section_energy() const
   {
-    for (const auto &[n, v] : quantities)
-      if (n == name)
-        return v;
-    return std::numeric_limits<double>::quiet_NaN();
+    return (half_domain ? 2 : 1) * last_step.state.energy;
   }
 
-  template <int dim>
+  template <int dim, class LA>
+  Point<dim>
+  Solid<dim, LA>::left_flank_corner() const
+  {
+    Point<dim> corner;
+    corner[0] = geometry.centre - geometry.left_half_width;
+    corner[1] = geometry.height;
+    return corner;
+  }
+
+  template <int dim, class LA>
   std::vector<unsigned int>
-  Solid<dim>::tied_sites() const
+  Solid<dim, LA>::tied_sites() const
   {
-    std::vector<unsigned int> sites = load.sequence();
-    std::sort(sites.begin(), sites.end());
-    return sites;
+    std::vector<unsigned int> tied = load.sequence();
+    std::sort(tied.begin(), tied.end());
+    return tied;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  Solid<dim>::sample_final_states(const std::vector<double> &surface_x,
-                                  const double               exclusion_radius)
-  {
-    sampling                = true;
-    sample_surface_x        = surface_x;
-    sample_exclusion_radius = exclusion_radius;
-  }
-
-  template <int dim>
-  const std::vector<StudySample> &
-  Solid<dim>::samples() const
-  {
-    return study_samples;
-  }
-
-  template <int dim>
-  double
-  Solid<dim>::max_strain() const
-  {
-    return last_step.state.max_strain;
-  }
-
-  template <int dim>
-  void
-  Solid<dim>::record_sample(const double t, const unsigned int cycle)
-  {
-    StudySample s;
-    s.cycle             = cycle;
-    s.cells             = triangulation.n_active_cells();
-    s.dofs              = dof_handler.n_dofs();
-    s.newton_iterations = total_iterations + increment_iterations;
-    s.wall_time         = wall_clock.wall_time();
-    s.assembly_time     = assembly_time;
-    s.solve_time        = solve_time;
-    const auto times    = timer.get_summary_data(TimerOutput::total_wall_time);
-    s.output_time       = times.count("output") ? times.at("output") : 0.0;
-
-    const std::vector<unsigned int> by_site     = tied_sites();
-    double                          tension_sum = 0;
-    for (const auto &f :
-         stitch_forces<dim>(ties, by_site, condensed_force(), solution))
-      {
-        s.quantities.emplace_back("tension_" + std::to_string(f.site),
-                                  f.tension);
-        tension_sum += f.tension;
-      }
-    s.quantities.emplace_back("tension_sum", tension_sum);
-    s.quantities.emplace_back("energy", section_energy());
-    for (const double x : sample_surface_x)
-      {
-        // a point right of the centre line is the mirror image of one in
-        // the half domain
-        const bool mirror = half_domain && x > geometry.centre;
-        Point<dim> p;
-        p[0] = mirror ? 2 * geometry.centre - x : x;
-        p[1] = geometry.height;
-        if (dim == 3)
-          p[dim - 1] = 0.5 * parameters.geometry.wound_length;
-        Vector<double> u(dim);
-        VectorTools::point_value(mapping, dof_handler, solution, p, u);
-        if (mirror)
-          u[0] = -u[0];
-        std::ostringstream name;
-        name << "(" << x << ")";
-        s.quantities.emplace_back("ux" + name.str(), u[0]);
-        s.quantities.emplace_back("uy" + name.str(), u[1]);
-      }
-    std::vector<Point<dim>> singular;
-    Point<dim>              apex;
-    apex[0] = geometry.centre;
-    apex[1] = geometry.height - geometry.depth;
-    singular.push_back(apex);
-    for (const StitchSite &site : sites)
-      if (load.progress(site.k, t) > 0)
-        for (const Point<2> &x : {site.left_position, site.right_position})
-          {
-            Point<dim> q;
-            q[0] = x[0];
-            q[1] = x[1];
-            singular.push_back(q);
-          }
-    std::unique_ptr<PressureField<dim>> pressure;
-    if (mixed)
-      pressure = std::make_unique<PressureField<dim>>(
-        *mixed, mapping, dof_handler, quadrature, solution);
-    s.quantities.emplace_back(
-      "max_principal_stress",
-      max_first_principal_stress(mapping,
-                                 dof_handler,
-                                 quadrature,
-                                 *material,
-                                 solution,
-                                 singular,
-                                 sample_exclusion_radius,
-                                 pressure.get()));
-    study_samples.push_back(s);
-  }
-
-  template <int dim>
-  void
-  Solid<dim>::check()
+  Solid<dim, LA>::check()
   {
     make_grid();
     setup_system();
   }
 
-  template <int dim>
+  template <int dim, class LA>
   void
-  Solid<dim>::run()
+  Solid<dim, LA>::run()
   {
     wall_clock.start();
     pcout << "Suture: " << dim << "D V-wound, L = " << geometry.length
@@ -919,19 +755,25 @@ namespace Suture
           << (half_domain ? "; left half x <= x_c modelled, mirrored" : "")
           << std::endl;
 
-    make_grid();
-    setup_system();
-
     run_directory = parameters.output.run_directory();
     series        = std::make_unique<OutputSeries>(run_directory, "solution");
     table         = std::make_unique<RunTable>(
       (std::filesystem::path(run_directory) / "increments.txt").string());
-    // a restart takes the state of the checkpoint (if it is this run's)
+    // a restart takes the mesh and the state of the checkpoint (if it is
+    // this run's)
     std::vector<std::pair<double, std::string>> records;
-    const unsigned int                          first =
-      parameters.output.restart ? read_checkpoint(records) + 1 : 1;
+    unsigned int                                first = 1;
+    if (parameters.output.restart)
+      first = read_checkpoint(records) + 1;
+    else
+      {
+        make_grid();
+        setup_system();
+      }
 
     // Everything the run could reject is checked: now it may write.
+    // collective: no rank writes before the folder exists, and all stop if
+    // it cannot be made
     prepare_run_directory(run_directory);
     write_resolved_parameters(prm, run_directory);
     if (!test_mode)
@@ -956,30 +798,36 @@ namespace Suture
     if (parameters.output.restart)
       {
         // the table and the series as they were at the checkpoint
-        table->write();
-        series->restore(records);
+        if (root())
+          {
+            table->write();
+            series->restore(records);
+          }
+        const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
         pcout << "Restarted from the checkpoint of increment " << first - 1
-              << " (load " << load.time(first - 1) << ")" << std::endl;
+              << " (load " << load.time(first - 1) << ") on " << ranks
+              << (ranks == 1 ? " MPI rank" : " MPI ranks") << std::endl;
       }
     else
       {
         // a checkpoint of an earlier run in this folder is not this run's
-        std::filesystem::remove(checkpoint_file());
+        if (root())
+          std::filesystem::remove(checkpoint_file());
         // the reference state: its internal force (zero) and quadrature
         // summary
-        last_step.state =
-          system->assemble(solution, support_constraints, false, true);
+        last_step.state = system->assemble(solution, supports, false, true);
         output_results(0);
         print_progress(0);
       }
     for (unsigned int i = first; i <= load.n_increments(); ++i)
       {
-        increment_iterations       = 0;
-        increment_cuts             = 0;
-        const Vector<double> start = solution;
+        increment_iterations   = 0;
+        increment_cuts         = 0;
+        const VectorType start = solution;
         advance(i, load.time(i - 1), load.time(i));
         if (contact != nullptr && !contact_active)
-          if (const double crossing = nodes->flank_overlap(solution);
+          if (const double crossing =
+                nodes->flank_overlap(localized_solution());
               crossing > 0)
             {
               pcout << "  increment " << i << ": the flanks cross by "
@@ -1019,18 +867,20 @@ namespace Suture
       compare_with_fresh_solve();
     if (test_mode && linear_solver.iterative())
       pcout << "Linear solves: " << linear_solver.verdict() << std::endl;
+    // collective: every rank measures its own
+    const std::string memory = memory_summary(comm, dof_handler.n_dofs());
     if (!test_mode)
       pcout << linear_solver.cost_summary(total_iterations,
                                           assemblies,
                                           assembly_time,
                                           solve_time)
             << std::endl
-            << memory_summary(MPI_COMM_SELF, dof_handler.n_dofs()) << std::endl;
+            << memory << std::endl;
   }
 
-  template <int dim>
+  template <int dim, class LA>
   std::string
-  Solid<dim>::run_reporting_failure()
+  Solid<dim, LA>::run_reporting_failure()
   {
     try
       {
@@ -1043,6 +893,8 @@ namespace Suture
     return "";
   }
 
-  template class Solid<2>;
-  template class Solid<3>;
+  template class Solid<2, SerialAlgebra>;
+  template class Solid<3, SerialAlgebra>;
+  template class Solid<2, DistributedAlgebra>;
+  template class Solid<3, DistributedAlgebra>;
 } // namespace Suture

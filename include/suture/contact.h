@@ -1,6 +1,8 @@
 #ifndef suture_contact_h
 #define suture_contact_h
 
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
@@ -41,7 +43,9 @@
  * point come from Sacado forward AD (the projection parameter enters
  * through one Newton step from its converged value, which gives its exact
  * first derivatives; the gap is stationary in it), so the tangent is
- * consistent, geometric terms included.  2D only.
+ * consistent, geometric terms included.  2D only.  On a distributed mesh
+ * each rank samples its own cells' faces and sees every face of the other
+ * surface (gathered at construction).
  */
 namespace Suture
 {
@@ -88,18 +92,26 @@ namespace Suture
                   const dealii::AffineConstraints<double> &constraints) const;
 
     /**
-     * Add the contact forces at displacement @p u to @p internal_force, and
-     * (through @p constraints, like a cell) their negative to @p rhs if
+     * Add the contact forces at displacement @p u (distributed: with every
+     * surface DoF as a ghost) to @p internal_force, and (through
+     * @p constraints, like a cell) their negative to @p rhs if
      * @p with_residual and their Jacobian to @p tangent if @p with_tangent.
+     * Each rank adds the points of its own cells (the vectors and the matrix
+     * are compressed by the caller); the summary is over all ranks.
      */
+    template <class MatrixType, class VectorType>
     ContactSummary<dim>
-    assemble(const dealii::Vector<double>            &u,
+    assemble(const VectorType                        &u,
              const dealii::AffineConstraints<double> &constraints,
              const bool                               with_tangent,
              const bool                               with_residual,
-             dealii::SparseMatrix<double>            &tangent,
-             dealii::Vector<double>                  &rhs,
-             dealii::Vector<double>                  &internal_force) const;
+             MatrixType                              &tangent,
+             VectorType                              &rhs,
+             VectorType                              &internal_force) const;
+
+    /** Every DoF of both surfaces: the ghosts a rank needs. */
+    dealii::IndexSet
+    surface_dof_set() const;
 
   private:
     /** A quadrature point of either surface. */
@@ -134,6 +146,8 @@ namespace Suture
     std::vector<Face>         faces;
     /** every DoF of both surfaces */
     std::vector<dealii::types::global_dof_index> surface_dofs;
+    dealii::types::global_dof_index              n_dofs;
+    MPI_Comm                                     comm;
   };
 } // namespace Suture
 

@@ -52,7 +52,9 @@ namespace Suture
 
   /**
    * Support points of the DoFs and the nodes on the two flanks, for
-   * geometric checks of the deformed state.
+   * geometric checks of the deformed state.  Every rank holds every node
+   * (gathered at construction, a collective call), so the checks take the
+   * whole displacement vector on every rank.
    */
   template <int dim>
   class NodalGeometry

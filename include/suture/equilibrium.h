@@ -65,7 +65,7 @@ namespace Suture
    * The system of one mesh.  With DistributedAlgebra the DoF handler lives
    * on a parallel::distributed::Triangulation: each rank assembles its
    * locally owned cells, the state summary is reduced over the ranks, and
-   * the vectors and the matrix are Trilinos' (contact is serial only).
+   * the vectors and the matrix are Trilinos'.
    */
   template <int dim, class LA = SerialAlgebra>
   class EquilibriumSystem

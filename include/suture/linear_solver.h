@@ -77,7 +77,8 @@ namespace Suture
     void
     configure(const Parameters::LinearSolver &parameters,
               const dealii::Mapping<dim>     &mapping,
-              const dealii::DoFHandler<dim>  &dof_handler);
+              const dealii::DoFHandler<dim>  &dof_handler,
+              const bool                      trilinos = false);
 
     /**
      * Solve K x = b (x is overwritten), iteratively to @p relative_tolerance
@@ -158,7 +159,7 @@ namespace Suture
     std::vector<dealii::Vector<double>> modes;
     /** the DoFs the modes' entries belong to (this rank's) */
     dealii::IndexSet owned;
-    /** configured on a distributed mesh */
+    /** configured for Trilinos' matrices (direct: Amesos KLU) */
     bool                        distributed_mesh = false;
     dealii::SparseDirectUMFPACK direct;
     /** the ML hierarchy and the matrix it was built on (Trilinos types) */

@@ -92,11 +92,13 @@ namespace Suture
   class PressureField
   {
   public:
+    /** From @p u (distributed: with ghosts), on this rank's cells. */
+    template <class VectorType>
     PressureField(const DilatationProjection<dim> &projection,
                   const dealii::Mapping<dim>      &mapping,
                   const dealii::DoFHandler<dim>   &dof_handler,
                   const dealii::Quadrature<dim>   &quadrature,
-                  const dealii::Vector<double>    &u);
+                  const VectorType                &u);
 
     /** p~ [Pa] (the Cauchy mean stress of the volumetric part) */
     double

@@ -20,15 +20,25 @@
  */
 namespace Suture
 {
+  /** Whether this MPI rank writes the files every rank could (rank 0). */
+  bool
+  writing_rank();
+
+  /** @p path on the writing rank, /dev/null on the others: the file a
+   * report of every rank is written to. */
+  std::string
+  rank_file(const std::string &path);
+
   /**
-   * Create (if needed) the run folder and check that it is writable.
-   * Throws InputError naming the Output entries when it is not.
+   * Create (if needed) the run folder and check that it is writable, on
+   * rank 0; collective.  Throws InputError naming the Output entries, on
+   * every rank, when it is not.
    */
   void
   prepare_run_directory(const std::string &directory);
 
-  /** Write the complete resolved parameter set to @p directory/parameters.prm.
-   */
+  /** Write the complete resolved parameter set to @p directory/parameters.prm
+   * (rank 0). */
   void
   write_resolved_parameters(const dealii::ParameterHandler &prm,
                             const std::string              &directory);

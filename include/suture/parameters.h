@@ -78,21 +78,9 @@ namespace Suture
       gmsh
     };
 
-    /** Where the mesh lives. */
-    enum class TriangulationKind
-    {
-      /** distributed when the program runs on more than one MPI rank */
-      automatic,
-      /** one process holds the whole mesh (every feature) */
-      serial,
-      /** parallel::distributed::Triangulation (p4est) over the ranks */
-      distributed
-    };
-
     /** Mesh of the V-wound: structured mapped blocks or a gmsh .geo file. */
     struct Mesh
     {
-      TriangulationKind triangulation = TriangulationKind::automatic;
       MeshGenerator     generator;
       unsigned int      elements_along_flank;
       unsigned int      elements_below_apex;
@@ -356,8 +344,20 @@ namespace Suture
     };
 
     /** The linear solves of the equilibrium iterations. */
+    /** Whose vectors and matrices the linear algebra uses. */
+    enum class BackEnd
+    {
+      /** deal.II's on one MPI rank, Trilinos' on more */
+      automatic,
+      /** deal.II's sparse matrices (UMFPACK direct solves): one rank */
+      dealii,
+      /** Trilinos' distributed ones (Amesos KLU direct solves) */
+      trilinos
+    };
+
     struct LinearSolver
     {
+      BackEnd          back_end     = BackEnd::automatic;
       LinearSolverType type         = LinearSolverType::automatic;
       unsigned int     direct_limit = 150000;
       /** hand ML the rotations too, not only the translations */

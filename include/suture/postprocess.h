@@ -68,13 +68,13 @@ namespace Suture
    * none.  Inverted points (det F <= 0) are skipped.  @p pressure: the
    * mixed formulation's pressure (nullptr: none).
    */
-  template <int dim>
+  template <int dim, class VectorType>
   double
   max_first_principal_stress(const dealii::Mapping<dim>            &mapping,
                              const dealii::DoFHandler<dim>         &dof_handler,
                              const dealii::Quadrature<dim>         &quadrature,
                              const Material<dim>                   &material,
-                             const dealii::Vector<double>          &u,
+                             const VectorType                      &u,
                              const std::vector<dealii::Point<dim>> &excluded,
                              const double                           radius,
                              const PressureField<dim> *pressure = nullptr);

@@ -2,13 +2,14 @@
 #define suture_solid_h
 
 #include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/index_set.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/mapping_q1.h>
-#include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
@@ -16,6 +17,7 @@
 #include <suture/diagnostics.h>
 #include <suture/equilibrium.h>
 #include <suture/geometry.h>
+#include <suture/linear_algebra.h>
 #include <suture/material.h>
 #include <suture/mixed.h>
 #include <suture/newton.h>
@@ -71,15 +73,30 @@ namespace Suture
   };
 
   /**
+   * Whether the run of @p parameters uses Trilinos' distributed vectors and
+   * matrices ('Linear solver/Back end'; 'auto': on more than one MPI rank)
+   * rather than deal.II's own (one rank).  Throws InputError when deal.II's
+   * are asked of more than one rank.
+   */
+  bool
+  use_trilinos(const Parameters::AllParameters &parameters);
+
+  /**
    * The tissue section being sutured: mesh, finite element space, supports
    * and stitch constraints, the load sequence, the equilibrium iterations
    * of every increment and what each converged increment writes.  Shaped
-   * after step-44: public run() only.
+   * after step-44 (public run() only) and step-40 (one driver on 1..N MPI
+   * ranks): the mesh is always p4est's parallel::distributed::Triangulation,
+   * each rank assembling its own cells.  @p LA is the linear-algebra back
+   * end (linear_algebra.h): deal.II's vectors and matrices on one rank
+   * (UMFPACK), Trilinos' on any number.
    */
-  template <int dim>
+  template <int dim, class LA = SerialAlgebra>
   class Solid
   {
   public:
+    using VectorType = typename LA::Vector;
+
     /**
      * @p prm holds the parsed file, written as the run's resolved
      * parameters.
@@ -90,7 +107,7 @@ namespace Suture
     /**
      * Tie the stitches increment by increment and write every converged
      * increment.  Throws SolveFailure (after writing all converged
-     * increments) when an increment cannot be solved.
+     * increments; on every rank) when an increment cannot be solved.
      */
     void
     run();
@@ -132,17 +149,35 @@ namespace Suture
     max_strain() const;
 
   private:
+    /** The coarse mesh on every rank, refined by p4est; the stitch sites
+     * located on it. */
     void
     make_grid();
+    /** DoFs, constraints, tie lines, the equilibrium system and the linear
+     * solver of the current mesh. */
     void
     setup_system();
+    /**
+     * The DoFs this rank reads: its locally relevant ones, both ends of
+     * every tie, the hanging-node lines of tie partners that other ranks
+     * own (and what they hang from), every DoF of the contact surfaces.
+     * Returns those remote hanging-node lines.
+     */
+    std::map<dealii::types::global_dof_index,
+             std::vector<std::pair<dealii::types::global_dof_index, double>>>
+    make_relevant_dofs();
+    /** hanging nodes (with @p remote lines) and supports */
     void
-    make_constraints();
+    make_constraints(
+      const std::map<
+        dealii::types::global_dof_index,
+        std::vector<std::pair<dealii::types::global_dof_index, double>>>
+        &remote);
     /**
      * The constraints of the step from load @p t_a to @p t_b: @p step with
      * the stitch gap increments as inhomogeneities (for the first solve),
      * @p correction homogeneous (for the Newton corrections).  Records the
-     * insertion offset of every stitch inserted in this step.
+     * insertion offset (and state) of every stitch inserted in this step.
      */
     void
     make_step_constraints(const double                       t_a,
@@ -174,15 +209,39 @@ namespace Suture
     advance(const unsigned int increment, const double t_a, const double t_b);
     /**
      * Estimate, mark and refine (and coarsen) the mesh at load @p t,
-     * transfer the displacement and the stitches' insertion states, and
-     * re-equilibrate on the new mesh.
+     * transfer the displacement and the stitches' insertion states (p4est's
+     * SolutionTransfer), and re-equilibrate on the new mesh.
      */
     void
     refine_mesh(const double t);
-    /** The internal force with the hanging nodes' share moved to their
-     * parents: its entries at supports and ties are the reactions. */
-    dealii::Vector<double>
+    /**
+     * The fields a mesh change or a checkpoint carries, ghosted: the
+     * displacement, then the insertion state of each stitch of @p sites
+     * (set to the inserted ones, ascending).
+     */
+    std::vector<VectorType>
+    carried_fields(std::vector<unsigned int> &sites);
+    /**
+     * Take carried @p fields (in carried_fields() order for the stitches
+     * @p sites) as the state on this mesh; each tie's insertion offset is
+     * recomputed from its stitch's state (a new mesh or partition has
+     * other tie lines).
+     */
+    void
+    take_carried_fields(std::vector<VectorType>         &fields,
+                        const std::vector<unsigned int> &sites);
+    /** The internal force with each hanging node's share moved to the DoFs
+     * it hangs from (AffineConstraints::condense), with ghosts: its entries
+     * at supports and ties are the reactions. */
+    VectorType
     condensed_force() const;
+    /** The solution with the relevant DoFs readable. */
+    const VectorType &
+    ghosted_solution();
+    /** The solution, every entry on every rank (collective), for the
+     * nodal diagnostics. */
+    const dealii::Vector<double> &
+    localized_solution();
     /**
      * Why a failed step likely failed, when the evidence points at the
      * material (St. Venant-Kirchhoff below a stretch of 0.7), else empty.
@@ -198,6 +257,9 @@ namespace Suture
     /** The sites the sequence ties, ascending. */
     std::vector<unsigned int>
     tied_sites() const;
+    /** Whether this is MPI rank 0 (which writes the table and archives). */
+    bool
+    root() const;
     void
     record_sample(const double t, const unsigned int cycle);
     void
@@ -205,26 +267,32 @@ namespace Suture
     /** <run folder>/checkpoint */
     std::string
     checkpoint_file() const;
-    /** The parameter listing a checkpoint must match to be resumed. */
-    std::string
-    resolved_parameters() const;
     /**
-     * Write the state after @p increment to checkpoint_file() (source/
-     * checkpoint.cc), replacing the previous checkpoint atomically.
+     * The converged state after @p increment: the mesh with the
+     * displacement and the insertion states (triangulation.save(), p4est's
+     * SolutionTransfer; any number of ranks can read it) and, from rank 0,
+     * an archive with the parameters, the table and the series
+     * (source/checkpoint.cc).  The archive is renamed into place last and
+     * names its mesh files: a run killed at any moment leaves a complete
+     * checkpoint.
      */
     void
     write_checkpoint(const unsigned int increment);
     /**
-     * Restore the state and the table rows of the checkpoint, and return
-     * its increment and (in @p records) its VTU series; nothing is written.
-     * InputError when there is none, or it belongs to other parameters.
+     * Build the mesh and the state of the checkpoint (InputError when there
+     * is none, it is not this run's, or the parameters differ); the
+     * checkpointed @p records of the series.  Returns its increment.
      */
     unsigned int
     read_checkpoint(std::vector<std::pair<double, std::string>> &records);
     void
     print_progress(const unsigned int increment) const;
     void
-    print_summary() const;
+    print_summary();
+    /** What the model leaves out, said by the run itself (warnings that
+     * reach the user whatever the verbosity). */
+    void
+    print_model_warnings(const std::vector<unsigned int> &pushing);
     /**
      * Solve the whole sequence again from u = 0 on the current mesh and
      * print how far the current state lies from that fresh solve.
@@ -234,10 +302,13 @@ namespace Suture
 
     const Parameters::AllParameters &parameters;
     const dealii::ParameterHandler  &prm;
+    const MPI_Comm                   comm;
     const bool                       test_mode;
 
     dealii::ConditionalOStream pcout;
     dealii::ConditionalOStream vout;
+    /** the warnings: on rank 0 whatever the verbosity */
+    dealii::ConditionalOStream wout;
     dealii::TimerOutput        timer;
     dealii::Timer              wall_clock;
 
@@ -245,20 +316,25 @@ namespace Suture
     const LoadSequence             load;
     std::unique_ptr<Material<dim>> material;
 
-    dealii::Triangulation<dim>   triangulation;
-    const dealii::MappingQ1<dim> mapping;
-    const dealii::FESystem<dim>  fe;
-    dealii::DoFHandler<dim>      dof_handler;
-    const dealii::QGauss<dim>    quadrature;
+    dealii::parallel::distributed::Triangulation<dim> triangulation;
+    const dealii::MappingQ1<dim>                      mapping;
+    const dealii::FESystem<dim>                       fe;
+    dealii::DoFHandler<dim>                           dof_handler;
+    const dealii::QGauss<dim>                         quadrature;
     /** 'Geometry/Domain = left_half': the mirrored half is modelled */
     const bool half_domain;
-    /** hanging nodes and supports, not closed (the stitches are added) */
-    dealii::AffineConstraints<double> base_constraints;
-    /** the hanging nodes alone (closed), to condense forces */
-    dealii::AffineConstraints<double> hanging_constraints;
-    /** the supports alone, for their reactions */
-    dealii::AffineConstraints<double> support_constraints;
-    dealii::Vector<double>            solution;
+    /** this rank's DoFs; and those it reads, every tied DoF among them */
+    dealii::IndexSet owned, relevant;
+    /** the hanging nodes (closed; with the lines of hanging stitch partners
+     * that other ranks own) */
+    dealii::AffineConstraints<double> hanging;
+    /** the supports alone (closed), whose forces are the reactions */
+    dealii::AffineConstraints<double> supports;
+    /** hanging nodes and supports: open (the stitches are added per step)
+     * and closed */
+    dealii::AffineConstraints<double> base, closed_base;
+    VectorType                        solution, ghosted;
+    dealii::Vector<double>            localized;
     std::vector<StitchSite>           sites;
     std::vector<TieLine>              ties;
     std::vector<bool>                 reaction_dofs;
@@ -269,10 +345,10 @@ namespace Suture
     std::unique_ptr<DilatationProjection<dim>> mixed;
     /** its forces act (from the start with 'on', from the first crossing
      * with 'auto') */
-    bool                                    contact_active = false;
-    std::unique_ptr<EquilibriumSystem<dim>> system;
-    LinearSolver                            linear_solver;
-    std::unique_ptr<NodalGeometry<dim>>     nodes;
+    bool                                        contact_active = false;
+    std::unique_ptr<EquilibriumSystem<dim, LA>> system;
+    LinearSolver                                linear_solver;
+    std::unique_ptr<NodalGeometry<dim>>         nodes;
 
     /** of the increment being solved: its sub-steps and their reports */
     unsigned int increment_iterations = 0;
@@ -284,9 +360,10 @@ namespace Suture
     double       assembly_time = 0, solve_time = 0;
     unsigned int assemblies = 0;
 
-    /** the displacement when each stitch was inserted (adaptivity) */
-    std::map<unsigned int, dealii::Vector<double>> insertion_states;
-    RunHistory                                     run_history;
+    /** the displacement when each stitch was inserted, to recompute its
+     * insertion offset on a refined mesh or another partition */
+    std::map<unsigned int, VectorType> insertion_states;
+    RunHistory                         run_history;
     /** of a study: where to sample, and the samples */
     bool                          sampling = false;
     std::vector<double>           sample_surface_x;
@@ -296,6 +373,39 @@ namespace Suture
     std::unique_ptr<OutputSeries> series;
     std::unique_ptr<RunTable>     table;
   };
+
+  /**
+   * Call @p action with the Solid of @p parameters' dimension and back end
+   * (use_trilinos()), constructed from @p parameters and @p prm.
+   */
+  template <class Action>
+  void
+  with_solid(const Parameters::AllParameters &parameters,
+             const dealii::ParameterHandler  &prm,
+             const Action                    &action)
+  {
+    const bool trilinos = use_trilinos(parameters);
+    if (parameters.geometry.dimension == 2 && !trilinos)
+      {
+        Solid<2, SerialAlgebra> solid(parameters, prm);
+        action(solid);
+      }
+    else if (parameters.geometry.dimension == 2)
+      {
+        Solid<2, DistributedAlgebra> solid(parameters, prm);
+        action(solid);
+      }
+    else if (!trilinos)
+      {
+        Solid<3, SerialAlgebra> solid(parameters, prm);
+        action(solid);
+      }
+    else
+      {
+        Solid<3, DistributedAlgebra> solid(parameters, prm);
+        action(solid);
+      }
+  }
 } // namespace Suture
 
 #endif

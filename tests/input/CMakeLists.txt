@@ -10,9 +10,6 @@ function(suture_input_test name prm)
     COMMAND bash ${_drv} $<TARGET_FILE:suture> ${_work}/${name} ${prm} ${ARGN})
 endfunction()
 
-suture_input_test(distributed_contact ${_dir}/distributed_contact.prm
-  "Mesh/Triangulation" "distributed" "'Contact/Mode' is not off"
-  "without contact")
 suture_input_test(unknown_entry ${_dir}/unknown_entry.prm
   "unknown_entry.prm" "Poisson ratio" "was declared")
 suture_input_test(out_of_range ${_dir}/out_of_range.prm
@@ -75,8 +72,6 @@ suture_input_test(malformed_geo ${_dir}/malformed_geo.prm
 suture_input_test(restart_without_checkpoint --restart
   ${_dir}/restart_without_checkpoint.prm
   "--restart" "there is no checkpoint" "Output/Checkpoint every")
-suture_input_test(checkpoint_adaptive ${_dir}/checkpoint_adaptive.prm
-  "Output/Checkpoint every" "= 3" "needs 'Adaptivity/Refinement = none' (its checkpoints")
 suture_input_test(contact_incremental ${_dir}/contact_incremental.prm
   "Contact/Mode" "= on" "Solution mode = newton")
 suture_input_test(contact_half_domain ${_dir}/contact_half_domain.prm

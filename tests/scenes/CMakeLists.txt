@@ -3,6 +3,13 @@
 ## derivation is written in the .prm.  The run's table is then checked by
 ## check_run.py (equilibrium, ties, symmetry, convergence rate) and two
 ## load paths are compared by compare_runs.py.
+##
+## A scene with a NAME.mpirun=2.output runs on 2 MPI ranks too (deal.II's
+## convention): its stdout in test mode does not depend on the rank count,
+## so that file is the 1-rank .output, and compare_runs.py checks the two
+## tables to solver tolerance.
+# OpenMPI refuses root (CI) and more ranks than cores without these
+set(DEAL_II_MPIEXEC_PREFLAGS --allow-run-as-root --oversubscribe)
 deal_ii_pickup_tests()
 
 find_program(SUTURE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -13,11 +13,9 @@ stitches) refined between increments (stitch-weighted Kelly, fraction 0.2,
     to 1e-7 (Newton converges to 1e-10 of the reactions).
   - Both balance (supports and ties to 1e-10, with hanging nodes' forces
     condensed onto their parents), close their gaps and keep det F > 0.
-  - The serial mesh refines the same scene by the same indicator, but
-    without p4est's 2:1 balance and with its own fixed-fraction threshold,
-    so its mesh differs; its stitch tensions must still lie within 1% of the
-    largest tension (measured 0.62%) and its energy within 0.5% (measured
-    0.25%): the two adaptive meshes resolve the same solution.
+  - deal.II's matrices (UMFPACK) on 1 rank and Trilinos' on 1 rank refine
+    alike and agree to 1e-7 too: the back end changes nothing but the
+    round-off.
   - Killed (SIGKILL to both ranks) after 5 table rows and resumed with
     --restart on 2 ranks, the run repeats the uninterrupted one exactly: the
     table line by line, the .pvd, every .pvtu, and in every .vtu piece
@@ -59,8 +57,8 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
 
 
-def scene(base, name, triangulation, checkpoints, mode, levels):
-    text = base.format(triangulation=triangulation, solver="direct",
+def scene(base, name, back_end, checkpoints, mode, levels):
+    text = base.format(back_end=back_end, solver="direct",
                        name=name, vtu="true")
     text = text.replace("  set Write VTU",
                         f"  set Checkpoint every = {checkpoints}\n"
@@ -136,16 +134,16 @@ def main():
     quantities = tensions + ["energy", "corner_ux", "corner_uy",
                              "displacement_norm"]
 
-    # ---- 2D adaptive: partition independence, balance, the serial mesh
+    # ---- 2D adaptive: partition and back-end independence, balance
     two, rows, _ = run(exe, mpiexec, work, "two",
-                       scene(SCENE_2D, "two", "distributed", 2,
+                       scene(SCENE_2D, "two", "trilinos", 2,
                              "between_increments", 2), 2)
     one, _, _ = run(exe, mpiexec, work, "one",
-                    scene(SCENE_2D, "one", "distributed", 0,
+                    scene(SCENE_2D, "one", "deal.II", 0,
                           "between_increments", 2), 1)
-    serial, _, _ = run(exe, mpiexec, work, "serial",
-                       scene(SCENE_2D, "serial", "serial", 0,
-                             "between_increments", 2), 0)
+    one_trilinos, _, _ = run(exe, mpiexec, work, "one_trilinos",
+                             scene(SCENE_2D, "one_trilinos", "trilinos", 0,
+                                   "between_increments", 2), 0)
     check(rows == 8, f"8 table rows ({rows})")
     check(two["cells"][-1] > two["cells"][0] and
           all(two["cells"][1:] >= two["cells"][:-1]),
@@ -154,21 +152,19 @@ def main():
     check(list(one["dofs"]) == list(two["dofs"]) and
           list(one["cells"]) == list(two["cells"]),
           "1 and 2 ranks refine alike (cells and DoFs after every increment)")
-    compare(one, two, "2D adaptive, 2 ranks vs 1", quantities)
+    check(list(one_trilinos["dofs"]) == list(one["dofs"]) and
+          list(one_trilinos["cells"]) == list(one["cells"]),
+          "both back ends on 1 rank refine alike")
+    compare(one, two, "2D adaptive, 2 ranks (Trilinos) vs 1 (deal.II)",
+            quantities)
+    compare(one, one_trilinos, "2D adaptive, 1 rank: Trilinos vs deal.II",
+            quantities)
     balanced(two, "2D adaptive, 2 ranks")
     balanced(one, "2D adaptive, 1 rank")
-    largest = max(abs(serial[c][-1]) for c in tensions)
-    spread = max(abs(serial[c][-1] - two[c][-1]) for c in tensions) / largest
-    check(spread <= 0.01, "serial and p4est adaptive meshes: tensions within "
-          f"1% of the largest ({100 * spread:.2f}%; "
-          f"{int(serial['dofs'][-1])} vs {int(two['dofs'][-1])} DoFs)")
-    de = abs(serial["energy"][-1] / two["energy"][-1] - 1)
-    check(de <= 0.005, f"serial and p4est adaptive meshes: energy within "
-          f"0.5% ({100 * de:.2f}%)")
 
     # ---- kill the 2-rank run after 5 rows and resume it
     name = "killed"
-    text = scene(SCENE_2D, name, "distributed", 2, "between_increments", 2)
+    text = scene(SCENE_2D, name, "trilinos", 2, "between_increments", 2)
     prm = os.path.join(work, name + ".prm")
     with open(prm, "w") as f:
         f.write(text)
@@ -240,10 +236,10 @@ def main():
     three = [f"tension_{k}" for k in range(1, 4)] + [
         "energy", "corner_ux", "corner_uy", "displacement_norm"]
     two3, _, _ = run(exe, mpiexec, work, "two_3d",
-                     scene(SCENE_3D, "two_3d", "distributed", 0,
+                     scene(SCENE_3D, "two_3d", "trilinos", 0,
                            "final_state", 1), 2)
     one3, _, _ = run(exe, mpiexec, work, "one_3d",
-                     scene(SCENE_3D, "one_3d", "distributed", 0,
+                     scene(SCENE_3D, "one_3d", "deal.II", 0,
                            "final_state", 1), 1)
     check(two3["cells"][-1] > two3["cells"][0] and
           list(one3["cells"]) == list(two3["cells"]) and

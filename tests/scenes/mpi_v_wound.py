@@ -1,13 +1,13 @@
 #!/usr/bin/python3
-"""The distributed mesh against the serial one, on 1 and 2 MPI ranks.
+"""One rank against two: the back ends and partitions agree.
 
   mpi_v_wound.py <suture executable> <mpiexec> <work folder>
 
 2D: the V-wound (Q2, neo-Hookean, bite 0.5 mm, the lowest 7 stitches
-tied one after the other) is run on the serial mesh with UMFPACK, and on
-the p4est mesh with 1 and 2 ranks (AMG-CG) and 2 ranks (Amesos KLU).
-3D: the interrupted-suture scene of scenes/v_wound_3d_sutures, serial and on
-2 ranks.  Newton converges every run to residuals of 1e-10 of the
+tied one after the other) is run on one rank with deal.II's matrices and
+UMFPACK, and with Trilinos' on 1 and 2 ranks (AMG-CG) and 2 ranks (Amesos
+KLU).  3D: the interrupted-suture scene of scenes/v_wound_3d_sutures, on one
+rank (deal.II) and on 2 ranks (Trilinos).  Newton converges every run to residuals of 1e-10 of the
 reactions, so the stitch tensions, the energy and the displacements of all
 runs agree to 1e-7 whatever the partition and the solver.  The 2-rank runs
 must also balance (supports and ties to 1e-10), close their stitches, write
@@ -29,7 +29,6 @@ subsection Mesh
   set Elements below apex        = 4
   set Elements along half-length = 12
   set Grading toward wound       = 4
-  set Triangulation              = {triangulation}
 end
 subsection Finite element
   set Polynomial degree = 2
@@ -48,6 +47,7 @@ subsection Solver
   set Update tolerance            = 1e-10
 end
 subsection Linear solver
+  set Back end         = {back_end}
   set Type             = {solver}
   set Krylov tolerance = 1e-11
 end
@@ -55,6 +55,7 @@ subsection Output
   set Directory = runs
   set Run name  = {name}
   set Test mode = true
+  set Verbosity = verbose
   set Write VTU = {vtu}
 end
 """
@@ -69,7 +70,6 @@ subsection Mesh
   set Elements below apex         = 2
   set Elements along half-length  = 6
   set Elements along wound length = 6
-  set Triangulation               = {triangulation}
 end
 subsection Finite element
   set Polynomial degree = 1
@@ -88,6 +88,7 @@ subsection Solver
   set Update tolerance            = 1e-10
 end
 subsection Linear solver
+  set Back end         = {back_end}
   set Type             = {solver}
   set Krylov tolerance = 1e-11
 end
@@ -95,6 +96,7 @@ subsection Output
   set Directory = runs
   set Run name  = {name}
   set Test mode = true
+  set Verbosity = verbose
   set Write VTU = {vtu}
 end
 """
@@ -108,10 +110,10 @@ def check(ok, what):
         failed.append(what)
 
 
-def run(exe, mpiexec, work, scene, name, ranks, triangulation, solver, vtu):
+def run(exe, mpiexec, work, scene, name, ranks, back_end, solver, vtu):
     prm = os.path.join(work, name + ".prm")
     with open(prm, "w") as f:
-        f.write(scene.format(triangulation=triangulation, solver=solver,
+        f.write(scene.format(back_end=back_end, solver=solver,
                              name=name, vtu=vtu))
     command = [exe, prm]
     if ranks > 0:
@@ -141,13 +143,13 @@ def main():
                              "displacement_norm"]
 
     serial, rows, _ = run(exe, mpiexec, work, SCENE_2D, "serial", 0,
-                          "serial", "direct", "false")
+                          "deal.II", "direct", "false")
     one, _, _ = run(exe, mpiexec, work, SCENE_2D, "one_rank", 1,
-                    "distributed", "amg_cg", "false")
+                    "trilinos", "amg_cg", "false")
     two, two_rows, out = run(exe, mpiexec, work, SCENE_2D, "two_ranks", 2,
-                             "distributed", "amg_cg", "true")
+                             "trilinos", "amg_cg", "true")
     klu, _, _ = run(exe, mpiexec, work, SCENE_2D, "two_ranks_klu", 2,
-                    "distributed", "direct", "false")
+                    "trilinos", "direct", "false")
     compare(serial, one, "2D, 1 rank vs serial", quantities)
     compare(serial, two, "2D, 2 ranks vs serial", quantities)
     compare(serial, klu, "2D, 2 ranks (KLU) vs serial", quantities)
@@ -161,7 +163,8 @@ def main():
     check(min(two["min_det_F"]) > 0, "2 ranks: det F > 0")
     check(two["tension_1"][-1] < 0, "2 ranks: the lowest stitch pushes")
     check("every CG solve converged" in out, "2 ranks: no CG solve failed")
-    across = re.search(r"\((\d+) with partners on another rank\)", out)
+    across = re.search(r"ties across ranks: (\d+) with partners on another "
+                       r"rank", out)
     check(across is not None and int(across.group(1)) > 0,
           "2 ranks: stitches tie DoFs of different ranks "
           f"({across.group(1) if across else '?'} lines)")
@@ -182,14 +185,32 @@ def main():
     check(pvd.count(".pvtu") == 8, "the .pvd lists the 8 .pvtu records")
 
     serial3, _, _ = run(exe, mpiexec, work, SCENE_3D, "serial_3d", 0,
-                        "serial", "direct", "false")
+                        "deal.II", "direct", "false")
     two3, _, _ = run(exe, mpiexec, work, SCENE_3D, "two_ranks_3d", 2,
-                     "distributed", "amg_cg", "false")
+                     "trilinos", "amg_cg", "false")
     compare(serial3, two3, "3D, 2 ranks vs serial",
             ["tension_1", "tension_2", "tension_3", "energy", "corner_ux",
              "corner_uy", "displacement_norm"])
     check(max(two3["support_balance"]) <= 1e-10 and
           max(two3["tie_balance"]) <= 1e-10, "3D, 2 ranks: balance")
+
+    # deal.II's matrices live on one process: asked of two ranks, every
+    # rank refuses the file (exit 2) and names the entry
+    prm = os.path.join(work, "dealii_two.prm")
+    with open(prm, "w") as f:
+        f.write(SCENE_2D.format(back_end="deal.II", solver="direct",
+                                name="dealii_two", vtu="false"))
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    refused = subprocess.run([mpiexec, "-n", "2", exe, prm], cwd=work,
+                             env=env, capture_output=True, text=True,
+                             timeout=120)
+    check(refused.returncode == 2 and
+          "'Linear solver/Back end' = deal.II" in refused.stderr and
+          not os.path.isdir(os.path.join(work, "runs", "dealii_two")),
+          "deal.II's back end on 2 ranks is refused (exit "
+          f"{refused.returncode}), nothing written")
 
     if failed:
         sys.exit(f"{len(failed)} checks failed")

@@ -1,3 +1,4 @@
+#include <deal.II/base/mpi.h>
 // The contact patch test for ContactPair (source/contact.cc): two blocks,
 // [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9 above, so that
 // they are separate bodies), pressed together frictionlessly, neo-Hookean,
@@ -249,8 +250,10 @@ namespace
 } // namespace
 
 int
-main()
+main(int argc, char **argv)
 {
+  // the contact pair gathers its faces over the mesh's ranks
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   for (const unsigned int degree : {1u, 2u})
     for (const unsigned int upper_cells : {3u, 5u})
       patch_test(degree, upper_cells);

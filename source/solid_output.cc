@@ -1,0 +1,523 @@
+// What a converged state of the Solid writes and says: the VTU record and
+// the table row of every increment, the progress line, the end-of-run
+// summary with the model's own warnings, the samples of a study and the
+// fresh-solve comparison of an adaptive run.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <suture/postprocess.h>
+#include <suture/solid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /**
+     * The displacement at the reference point @p p, evaluated by the rank
+     * that owns a cell around it and shared with all (collective).
+     */
+    template <int dim, class VectorType>
+    Vector<double>
+    point_displacement(const Mapping<dim>    &mapping,
+                       const DoFHandler<dim> &dof_handler,
+                       const VectorType      &u,
+                       const Point<dim>      &p)
+    {
+      std::vector<double> mine;
+      try
+        {
+          const auto found =
+            GridTools::find_active_cell_around_point(mapping, dof_handler, p);
+          if (found.first->is_locally_owned())
+            {
+              const Quadrature<dim> at(
+                GeometryInfo<dim>::project_to_unit_cell(found.second));
+              FEValues<dim>       fe_values(mapping,
+                                      dof_handler.get_fe(),
+                                      at,
+                                      update_values);
+              std::vector<Vector<double>> value(1, Vector<double>(dim));
+              fe_values.reinit(found.first);
+              fe_values.get_function_values(u, value);
+              mine.assign(value[0].begin(), value[0].end());
+            }
+        }
+      catch (const std::exception &)
+        {
+          // not on this rank's part of the mesh
+        }
+      for (const auto &theirs :
+           Utilities::MPI::all_gather(dof_handler.get_communicator(), mine))
+        if (!theirs.empty())
+          return Vector<double>(theirs.begin(), theirs.end());
+      AssertThrow(false, ExcMessage("a sample point lies off the mesh"));
+      return {};
+    }
+  } // namespace
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::output_results(const unsigned int increment)
+  {
+    TimerOutput::Scope t(timer, "output");
+    const VectorType  &u = ghosted_solution();
+    if (parameters.output.write_vtu)
+      {
+        std::unique_ptr<PressureField<dim>> pressure;
+        if (mixed)
+          pressure = std::make_unique<PressureField<dim>>(
+            *mixed, mapping, dof_handler, quadrature, u);
+        const StressPostprocessor<dim> stress(*material, pressure.get());
+        series->write(dof_handler,
+                      u,
+                      {&stress},
+                      increment,
+                      load.time(increment),
+                      parameters.finite_element.polynomial_degree);
+      }
+    const double                    t_now   = load.time(increment);
+    const std::vector<unsigned int> by_site = tied_sites();
+    // forces at hanging nodes belong to their parents
+    const VectorType force   = condensed_force();
+    const auto       forces  = stitch_forces<dim>(ties, by_site, force, u);
+    double           max_gap = 0, tie_balance = 0;
+    for (const auto &s : forces)
+      {
+        if (load.progress(s.site, t_now) == 1 &&
+            parameters.stitches.closure_fraction == 1)
+          max_gap = std::max(max_gap, s.gap);
+        // on the half domain the right end is the mirror image of the left
+        Tensor<1, dim> on_right = s.on_right;
+        if (half_domain)
+          {
+            on_right    = s.on_left;
+            on_right[0] = -s.on_left[0];
+          }
+        if (load.progress(s.site, t_now) > 0 && s.on_left.norm() > 0)
+          tie_balance =
+            std::max(tie_balance,
+                     (s.on_left + on_right).norm() / s.on_left.norm());
+      }
+    auto [net, scale] = support_reaction(dof_handler, supports, force);
+    // on the half domain the stitches are external forces on the body
+    if (half_domain)
+      for (const auto &s : forces)
+        {
+          net += s.on_left;
+          scale += s.on_left.norm();
+        }
+    const Vector<double> &all     = localized_solution();
+    const double          overlap = half_domain ?
+                                      nodes->mirror_overlap(all, geometry.centre) :
+                                      nodes->flank_overlap(all);
+    max_overlap                   = std::max(max_overlap, overlap);
+    const Tensor<1, dim> u_corner =
+      nodes->nodal_displacement(all, left_flank_corner());
+
+    const StateSummary &q = last_step.state;
+    table->add("increment", increment);
+    table->add("load", t_now, 6);
+    table->add("ranks", Utilities::MPI::n_mpi_processes(comm));
+    table->add("cells", triangulation.n_global_active_cells());
+    table->add("dofs", dof_handler.n_dofs());
+    table->add("iterations", increment_iterations);
+    table->add("cuts", increment_cuts);
+    table->add("residual", last_step.residual(), 4);
+    table->add("reactions", last_step.reaction_norm, 6);
+    table->add("newton_rate", last_step.rate, 3);
+    table->add("energy", section_energy(), 10);
+    table->add("max_displacement", solution.linfty_norm(), 8);
+    // to round-off, for comparisons of whole states (restart)
+    table->add("displacement_norm", solution.l2_norm(), 16);
+    table->add("min_det_F", increment == 0 ? 1.0 : q.min_det_F, 6);
+    table->add("min_stretch", increment == 0 ? 1.0 : q.min_stretch, 6);
+    table->add("max_strain", q.max_strain, 6);
+    table->add("flank_overlap", overlap, 6);
+    table->add("max_closed_gap", max_gap, 4);
+    table->add("support_balance", scale > 0 ? net.norm() / scale : 0.0, 4);
+    table->add("tie_balance", tie_balance, 4);
+    // imposed exactly on the half domain
+    table->add("symmetry_defect",
+               half_domain ? 0.0 : nodes->symmetry_defect(all, geometry.centre),
+               3);
+    table->add("corner_ux", u_corner[0], 8);
+    table->add("corner_uy", u_corner[1], 8);
+    if (contact != nullptr)
+      {
+        const auto  &f1 = q.contact_on_first, &f2 = q.contact_on_second;
+        const double on_first = std::hypot(f1[0], f1[1], f1[2]);
+        const double mismatch =
+          std::hypot(f1[0] + f2[0], f1[1] + f2[1], f1[2] + f2[2]);
+        table->add("contact_on", contact_active ? 1u : 0u);
+        table->add("contact_points", q.contact_points);
+        table->add("contact_force", on_first, 8);
+        table->add("contact_fx", f1[0], 8);
+        table->add("contact_fy", f1[1], 8);
+        table->add("contact_balance",
+                   on_first > 0 ? mismatch / on_first : 0.0,
+                   4);
+        table->add("max_penetration", q.max_penetration, 6);
+        table->add("relative_penetration", q.max_relative_penetration, 6);
+      }
+    for (const auto &s : forces)
+      table->add("tension_" + std::to_string(s.site), s.tension, 8);
+    std::vector<unsigned int> all_sites;
+    for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+      all_sites.push_back(k);
+    const auto gaps = stitch_forces<dim>(ties, all_sites, force, u);
+    for (const auto &s : gaps)
+      table->add("gap_" + std::to_string(s.site), s.gap, 8);
+    if (root())
+      table->write();
+
+    run_history.sites = by_site;
+    run_history.load.push_back(t_now);
+    run_history.tension.emplace_back();
+    run_history.inserted.emplace_back();
+    for (const auto &s : forces)
+      {
+        run_history.tension.back().push_back(s.tension);
+        run_history.inserted.back().push_back(load.progress(s.site, t_now) > 0);
+      }
+    run_history.gap.emplace_back();
+    for (const auto &s : gaps)
+      run_history.gap.back().push_back(s.gap);
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::print_progress(const unsigned int increment) const
+  {
+    const double elapsed = wall_clock.wall_time();
+    const double eta =
+      increment == 0 ? 0.0 :
+                       elapsed / increment * (load.n_increments() - increment);
+    const bool newton =
+      parameters.solver.mode == Parameters::SolutionMode::newton;
+    pcout << "Increment " << std::setw(3) << increment << " of "
+          << load.n_increments() << "  load " << std::fixed
+          << std::setprecision(3) << load.time(increment) << std::defaultfloat;
+    if (increment > 0)
+      {
+        pcout << (newton ? "  newton " : "  solves ") << increment_iterations;
+        if (increment_cuts > 0)
+          pcout << " (" << increment_cuts << " cuts)";
+        pcout << "  min det F " << std::setprecision(4)
+              << last_step.state.min_det_F;
+        if (!newton)
+          pcout << "  out-of-balance " << std::setprecision(3)
+                << last_step.residual() / last_step.reaction_norm
+                << " of the reactions";
+        pcout << std::defaultfloat << std::setprecision(6);
+      }
+    if (!test_mode)
+      pcout << "  elapsed " << format_duration(elapsed) << "  left "
+            << format_duration(eta);
+    pcout << std::endl;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::print_summary()
+  {
+    const double                    t_end   = load.time(load.n_increments());
+    const std::vector<unsigned int> by_site = tied_sites();
+    const VectorType               &u       = ghosted_solution();
+    const auto  forces = stitch_forces<dim>(ties, by_site, condensed_force(), u);
+    const char *unit   = dim == 2 ? " N/m" : " N";
+    pcout << "Final state (load " << t_end << "):" << std::endl;
+    std::vector<unsigned int> pushing;
+    for (const auto &s : forces)
+      {
+        pcout << "  stitch " << std::setw(2) << s.site << "  tension "
+              << std::setprecision(6) << s.tension << unit << std::endl;
+        if (s.tension < 0)
+          pushing.push_back(s.site);
+      }
+    const Vector<double> &all = localized_solution();
+    const Tensor<1, dim>  corner =
+      nodes->nodal_displacement(all, left_flank_corner());
+    pcout << "  strain energy " << std::setprecision(6) << section_energy()
+          << (dim == 2 ? " J/m" : " J")
+          << (half_domain ? " (of the whole section: twice the half's)" : "")
+          << std::endl
+          << "  top corner of the left flank moved by (" << corner[0] << ", "
+          << corner[1] << ") m" << std::endl
+          << "  min det F " << last_step.state.min_det_F
+          << ", principal stretches " << last_step.state.min_stretch << " .. "
+          << last_step.state.max_stretch << std::endl;
+    const double defect = nodes->symmetry_defect(all, geometry.centre);
+    if (half_domain)
+      pcout << "  mirror symmetry about x = " << geometry.centre
+            << ": imposed (left half modelled)" << std::endl;
+    else if (defect >= 0 &&
+             geometry.left_half_width == geometry.right_half_width)
+      {
+        pcout << "  mirror symmetry about x = " << geometry.centre
+              << ": defect ";
+        if (test_mode)
+          pcout << (defect < 1e-10 ? "below" : "ABOVE") << " 1e-10";
+        else
+          pcout << std::setprecision(2) << std::scientific << defect
+                << std::defaultfloat << std::setprecision(6);
+        pcout << " of max |u|" << std::endl;
+      }
+    if (contact_active)
+      {
+        const auto &f = last_step.state.contact_on_first;
+        const auto &q = last_step.state;
+        pcout << "  contact between the flanks: " << q.contact_points
+              << " points, force on the left flank (" << std::setprecision(6)
+              << f[0] << ", " << f[1] << ") N/m, |F| "
+              << std::hypot(f[0], f[1], f[2]) << " N/m; deepest penetration "
+              << std::setprecision(3) << q.max_penetration * 1e3 << " mm ("
+              << q.max_relative_penetration << " of a face)"
+              << std::setprecision(6) << std::endl;
+      }
+    print_model_warnings(pushing);
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::print_model_warnings(const std::vector<unsigned int> &pushing)
+  {
+    if (max_overlap > 1e-6 * geometry.length && !contact_active)
+      wout << "Warning: the deformed flanks cross each other by up to "
+           << std::setprecision(3) << max_overlap * 1e3
+           << " mm: tissue passes through tissue. 'Contact/Mode = on' (or "
+              "auto) keeps the wound faces apart."
+           << std::setprecision(6) << std::endl;
+    if (!pushing.empty())
+      {
+        wout << (contact_active ? "Note" : "Warning") << ": stitch";
+        for (const unsigned int k : pushing)
+          wout << ' ' << k;
+        if (contact_active)
+          wout << " carr" << (pushing.size() == 1 ? "ies" : "y")
+               << " compression with contact on: its tie lies in the "
+                  "contact zone and, being rigid, takes a share of the "
+                  "contact pressure from the penalty; a suture would go "
+                  "slack there.";
+        else
+          wout << " push" << (pushing.size() == 1 ? "es" : "")
+               << " (negative tension): closing the stitches above rotates "
+                  "each half about the ligament under the apex and presses "
+                  "the lower flanks together, which a suture cannot do; the "
+                  "scene needs contact between the wound faces.";
+        wout << std::endl;
+      }
+    if (parameters.stitches.bite_width == 0 && !load.sequence().empty())
+      wout << "Note: 'Bite width = 0' ties single node pairs; "
+           << (dim == 2 ? "in 2D such a point tie" :
+                          "in 3D such a tie (a point per interrupted suture, "
+                          "a line for a continuous one)")
+           << " has no mesh-converged force (it keeps changing under "
+              "refinement). A bite width > 0 converges."
+           << std::endl;
+    if (material->name() == "st_venant_kirchhoff" &&
+        (last_step.state.min_stretch < 0.8 || last_step.state.max_strain > 0.2))
+      wout << "Warning: St. Venant-Kirchhoff used at principal stretch "
+           << std::setprecision(3) << last_step.state.min_stretch
+           << " / strain " << last_step.state.max_strain
+           << ", beyond its trustworthy range (stretch >= 0.8, strain <= "
+              "0.2): it softens in compression. 'Constitutive law = "
+              "neo_hookean' is the remedy."
+           << std::setprecision(6) << std::endl;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::compare_with_fresh_solve()
+  {
+    const std::vector<unsigned int> by_site     = tied_sites();
+    const VectorType                transferred = solution;
+    const auto                      tensions_of = [&]() {
+      std::vector<double> t;
+      const VectorType   &u = ghosted_solution();
+      for (const auto &f : stitch_forces<dim>(ties, by_site, condensed_force(), u))
+        t.push_back(f.tension);
+      return t;
+    };
+    const auto   transferred_tensions = tensions_of();
+    const double reactions            = last_step.reaction_norm;
+
+    // the same sequence from the undeformed state, on this mesh
+    solution = 0;
+    insertion_states.clear();
+    for (unsigned int i = 1; i <= load.n_increments(); ++i)
+      {
+        increment_iterations = 0;
+        advance(i, load.time(i - 1), load.time(i));
+      }
+    const auto fresh_tensions = tensions_of();
+    // the residual of the transferred state in the fresh solve's system
+    const VectorType fresh = solution;
+    solution               = transferred;
+    AffineConstraints<double> unused, correction;
+    make_step_constraints(load.time(load.n_increments()),
+                          load.time(load.n_increments()),
+                          unused,
+                          correction);
+    system->assemble(solution, correction, false, true);
+    const double residual = system->rhs.l2_norm();
+
+    VectorType difference = fresh;
+    difference -= transferred;
+    const double du = difference.l2_norm() / transferred.l2_norm();
+    double       dt = 0, scale = 0;
+    for (unsigned int j = 0; j < fresh_tensions.size(); ++j)
+      {
+        dt =
+          std::max(dt, std::abs(fresh_tensions[j] - transferred_tensions[j]));
+        scale = std::max(scale, std::abs(fresh_tensions[j]));
+      }
+    const auto shown = [&](const double x, const double bound) {
+      std::ostringstream s;
+      if (test_mode)
+        s << (x < bound ? "below " : "ABOVE ") << bound;
+      else
+        s << std::setprecision(2) << std::scientific << x;
+      return s.str();
+    };
+    pcout << "Fresh solve on the final mesh (" << dof_handler.n_dofs()
+          << " DoFs) against the transferred, re-equilibrated state: "
+          << "displacement differs by " << shown(du, 1e-8)
+          << " (relative), tensions by " << shown(dt / scale, 1e-8)
+          << " of the largest; residual of the transferred state "
+          << shown(residual / reactions, 1e-7) << " of the reactions "
+          << "(fresh solve " << shown(last_step.residual() / reactions, 1e-7)
+          << ")" << std::endl;
+  }
+
+  template <int dim, class LA>
+  const RunHistory &
+  Solid<dim, LA>::history() const
+  {
+    return run_history;
+  }
+
+  double
+  StudySample::quantity(const std::string &name) const
+  {
+    for (const auto &[n, v] : quantities)
+      if (n == name)
+        return v;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::sample_final_states(const std::vector<double> &surface_x,
+                                      const double exclusion_radius)
+  {
+    sampling                = true;
+    sample_surface_x        = surface_x;
+    sample_exclusion_radius = exclusion_radius;
+  }
+
+  template <int dim, class LA>
+  const std::vector<StudySample> &
+  Solid<dim, LA>::samples() const
+  {
+    return study_samples;
+  }
+
+  template <int dim, class LA>
+  double
+  Solid<dim, LA>::max_strain() const
+  {
+    return last_step.state.max_strain;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::record_sample(const double t, const unsigned int cycle)
+  {
+    StudySample s;
+    s.cycle             = cycle;
+    s.cells             = triangulation.n_global_active_cells();
+    s.dofs              = dof_handler.n_dofs();
+    s.newton_iterations = total_iterations + increment_iterations;
+    s.wall_time         = wall_clock.wall_time();
+    s.assembly_time     = assembly_time;
+    s.solve_time        = solve_time;
+    const auto times    = timer.get_summary_data(TimerOutput::total_wall_time);
+    s.output_time       = times.count("output") ? times.at("output") : 0.0;
+
+    const std::vector<unsigned int> by_site     = tied_sites();
+    const VectorType               &u           = ghosted_solution();
+    double                          tension_sum = 0;
+    for (const auto &f :
+         stitch_forces<dim>(ties, by_site, condensed_force(), u))
+      {
+        s.quantities.emplace_back("tension_" + std::to_string(f.site),
+                                  f.tension);
+        tension_sum += f.tension;
+      }
+    s.quantities.emplace_back("tension_sum", tension_sum);
+    s.quantities.emplace_back("energy", section_energy());
+    for (const double x : sample_surface_x)
+      {
+        // a point right of the centre line is the mirror image of one in
+        // the half domain
+        const bool mirror = half_domain && x > geometry.centre;
+        Point<dim> p;
+        p[0] = mirror ? 2 * geometry.centre - x : x;
+        p[1] = geometry.height;
+        if (dim == 3)
+          p[dim - 1] = 0.5 * parameters.geometry.wound_length;
+        Vector<double> up = point_displacement(mapping, dof_handler, u, p);
+        if (mirror)
+          up[0] = -up[0];
+        std::ostringstream name;
+        name << "(" << x << ")";
+        s.quantities.emplace_back("ux" + name.str(), up[0]);
+        s.quantities.emplace_back("uy" + name.str(), up[1]);
+      }
+    std::vector<Point<dim>> singular;
+    Point<dim>              apex;
+    apex[0] = geometry.centre;
+    apex[1] = geometry.height - geometry.depth;
+    singular.push_back(apex);
+    for (const StitchSite &site : sites)
+      if (load.progress(site.k, t) > 0)
+        for (const Point<2> &x : {site.left_position, site.right_position})
+          {
+            Point<dim> q;
+            q[0] = x[0];
+            q[1] = x[1];
+            singular.push_back(q);
+          }
+    std::unique_ptr<PressureField<dim>> pressure;
+    if (mixed)
+      pressure = std::make_unique<PressureField<dim>>(
+        *mixed, mapping, dof_handler, quadrature, u);
+    s.quantities.emplace_back(
+      "max_principal_stress",
+      max_first_principal_stress(mapping,
+                                 dof_handler,
+                                 quadrature,
+                                 *material,
+                                 u,
+                                 singular,
+                                 sample_exclusion_radius,
+                                 pressure.get()));
+    study_samples.push_back(s);
+  }
+
+  template class Solid<2, SerialAlgebra>;
+  template class Solid<3, SerialAlgebra>;
+  template class Solid<2, DistributedAlgebra>;
+  template class Solid<3, DistributedAlgebra>;
+} // namespace Suture
