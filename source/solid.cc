@@ -415,7 +415,22 @@ namespace Suture
   {
     if constexpr (LA::distributed)
       {
-        localized = Vector<double>(solution);
+        // gathered with MPI itself: deal.II's localizing copy of a Trilinos
+        // vector (Vector<double>(solution)) leaves the later Amesos KLU
+        // solves of a 2-rank run failing (error -22)
+        std::vector<double> mine;
+        mine.reserve(owned.n_elements());
+        for (const auto i : owned)
+          mine.push_back(solution(i));
+        const auto indices = Utilities::MPI::all_gather(comm, owned);
+        const auto values  = Utilities::MPI::all_gather(comm, mine);
+        localized.reinit(dof_handler.n_dofs());
+        for (unsigned int r = 0; r < indices.size(); ++r)
+          {
+            unsigned int k = 0;
+            for (const auto i : indices[r])
+              localized(i) = values[r][k++];
+          }
         return localized;
       }
     else
