@@ -39,7 +39,9 @@ namespace Suture
         {
           const auto found =
             GridTools::find_active_cell_around_point(mapping, dof_handler, p);
-          if (found.first->is_locally_owned())
+          // an invalid cell: the point is not on this rank's part
+          if (found.first.state() == IteratorState::valid &&
+              found.first->is_locally_owned())
             {
               const Quadrature<dim> at(
                 GeometryInfo<dim>::project_to_unit_cell(found.second));
