@@ -252,10 +252,10 @@ namespace Suture
     return increment;
   }
 
-#define SUTURE_INSTANTIATE(dim, LA)                                         \
-  template std::string Solid<dim, LA>::checkpoint_file() const;             \
-  template void Solid<dim, LA>::write_checkpoint(const unsigned int);       \
-  template unsigned int Solid<dim, LA>::read_checkpoint(                    \
+#define SUTURE_INSTANTIATE(dim, LA)                                           \
+  template std::string  Solid<dim, LA>::checkpoint_file() const;              \
+  template void         Solid<dim, LA>::write_checkpoint(const unsigned int); \
+  template unsigned int Solid<dim, LA>::read_checkpoint(                      \
     std::vector<std::pair<double, std::string>> &);
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)

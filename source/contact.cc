@@ -1,9 +1,8 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
-
-#include <deal.II/base/mpi.h>
 
 #include <suture/contact.h>
 #include <suture/linear_algebra.h>
@@ -131,8 +130,8 @@ namespace Suture
     AssertThrow(dim == 2,
                 ExcMessage("contact between wound faces is implemented in 2D "
                            "only"));
-    const FiniteElement<dim>            &fe = dof_handler.get_fe();
-    FEFaceValues<dim>                    fe_face(mapping,
+    const FiniteElement<dim> &fe = dof_handler.get_fe();
+    FEFaceValues<dim>         fe_face(mapping,
                               fe,
                               QGauss<dim - 1>(n_points),
                               update_values | update_quadrature_points |
@@ -447,10 +446,11 @@ namespace Suture
           std::max(summary.max_relative_penetration, -gap / p.h);
         ++summary.active_points;
       }
-    summary.energy = Utilities::MPI::sum(summary.energy, comm);
+    summary.energy    = Utilities::MPI::sum(summary.energy, comm);
     summary.on_first  = Utilities::MPI::sum(summary.on_first, comm);
     summary.on_second = Utilities::MPI::sum(summary.on_second, comm);
-    summary.max_penetration = Utilities::MPI::max(summary.max_penetration, comm);
+    summary.max_penetration =
+      Utilities::MPI::max(summary.max_penetration, comm);
     summary.max_relative_penetration =
       Utilities::MPI::max(summary.max_relative_penetration, comm);
     summary.active_points = Utilities::MPI::sum(summary.active_points, comm);
@@ -459,14 +459,14 @@ namespace Suture
 
   template class ContactPair<2>;
   template class ContactPair<3>;
-#define SUTURE_INSTANTIATE(dim, LA)                                        \
-  template ContactSummary<dim> ContactPair<dim>::assemble(                 \
-    const LA::Vector &,                                                    \
-    const AffineConstraints<double> &,                                     \
-    const bool,                                                            \
-    const bool,                                                            \
-    LA::Matrix &,                                                          \
-    LA::Vector &,                                                          \
+#define SUTURE_INSTANTIATE(dim, LA)                        \
+  template ContactSummary<dim> ContactPair<dim>::assemble( \
+    const LA::Vector &,                                    \
+    const AffineConstraints<double> &,                     \
+    const bool,                                            \
+    const bool,                                            \
+    LA::Matrix &,                                          \
+    LA::Vector &,                                          \
     LA::Vector &) const;
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)

@@ -131,7 +131,7 @@ namespace Suture
                dof_handler.n_dofs() > parameters.direct_limit);
     amg.reset();
     modes.clear();
-    owned = dof_handler.locally_owned_dofs();
+    owned            = dof_handler.locally_owned_dofs();
     distributed_mesh = trilinos;
     if (use_amg)
       modes =

@@ -1,6 +1,6 @@
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
-#include <deal.II/fe/fe_values.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
 #include <suture/mixed.h>
@@ -150,17 +150,17 @@ namespace Suture
     const FEValuesExtractors::Vector displacement(0);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
-      {
-        fe_values.reinit(cell);
-        fe_values[displacement].get_function_gradients(u, grad);
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            J[q]   = volume_change(grad[q]);
-            JxW[q] = fe_values.JxW(q);
-          }
-        projection.project(
-          J, JxW, psi, mass_inverse, coefficients[cell->active_cell_index()]);
-      }
+        {
+          fe_values.reinit(cell);
+          fe_values[displacement].get_function_gradients(u, grad);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              J[q]   = volume_change(grad[q]);
+              JxW[q] = fe_values.JxW(q);
+            }
+          projection.project(
+            J, JxW, psi, mass_inverse, coefficients[cell->active_cell_index()]);
+        }
   }
 
   template <int dim>
@@ -177,12 +177,13 @@ namespace Suture
   template class DilatationProjection<3>;
   template class PressureField<2>;
   template class PressureField<3>;
-#define SUTURE_INSTANTIATE(dim, VectorType)                                \
-  template PressureField<dim>::PressureField(const DilatationProjection<dim> &, \
-                                             const Mapping<dim> &,         \
-                                             const DoFHandler<dim> &,      \
-                                             const Quadrature<dim> &,      \
-                                             const VectorType &);
+#define SUTURE_INSTANTIATE(dim, VectorType)   \
+  template PressureField<dim>::PressureField( \
+    const DilatationProjection<dim> &,        \
+    const Mapping<dim> &,                     \
+    const DoFHandler<dim> &,                  \
+    const Quadrature<dim> &,                  \
+    const VectorType &);
   SUTURE_INSTANTIATE(2, Vector<double>)
   SUTURE_INSTANTIATE(3, Vector<double>)
   SUTURE_INSTANTIATE(2, TrilinosWrappers::MPI::Vector)

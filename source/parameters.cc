@@ -245,7 +245,7 @@ namespace Suture
         gmsh_size_far      = prm.get_double("Gmsh size far");
         elements_along_wound_length =
           prm.get_integer("Elements along wound length");
-        global_refinements  = prm.get_integer("Global refinements");
+        global_refinements = prm.get_integer("Global refinements");
       }
       prm.leave_subsection();
     }
@@ -1221,10 +1221,10 @@ namespace Suture
     {
       prm.enter_subsection("Linear solver");
       {
-        const std::string b = prm.get("Back end");
-        back_end            = b == "deal.II"  ? BackEnd::dealii :
-                              b == "trilinos" ? BackEnd::trilinos :
-                                                BackEnd::automatic;
+        const std::string b   = prm.get("Back end");
+        back_end              = b == "deal.II"  ? BackEnd::dealii :
+                                b == "trilinos" ? BackEnd::trilinos :
+                                                  BackEnd::automatic;
         const std::string t   = prm.get("Type");
         type                  = t == "auto"   ? LinearSolverType::automatic :
                                 t == "direct" ? LinearSolverType::direct :

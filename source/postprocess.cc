@@ -1,6 +1,6 @@
 #include <deal.II/base/mpi.h>
-#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
 #include <suture/postprocess.h>
@@ -144,42 +144,42 @@ namespace Suture
     double max_stress = -std::numeric_limits<double>::infinity();
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
-      {
-        fe_values.reinit(cell);
-        fe_values[displacement].get_function_gradients(u, grad);
-        for (unsigned int q = 0; q < quadrature.size(); ++q)
-          {
-            const Point<dim> &X    = fe_values.quadrature_point(q);
-            bool              near = false;
-            for (const Point<dim> &p : excluded) // in the x-y plane
-              near = near || std::hypot(X[0] - p[0], X[1] - p[1]) <= radius;
-            const Tensor<2, dim> F =
-              Physics::Elasticity::StandardTensors<dim>::I + grad[q];
-            const double J = determinant(F);
-            if (near || J <= 0)
-              continue;
-            MaterialState<dim> state = material.evaluate(F);
-            if (pressure != nullptr)
-              add_pressure(state,
-                           F,
-                           pressure->value(cell->active_cell_index(),
-                                           quadrature.point(q)));
-            const SymmetricTensor<2, dim> sigma =
-              symmetrize(F * Tensor<2, dim>(state.S) * transpose(F)) / J;
-            max_stress = std::max(max_stress, eigenvalues(sigma)[0]);
-          }
-      }
+        {
+          fe_values.reinit(cell);
+          fe_values[displacement].get_function_gradients(u, grad);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const Point<dim> &X    = fe_values.quadrature_point(q);
+              bool              near = false;
+              for (const Point<dim> &p : excluded) // in the x-y plane
+                near = near || std::hypot(X[0] - p[0], X[1] - p[1]) <= radius;
+              const Tensor<2, dim> F =
+                Physics::Elasticity::StandardTensors<dim>::I + grad[q];
+              const double J = determinant(F);
+              if (near || J <= 0)
+                continue;
+              MaterialState<dim> state = material.evaluate(F);
+              if (pressure != nullptr)
+                add_pressure(state,
+                             F,
+                             pressure->value(cell->active_cell_index(),
+                                             quadrature.point(q)));
+              const SymmetricTensor<2, dim> sigma =
+                symmetrize(F * Tensor<2, dim>(state.S) * transpose(F)) / J;
+              max_stress = std::max(max_stress, eigenvalues(sigma)[0]);
+            }
+        }
     return Utilities::MPI::max(max_stress, dof_handler.get_communicator());
   }
 
-#define SUTURE_INSTANTIATE(dim, VectorType)                                  \
-  template double max_first_principal_stress(const Mapping<dim> &,           \
-                                             const DoFHandler<dim> &,        \
-                                             const Quadrature<dim> &,        \
-                                             const Material<dim> &,          \
-                                             const VectorType &,             \
+#define SUTURE_INSTANTIATE(dim, VectorType)                                   \
+  template double max_first_principal_stress(const Mapping<dim> &,            \
+                                             const DoFHandler<dim> &,         \
+                                             const Quadrature<dim> &,         \
+                                             const Material<dim> &,           \
+                                             const VectorType &,              \
                                              const std::vector<Point<dim>> &, \
-                                             double,                         \
+                                             double,                          \
                                              const PressureField<dim> *);
   SUTURE_INSTANTIATE(2, Vector<double>)
   SUTURE_INSTANTIATE(3, Vector<double>)

@@ -140,7 +140,7 @@ namespace Suture
                             std::string())
                       << std::endl;
           std::vector<StudySample> samples;
-          const std::string failure = run_one(p, prm, samples);
+          const std::string        failure = run_one(p, prm, samples);
           for (const StudySample &s : samples)
             rows.push_back({&d, level, s, {}});
           if (!failure.empty())

@@ -158,8 +158,8 @@ namespace Suture
     unsigned int max_id = measure.empty() ? 0 : measure.rbegin()->first;
     max_id              = Utilities::MPI::max(max_id, comm);
     for (unsigned int id = 0; id <= max_id; ++id)
-      if (const double m = Utilities::MPI::sum(
-            measure.count(id) ? measure.at(id) : 0.0, comm);
+      if (const double m =
+            Utilities::MPI::sum(measure.count(id) ? measure.at(id) : 0.0, comm);
           m > 0)
         vout << "  boundary " << id << " (" << BoundaryIds::name(id)
              << "): " << m << (dim == 2 ? " m" : " m^2") << std::endl;
@@ -664,7 +664,7 @@ namespace Suture
       transfer.prepare_for_coarsening_and_refinement(in_pointers);
       triangulation.execute_coarsening_and_refinement();
       setup_system();
-      std::vector<VectorType> out(in.size(), solution);
+      std::vector<VectorType>   out(in.size(), solution);
       std::vector<VectorType *> out_pointers;
       for (VectorType &v : out)
         out_pointers.push_back(&v);

@@ -45,7 +45,7 @@ namespace Suture
             {
               const Quadrature<dim> at(
                 GeometryInfo<dim>::project_to_unit_cell(found.second));
-              FEValues<dim>       fe_values(mapping,
+              FEValues<dim>               fe_values(mapping,
                                       dof_handler.get_fe(),
                                       at,
                                       update_values);
@@ -236,8 +236,8 @@ namespace Suture
     const double                    t_end   = load.time(load.n_increments());
     const std::vector<unsigned int> by_site = tied_sites();
     const VectorType               &u       = ghosted_solution();
-    const auto  forces = stitch_forces<dim>(ties, by_site, condensed_force(), u);
-    const char *unit   = dim == 2 ? " N/m" : " N";
+    const auto forces = stitch_forces<dim>(ties, by_site, condensed_force(), u);
+    const char *unit  = dim == 2 ? " N/m" : " N";
     pcout << "Final state (load " << t_end << "):" << std::endl;
     std::vector<unsigned int> pushing;
     for (const auto &s : forces)
@@ -347,7 +347,8 @@ namespace Suture
     const auto                      tensions_of = [&]() {
       std::vector<double> t;
       const VectorType   &u = ghosted_solution();
-      for (const auto &f : stitch_forces<dim>(ties, by_site, condensed_force(), u))
+      for (const auto &f :
+           stitch_forces<dim>(ties, by_site, condensed_force(), u))
         t.push_back(f.tension);
       return t;
     };

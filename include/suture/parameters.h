@@ -81,16 +81,16 @@ namespace Suture
     /** Mesh of the V-wound: structured mapped blocks or a gmsh .geo file. */
     struct Mesh
     {
-      MeshGenerator     generator;
-      unsigned int      elements_along_flank;
-      unsigned int      elements_below_apex;
-      unsigned int      elements_along_half_length;
-      double            grading;
-      std::string       gmsh_file;
-      double            gmsh_size_at_wound;
-      double            gmsh_size_far;
-      unsigned int      elements_along_wound_length;
-      unsigned int      global_refinements;
+      MeshGenerator generator;
+      unsigned int  elements_along_flank;
+      unsigned int  elements_below_apex;
+      unsigned int  elements_along_half_length;
+      double        grading;
+      std::string   gmsh_file;
+      double        gmsh_size_at_wound;
+      double        gmsh_size_far;
+      unsigned int  elements_along_wound_length;
+      unsigned int  global_refinements;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
