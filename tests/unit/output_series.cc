@@ -8,6 +8,7 @@
 // F = diag(1 + i a, 1 + i b).
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
@@ -51,9 +52,11 @@ namespace
 } // namespace
 
 int
-main()
+main(int argc, char **argv)
 {
-  ParameterHandler prm;
+  // the series asks the mesh's communicator how many ranks write
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  ParameterHandler                         prm;
   Parameters::AllParameters::declare_parameters(prm);
   Parameters::AllParameters p;
   p.parse_parameters(prm); // the canonical scene's defaults
