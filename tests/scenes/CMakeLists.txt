@@ -101,7 +101,11 @@ add_test(NAME scenes/v_wound_adaptive_checks
     ${_equilibrium}
     # the rate of the last solve of each increment (the re-equilibration);
     # after increment 1 it converges in two iterations, too few for a rate
-    "all(newton_rate[2:] >= 1.7)")
+    # (0: a solve of two iterations, too few for a rate; on the p4est mesh
+    # three re-equilibrations converge that fast, the other nine are
+    # measured)
+    "all(newton_rate[2:][newton_rate[2:] > 0] >= 1.7)"
+    "sum(newton_rate[2:] > 0) >= 9")
 set_tests_properties(scenes/v_wound_adaptive_checks PROPERTIES
   FIXTURES_REQUIRED scene_v_wound_adaptive)
 
