@@ -153,7 +153,7 @@ namespace Suture
     transfer.prepare_for_serialization(pointers);
     triangulation.save((std::filesystem::path(run_directory) / mesh).string());
 
-    if (root())
+    if (writing_rank())
       {
         const std::string file = checkpoint_file();
         const std::string tmp  = file + ".tmp";

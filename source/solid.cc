@@ -120,13 +120,6 @@ namespace Suture
   {}
 
   template <int dim, class LA>
-  bool
-  Solid<dim, LA>::root() const
-  {
-    return Utilities::MPI::this_mpi_process(comm) == 0;
-  }
-
-  template <int dim, class LA>
   void
   Solid<dim, LA>::make_grid()
   {
@@ -386,7 +379,8 @@ namespace Suture
     else
       pcout << "node pairs";
     pcout << ", " << tied << " tied DoFs" << std::endl;
-    if (several && (!test_mode || vout.is_active()))
+    if (several && (!test_mode || parameters.output.verbosity ==
+                                    Parameters::Verbosity::verbose))
       {
         pcout << "  ties across ranks: " << across
               << " with partners on another rank";
@@ -813,7 +807,7 @@ namespace Suture
     if (parameters.output.restart)
       {
         // the table and the series as they were at the checkpoint
-        if (root())
+        if (writing_rank())
           {
             table->write();
             series->restore(records);
@@ -826,7 +820,7 @@ namespace Suture
     else
       {
         // a checkpoint of an earlier run in this folder is not this run's
-        if (root())
+        if (writing_rank())
           std::filesystem::remove(checkpoint_file());
         // the reference state: its internal force (zero) and quadrature
         // summary

@@ -180,7 +180,7 @@ namespace Suture
     const auto gaps = stitch_forces<dim>(ties, all_sites, force, u);
     for (const auto &s : gaps)
       table->add("gap_" + std::to_string(s.site), s.gap, 8);
-    if (root())
+    if (writing_rank())
       table->write();
 
     run_history.sites = by_site;

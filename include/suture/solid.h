@@ -257,9 +257,6 @@ namespace Suture
     /** The sites the sequence ties, ascending. */
     std::vector<unsigned int>
     tied_sites() const;
-    /** Whether this is MPI rank 0 (which writes the table and archives). */
-    bool
-    root() const;
     void
     record_sample(const double t, const unsigned int cycle);
     void
