@@ -609,12 +609,10 @@ namespace Suture
   template <int dim, class LA>
   void
   Solid<dim, LA>::take_carried_fields(
-    std::vector<VectorType>         &fields,
+    const std::vector<VectorType>   &fields,
     const std::vector<unsigned int> &carried_sites)
   {
     AssertDimension(fields.size(), 1 + carried_sites.size());
-    for (VectorType &v : fields)
-      hanging.distribute(v);
     solution = fields[0];
     for (unsigned int j = 0; j < carried_sites.size(); ++j)
       {
@@ -663,6 +661,11 @@ namespace Suture
       for (VectorType &v : out)
         out_pointers.push_back(&v);
       transfer.interpolate(out_pointers);
+      // the new hanging nodes take their parents' values (a checkpoint's
+      // fields are read as they were: they satisfy the constraints of their
+      // own mesh, and re-distributing would change them in the last bits)
+      for (VectorType &v : out)
+        hanging.distribute(v);
       take_carried_fields(out, carried_sites);
     }
 

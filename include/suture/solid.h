@@ -228,7 +228,7 @@ namespace Suture
      * other tie lines).
      */
     void
-    take_carried_fields(std::vector<VectorType>         &fields,
+    take_carried_fields(const std::vector<VectorType>   &fields,
                         const std::vector<unsigned int> &sites);
     /** The internal force with each hanging node's share moved to the DoFs
      * it hangs from (AffineConstraints::condense), with ghosts: its entries

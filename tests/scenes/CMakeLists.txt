@@ -313,3 +313,27 @@ add_test(NAME scenes/mpi_adaptive_restart
     $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC}
     ${_scene_dir}/mpi_adaptive_restart)
 set_tests_properties(scenes/mpi_adaptive_restart PROPERTIES PROCESSORS 2)
+
+# Every scene with a NAME.mpirun=2.output: its 2-rank table equals the
+# 1-rank one row by row, the same cells and DoFs after every increment and
+# the stitch forces, energy, displacements, det F and flank crossing to
+# 1e-8 (Newton converges to 1e-10 of the reactions; the partition changes
+# only the order of the sums).  Contact, the mixed formulation, the half
+# domain, 3D and adaptivity (with the fresh-solve comparison) on 2 ranks.
+file(GLOB _two_rank_outputs RELATIVE ${_src} ${_src}/*.mpirun=2.output)
+foreach(_file ${_two_rank_outputs})
+  string(REPLACE ".mpirun=2.output" "" _scene ${_file})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX}
+    APPEND PROPERTY FIXTURES_SETUP scene_${_scene}_one_rank)
+  set_property(TEST scenes/${_scene}.mpirun=2.${SUTURE_BUILD_SUFFIX}
+    APPEND PROPERTY FIXTURES_SETUP scene_${_scene}_two_ranks)
+  set(_one ${_scene_dir}/${_scene}.${SUTURE_BUILD_SUFFIX}/runs/${_scene})
+  set(_two
+    ${_scene_dir}/${_scene}.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/${_scene})
+  add_test(NAME scenes/${_scene}_two_ranks
+    COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py --every-row
+      ${_one} ${_two} 1e-8 cells dofs "tension_*" energy corner_ux
+      corner_uy displacement_norm min_det_F flank_overlap)
+  set_tests_properties(scenes/${_scene}_two_ranks PROPERTIES
+    FIXTURES_REQUIRED "scene_${_scene}_one_rank;scene_${_scene}_two_ranks")
+endforeach()

@@ -1,11 +1,18 @@
 #!/usr/bin/python3
-"""Compare the final rows of two runs' tables, column by column.
+"""Compare two runs' tables, column by column.
 
-  compare_runs.py <run dir a> <run dir b> <relative tolerance> <column>...
+  compare_runs.py [--every-row] <run dir a> <run dir b> <relative tolerance>
+                  <column>...
 
-A column c passes when |a_c - b_c| <= tol * max(|a_c|, |b_c|, scale), the
-scale being the largest |value| of the columns compared (so that values
-near zero are judged against the others).
+By default the final rows are compared: a column c passes when
+|a_c - b_c| <= tol * max(|a_c|, |b_c|, scale), the scale being the largest
+|value| of the columns compared (so that values near zero are judged
+against the others).  With --every-row the two tables must have the same
+increments and every row is compared (the same run on another number of
+MPI ranks); the scale of a column is then its own largest |value| over the
+rows (a displacement is not judged against a force).  A column given as 'tension_*' stands for
+every column of that prefix the tables have; 'cells' and 'dofs' must agree
+exactly.
 """
 import os
 import sys
@@ -13,20 +20,61 @@ import sys
 sys.path.insert(0, os.path.dirname(__file__))
 from check_run import read_table  # noqa: E402
 
+EXACT = ("cells", "dofs", "increment")
+
+
+def expand(patterns, table):
+    columns = []
+    for p in patterns:
+        if p.endswith("*"):
+            columns += [c for c in table if c.startswith(p[:-1])]
+        elif p in table:
+            columns.append(p)
+        else:
+            sys.exit(f"compare_runs.py: no column '{p}' in the tables")
+    return columns
+
 
 def main():
-    a_dir, b_dir, tol, columns = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4:]
-    a, _ = read_table(os.path.join(a_dir, "increments.txt"))
-    b, _ = read_table(os.path.join(b_dir, "increments.txt"))
-    scale = max(max(abs(a[c][-1]), abs(b[c][-1])) for c in columns)
+    args = sys.argv[1:]
+    every_row = args and args[0] == "--every-row"
+    if every_row:
+        args = args[1:]
+    a_dir, b_dir, tol, patterns = args[0], args[1], float(args[2]), args[3:]
+    a, rows_a = read_table(os.path.join(a_dir, "increments.txt"))
+    b, rows_b = read_table(os.path.join(b_dir, "increments.txt"))
+    columns = expand(patterns, a)
+    if every_row:
+        if rows_a != rows_b or list(a["increment"]) != list(b["increment"]):
+            sys.exit(f"the tables have other increments ({rows_a} and "
+                     f"{rows_b} rows)")
+        rows = range(rows_a)
+    else:
+        rows = [-1]
     failed = 0
-    for c in columns:
-        x, y = a[c][-1], b[c][-1]
-        ok = abs(x - y) <= tol * max(abs(x), abs(y), scale)
-        print(f"{'PASS' if ok else 'FAIL'} {c}: {x:.10g} vs {y:.10g}")
-        failed += not ok
+    measured = [c for c in columns if c not in EXACT]
+    if every_row:
+        scales = {c: max(abs(a[c]).max(), abs(b[c]).max()) for c in measured}
+    for r in rows:
+        if not every_row:
+            scale = max(max(abs(a[c][r]), abs(b[c][r])) for c in measured)
+            scales = dict.fromkeys(measured, scale)
+        for c in columns:
+            x, y = a[c][r], b[c][r]
+            limit = (0 if c in EXACT else
+                     tol * max(abs(x), abs(y), scales[c]))
+            ok = abs(x - y) <= limit
+            if every_row and ok:
+                continue
+            where = f"row {r}: " if every_row else ""
+            print(f"{'PASS' if ok else 'FAIL'} {where}{c}: {x:.10g} vs "
+                  f"{y:.10g}")
+            failed += not ok
+    if every_row and not failed:
+        print(f"PASS {len(columns)} columns agree in all {len(rows)} rows "
+              f"to {tol:g}: {' '.join(columns)}")
     if failed:
-        sys.exit(f"{failed} of {len(columns)} columns differ by more than {tol}")
+        sys.exit(f"{failed} values differ by more than {tol}")
 
 
 if __name__ == "__main__":
