@@ -22,56 +22,17 @@ namespace Suture
 {
   using namespace dealii;
 
-  std::string
-  BoundaryIds::name(const types::boundary_id id)
-  {
-    switch (id)
-      {
-        case bottom:
-          return "bottom";
-        case left_side:
-          return "left side";
-        case right_side:
-          return "right side";
-        case top_left:
-          return "top left";
-        case top_right:
-          return "top right";
-        case left_flank:
-          return "left flank";
-        case right_flank:
-          return "right flank";
-        case front:
-          return "front";
-        case back:
-          return "back";
-        case centre_line:
-          return "centre line";
-        default:
-          return "unassigned (" + std::to_string(id) + ")";
-      }
-  }
-
   // ---------------------------------------------------------------- VWound
   VWound::VWound(const Parameters::Geometry &g, const unsigned int n_sites)
     : length(g.length)
     , height(g.height)
     , depth(g.notch_depth)
     , centre(g.wound_centre)
+    , left_half_width(g.left_half_width())
+    , right_half_width(g.right_half_width())
     , wound_length(g.wound_length)
     , n_sites(n_sites)
-  {
-    if (g.flank_definition == Parameters::FlankDefinition::width)
-      {
-        left_half_width  = g.left_share * g.opening_width;
-        right_half_width = (1.0 - g.left_share) * g.opening_width;
-      }
-    else
-      {
-        left_half_width  = depth * std::tan(g.left_flank_angle * M_PI / 180.);
-        right_half_width = depth * std::tan(g.right_flank_angle * M_PI / 180.);
-      }
-  }
+  {}
 
   Point<2>
   VWound::apex() const

@@ -66,42 +66,35 @@ namespace Suture
       [&](const char *section, const char *entry, const std::string &v) {
         Parameters::set_entry(prm, section, entry, v);
       };
+    // each run's entries are set in prm, and its parameters parsed from it
     std::vector<ModelRun> runs;
-    const auto            run = [&](const std::string         &name,
-                         Parameters::AllParameters &p) {
-      p.output.directory = folder;
-      p.output.run_name  = name;
-      p.model_reductions.reductions.clear();
-      set("Geometry",
-          "Domain",
-          p.geometry.domain == Parameters::Domain::full ? "full" : "left_half");
+    const auto            run = [&](const std::string &name) {
       set("Output", "Directory", folder);
       set("Output", "Run name", name);
       set("Model reductions", "Reductions", "");
+      const Parameters::AllParameters p =
+        Parameters::parse(prm, parameters.input_directory);
       if (!quiet)
         std::cout << "=== Model reductions: " << name << std::endl;
       ModelRun r;
       r.name = name;
       run_model(p, prm, r);
       runs.push_back(r);
+      return p;
     };
 
-    Parameters::AllParameters full = parameters;
-    full.geometry.domain           = Parameters::Domain::full;
-    run("full", full);
+    set("Geometry", "Domain", "full");
+    const Parameters::AllParameters full = run("full");
     for (const std::string &name : parameters.model_reductions.reductions)
       {
-        Parameters::AllParameters p = full;
+        set("Geometry", "Domain", "full");
         set("Material", "Kinematics", "finite_strain");
         set("Solver", "Solution mode", "newton");
         set("Stitches",
             "Increments per stitch",
             std::to_string(parameters.stitches.increments_per_stitch));
         if (name == "small_strain")
-          {
-            p.material.small_strain = true;
-            set("Material", "Kinematics", "small_strain");
-          }
+          set("Material", "Kinematics", "small_strain");
         else if (name == "half_domain")
           {
             const std::string defect = mirror_symmetry_defect(full);
@@ -113,7 +106,7 @@ namespace Suture
                 runs.push_back(r);
                 continue;
               }
-            p.geometry.domain = Parameters::Domain::left_half;
+            set("Geometry", "Domain", "left_half");
           }
         else
           {
@@ -121,17 +114,15 @@ namespace Suture
             const unsigned int solves = runs.front().sample.newton_iterations;
             const unsigned int n_increments =
               LoadSequence(parameters.stitches).n_increments();
-            p.solver.mode = Parameters::SolutionMode::incremental;
-            p.stitches.increments_per_stitch = std::max<unsigned int>(
-              1,
-              std::lround(double(parameters.stitches.increments_per_stitch) *
-                          solves / n_increments));
             set("Solver", "Solution mode", "incremental");
             set("Stitches",
                 "Increments per stitch",
-                std::to_string(p.stitches.increments_per_stitch));
+                std::to_string(std::max<long>(
+                  1,
+                  std::lround(double(parameters.stitches.increments_per_stitch) *
+                              solves / n_increments))));
           }
-        run(name, p);
+        run(name);
       }
 
     // ---- the comparison

@@ -1,6 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
-#include <suture/geometry.h>
+#include <suture/boundary_ids.h>
 #include <suture/parameters.h>
 
 #include <algorithm>
@@ -30,6 +30,58 @@ namespace Suture
       while (!s.empty() && s.front() == ' ')
         s.erase(s.begin());
       return s;
+    }
+
+    /**
+     * A parameter file with its `include <file>` lines replaced by the
+     * included files (recursively), each relative path resolved against the
+     * folder of the file that names it; @p origin gives every line's file
+     * and line number, for the messages.  An unreadable, self-including or
+     * too deeply nested include is an InputError naming the line.
+     */
+    void
+    expand_includes(const std::filesystem::path                     &file,
+                    std::string                                     &text,
+                    std::vector<std::pair<std::string, unsigned int>> &origin,
+                    std::vector<std::filesystem::path>               &stack)
+    {
+      std::ifstream in(file);
+      std::string   line;
+      for (unsigned int n = 1; std::getline(in, line); ++n)
+        {
+          std::smatch m;
+          const std::string code = line.substr(0, line.find('#'));
+          if (!std::regex_match(code,
+                                m,
+                                std::regex("\\s*(?:include|INCLUDE)\\s+(.*\\S)"
+                                           "\\s*")))
+            {
+              text += line + "\n";
+              origin.emplace_back(file.string(), n);
+              continue;
+            }
+          const std::string where =
+            "in parameter file '" + file.string() + "', line " +
+            std::to_string(n) + ": include '" + m[1].str() + "': ";
+          std::filesystem::path target(m[1].str());
+          if (target.is_relative())
+            target = file.parent_path() / target;
+          if (!std::filesystem::is_regular_file(target) ||
+              !std::ifstream(target))
+            throw InputError(where + "cannot read '" + target.string() +
+                             "' (a relative path refers to the folder of "
+                             "the file that includes it)");
+          target = std::filesystem::canonical(target);
+          if (std::find(stack.begin(), stack.end(), target) != stack.end())
+            throw InputError(where + "'" + target.string() +
+                             "' includes itself (directly or through other "
+                             "files)");
+          if (stack.size() >= 16)
+            throw InputError(where + "includes nest deeper than 16 files");
+          stack.push_back(target);
+          expand_includes(target, text, origin, stack);
+          stack.pop_back();
+        }
     }
 
     template <typename Number>
@@ -158,6 +210,72 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    double
+    Geometry::left_half_width() const
+    {
+      return flank_definition == FlankDefinition::width ?
+               left_share * opening_width :
+               notch_depth * std::tan(left_flank_angle * M_PI / 180);
+    }
+
+    double
+    Geometry::right_half_width() const
+    {
+      return flank_definition == FlankDefinition::width ?
+               (1 - left_share) * opening_width :
+               notch_depth * std::tan(right_flank_angle * M_PI / 180);
+    }
+
+    void
+    Geometry::validate(const AllParameters &) const
+    {
+      const Geometry &g = *this;
+      if (!(g.length > 0))
+        reject("Geometry", "Length", to_string(g.length), "must be > 0");
+      if (!(g.height > 0))
+        reject("Geometry", "Height", to_string(g.height), "must be > 0");
+      if (!(g.notch_depth > 0 && g.notch_depth < g.height))
+        reject("Geometry",
+               "Notch depth",
+               to_string(g.notch_depth),
+               "must lie in (0, Height = " + to_string(g.height) + ")");
+
+      if (g.flank_definition == FlankDefinition::width)
+        {
+          if (!(g.opening_width > 0))
+            reject("Geometry",
+                   "Opening width",
+                   to_string(g.opening_width),
+                   "must be > 0");
+          if (!(g.left_share > 0 && g.left_share < 1))
+            reject("Geometry",
+                   "Left share of opening",
+                   to_string(g.left_share),
+                   "must lie in (0, 1)");
+        }
+      else
+        {
+          for (const auto &[name, a] :
+               {std::make_pair("Left flank angle", g.left_flank_angle),
+                std::make_pair("Right flank angle", g.right_flank_angle)})
+            if (!(a > 0 && a < 90))
+              reject("Geometry", name, to_string(a), "must lie in (0, 90)");
+        }
+      const double wl = left_half_width(), wr = right_half_width();
+      if (!(g.wound_centre - wl > 0 && g.wound_centre + wr < g.length))
+        reject("Geometry",
+               "Wound centre",
+               to_string(g.wound_centre),
+               "the opening [" + to_string(g.wound_centre - wl) + ", " +
+                 to_string(g.wound_centre + wr) +
+                 "] must lie inside (0, Length = " + to_string(g.length) + ")");
+      if (g.dimension == 3 && !(g.wound_length > 0))
+        reject("Geometry",
+               "Wound length",
+               to_string(g.wound_length),
+               "must be > 0 in 3D");
+    }
+
     // ---------------------------------------------------------------- Mesh
     void
     Mesh::declare_parameters(ParameterHandler &prm)
@@ -248,6 +366,36 @@ namespace Suture
         global_refinements = prm.get_integer("Global refinements");
       }
       prm.leave_subsection();
+    }
+
+    void
+    Mesh::validate(const AllParameters &all) const
+    {
+      if (generator == MeshGenerator::builtin &&
+          elements_along_flank % all.stitches.n_sites != 0)
+        reject("Mesh",
+               "Elements along flank",
+               to_string(elements_along_flank),
+               "must be a multiple of 'Stitches/Number of sites' = " +
+                 to_string(all.stitches.n_sites) +
+                 " so that every stitch site is a vertex");
+      if (generator == MeshGenerator::gmsh)
+        {
+          const std::string geo = all.resolve_path(gmsh_file);
+          if (!std::ifstream(geo))
+            reject("Mesh",
+                   "Gmsh geometry file",
+                   gmsh_file,
+                   "cannot read '" + geo +
+                     "' (a relative path refers to "
+                     "the folder of the parameter file)");
+          if (!(gmsh_size_far >= gmsh_size_at_wound))
+            reject("Mesh",
+                   "Gmsh size far",
+                   to_string(gmsh_size_far),
+                   "must be >= 'Gmsh size at wound' = " +
+                     to_string(gmsh_size_at_wound));
+        }
     }
 
     // ------------------------------------------------------- FiniteElement
@@ -391,6 +539,56 @@ namespace Suture
                                 Formulation::displacement;
       }
       prm.leave_subsection();
+    }
+
+    void
+    Material::validate(const AllParameters &all) const
+    {
+      const double nu = poissons_ratio;
+      if (!(nu > -1.0 && nu < 0.5))
+        reject("Material",
+               "Poisson's ratio",
+               to_string(nu),
+               "must lie in (-1, 0.5); 0.5 (incompressible) needs a mixed "
+               "formulation");
+      if (plane_model == PlaneModel::plane_stress &&
+          law != ConstitutiveLaw::st_venant_kirchhoff &&
+          all.geometry.dimension == 2)
+        reject("Material",
+               "Plane model",
+               "plane_stress",
+               "is available with 'Constitutive law = st_venant_kirchhoff' "
+               "only; use plane_strain");
+      if (formulation == Formulation::mixed)
+        {
+          const auto needs = [&](const bool ok, const std::string &what) {
+            if (!ok)
+              reject("Material", "Formulation", "mixed", "needs " + what);
+          };
+          needs(law == ConstitutiveLaw::neo_hookean,
+                "'Material/Constitutive law = neo_hookean' (its volumetric "
+                "part is what the pressure carries)");
+          needs(!small_strain,
+                "'Material/Kinematics = finite_strain'");
+          needs(all.solver.mode == SolutionMode::newton,
+                "'Solver/Solution mode = newton'");
+          needs(all.model_reductions.reductions.empty() &&
+                  all.verification.domain == ManufacturedDomain::none,
+                "no model-reduction or manufactured-solution study (they "
+                "use the displacement formulation)");
+        }
+      if (law == ConstitutiveLaw::demiray &&
+          !(stiffening_exponent > 0))
+        reject("Material",
+               "Stiffening exponent",
+               to_string(stiffening_exponent),
+               "must be > 0 with 'Constitutive law = demiray' (b -> 0 is "
+               "neo_hookean)");
+      if (!(youngs_modulus > 0))
+        reject("Material",
+               "Young's modulus",
+               to_string(youngs_modulus),
+               "must be > 0");
     }
 
     // ------------------------------------------------------------ Stitches
@@ -547,6 +745,20 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    void
+    Adaptivity::validate(const AllParameters &all) const
+    {
+      if (mode != AdaptiveRefinement::none &&
+          all.solver.mode != SolutionMode::newton)
+        reject("Adaptivity",
+               "Refinement",
+               mode == AdaptiveRefinement::final_state ?
+                 "final_state" :
+                 "between_increments",
+               "needs 'Solver/Solution mode = newton' (the state is "
+               "re-equilibrated on the new mesh)");
+    }
+
     // --------------------------------------------------------- Verification
     void
     Verification::declare_parameters(ParameterHandler &prm)
@@ -593,6 +805,25 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    void
+    Verification::validate(const AllParameters &all) const
+    {
+      if (domain != ManufacturedDomain::none &&
+          all.geometry.dimension != 2)
+        reject("Verification",
+               "Manufactured solution",
+               domain == ManufacturedDomain::square ? "square" :
+                                                                   "v_wound",
+               "is available in 2D only ('Geometry/Dimension = 2')");
+      if (domain != ManufacturedDomain::none &&
+          !all.sequence_study.orders.empty())
+        reject("Sequence study",
+               "Orders",
+               "'" + all.sequence_study.orders[0] + "'",
+               "cannot be combined with a manufactured-solution study; "
+               "leave one of them empty / none");
+    }
+
     // ------------------------------------------------------- SequenceStudy
     void
     SequenceStudy::declare_parameters(ParameterHandler &prm)
@@ -625,6 +856,30 @@ namespace Suture
                      orders.end());
       }
       prm.leave_subsection();
+    }
+
+    void
+    SequenceStudy::validate(const AllParameters &all) const
+    {
+      std::vector<unsigned int> study_set;
+      for (const std::string &o : orders)
+        {
+          auto seq = all.stitches.sequence_of(o, "Sequence study/Orders");
+          std::sort(seq.begin(), seq.end());
+          if (std::adjacent_find(seq.begin(), seq.end()) != seq.end())
+            reject("Sequence study",
+                   "Orders",
+                   "'" + o + "'",
+                   "ties a site twice; each site may be tied once only");
+          if (study_set.empty())
+            study_set = seq;
+          else if (seq != study_set)
+            reject("Sequence study",
+                   "Orders",
+                   "'" + o + "'",
+                   "ties other stitches than '" + orders[0] +
+                     "'; every order must tie the same stitches");
+        }
     }
 
     void
@@ -729,6 +984,76 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    void
+    Stitches::validate(const AllParameters &all) const
+    {
+      const Stitches  &s = *this;
+      const Geometry  &g = all.geometry;
+      const double     wl = g.left_half_width(), wr = g.right_half_width();
+      if (s.suture_spacing > 0)
+        {
+          const auto bad = [&](const std::string &allowed) {
+            reject("Stitches",
+                   "Suture spacing along z",
+                   to_string(s.suture_spacing),
+                   allowed);
+          };
+          if (g.dimension != 3)
+            bad("needs 'Geometry/Dimension = 3' (0 in 2D)");
+          if (s.suture_spacing > g.wound_length)
+            bad("must be <= 'Geometry/Wound length' = " +
+                to_string(g.wound_length));
+          const double layer =
+            g.wound_length / all.mesh.elements_along_wound_length;
+          for (const double z : s.suture_positions(g.wound_length))
+            if (std::abs(z / layer - std::round(z / layer)) > 1e-6)
+              bad("puts a suture at z = " + to_string(z) +
+                  ", between the element layers (every " + to_string(layer) +
+                  " m, 'Mesh/Elements along wound length'); choose a "
+                  "spacing that lands on them");
+        }
+      if (s.order != InsertionOrder::custom && s.n_inserted > s.n_sites)
+        reject("Stitches",
+               "Stitches inserted",
+               to_string(s.n_inserted),
+               "must be <= 'Number of sites' = " + to_string(s.n_sites));
+      if (s.order == InsertionOrder::custom)
+        {
+          std::vector<bool> seen(s.n_sites + 1, false);
+          for (const unsigned int k : s.custom_order)
+            {
+              if (k > s.n_sites)
+                reject("Stitches",
+                       "Custom order",
+                       to_string(k),
+                       "site indices must lie in 1.." + to_string(s.n_sites));
+              if (seen[k])
+                reject("Stitches",
+                       "Custom order",
+                       to_string(k),
+                       "each site may be tied once only");
+              seen[k] = true;
+            }
+        }
+      {
+        // the shorter flank's site spacing, measured along the flank
+        const double w       = std::min(wl, wr);
+        const double spacing = std::hypot(g.notch_depth, w) / s.n_sites;
+        if (!(s.bite_width >= 0 && s.bite_width < spacing))
+          reject("Stitches",
+                 "Bite width",
+                 to_string(s.bite_width),
+                 "must lie in [0, flank length / Number of sites = " +
+                   to_string(spacing) +
+                   " m) so that neighbouring bites do not overlap");
+      }
+      if (!(s.closure_fraction > 0))
+        reject("Stitches",
+               "Closure fraction",
+               to_string(s.closure_fraction),
+               "must lie in (0, 1]");
+    }
+
     std::vector<double>
     Stitches::suture_positions(const double wound_length) const
     {
@@ -763,14 +1088,18 @@ namespace Suture
         prm.declare_entry("Bottom",
                           "clamped",
                           Patterns::Selection("clamped|roller|free"),
-                          "Bottom y = 0 (boundary id 0): 'clamped' u = 0; "
-                          "'roller' u_y = 0; 'free' traction free.");
+                          "Bottom y = 0 (boundary id " +
+                            std::to_string(BoundaryIds::bottom) +
+                            "): 'clamped' u = 0; 'roller' u_y = 0; 'free' "
+                            "traction free.");
         prm.declare_entry("Sides",
                           "roller",
                           Patterns::Selection("roller|clamped|free"),
-                          "Sides x = 0 and x = L (ids 1, 2): 'roller' u_x = "
-                          "0 with u_y free (the seed paper); 'clamped' u = "
-                          "0; 'free' traction free.");
+                          "Sides x = 0 and x = L (ids " +
+                            std::to_string(BoundaryIds::left_side) + ", " +
+                            std::to_string(BoundaryIds::right_side) +
+                            "): 'roller' u_x = 0 with u_y free (the seed "
+                            "paper); 'clamped' u = 0; 'free' traction free.");
       }
       prm.leave_subsection();
     }
@@ -910,9 +1239,12 @@ namespace Suture
         prm.declare_entry("Verbosity",
                           "normal",
                           Patterns::Selection("quiet|normal|verbose"),
-                          "'quiet': errors and the final summary; 'normal': "
-                          "a progress line per increment; 'verbose': also "
-                          "Newton iterations and mesh details.");
+                          "'quiet': warnings and errors only; 'normal': the "
+                          "scene, a progress line per increment and the "
+                          "final summary; 'verbose': also every Newton "
+                          "iteration and the mesh details. The warnings "
+                          "(flanks crossing, stitches pushing, a law "
+                          "outside its range) reach stdout at every level.");
         prm.declare_entry("Test mode",
                           "false",
                           Patterns::Bool(),
@@ -954,6 +1286,19 @@ namespace Suture
         checkpoint_every    = prm.get_integer("Checkpoint every");
       }
       prm.leave_subsection();
+    }
+
+    void
+    Output::validate(const AllParameters &) const
+    {
+      if (!std::regex_match(run_name, std::regex("[A-Za-z0-9_.-]+")) ||
+          run_name == "." || run_name == "..")
+        reject("Output",
+               "Run name",
+               "'" + run_name + "'",
+               "use letters, digits, '_', '-' and '.' only");
+      if (directory.empty())
+        reject("Output", "Directory", "''", "must not be empty");
     }
 
     // ------------------------------------------------------------- Contact
@@ -1019,6 +1364,34 @@ namespace Suture
         penalty_factor = prm.get_double("Penalty factor");
       }
       prm.leave_subsection();
+    }
+
+    void
+    Contact::validate(const AllParameters &all) const
+    {
+      if (mode != ContactMode::off)
+        {
+          const std::string shown = mode == ContactMode::on ? "on" : "auto";
+          if (all.geometry.dimension != 2)
+            reject("Contact", "Mode", shown, "is available in 2D only");
+          if (all.solver.mode != SolutionMode::newton)
+            reject("Contact",
+                   "Mode",
+                   shown,
+                   "needs 'Solver/Solution mode = newton' (the contact "
+                   "forces are not linear in the increment)");
+          if (all.geometry.domain == Domain::left_half)
+            reject("Contact",
+                   "Mode",
+                   shown,
+                   "needs 'Geometry/Domain = full' (the mirrored flank is "
+                   "not a surface of the half model)");
+          if (slave == master)
+            reject("Contact",
+                   "Surfaces",
+                   BoundaryIds::name(slave),
+                   "needs two different surfaces");
+        }
     }
 
     // ---------------------------------------------------- RefinementStudy
@@ -1143,6 +1516,77 @@ namespace Suture
           Utilities::split_string_list(prm.get("Error tolerances")));
       }
       prm.leave_subsection();
+    }
+
+    void
+    RefinementStudy::validate(const AllParameters &all) const
+    {
+      const RefinementStudy &rs = *this;
+      const Geometry        &g  = all.geometry;
+      const double wl = g.left_half_width(), wr = g.right_half_width();
+      if (!rs.discretisations.empty())
+        {
+          const std::string spec = "'" + rs.discretisations[0].label() + "'";
+          if (all.verification.domain != ManufacturedDomain::none ||
+              !all.sequence_study.orders.empty())
+            reject("Refinement study",
+                   "Discretisations",
+                   spec,
+                   "cannot be combined with a manufactured-solution or a "
+                   "sequence study; leave the others empty / none");
+          if (all.solver.mode != SolutionMode::newton)
+            reject("Refinement study",
+                   "Discretisations",
+                   spec,
+                   "needs 'Solver/Solution mode = newton' (a study compares "
+                   "converged equilibria)");
+          if (all.adaptivity.mode != AdaptiveRefinement::none)
+            reject("Adaptivity",
+                   "Refinement",
+                   all.adaptivity.mode == AdaptiveRefinement::final_state ?
+                     "final_state" :
+                     "between_increments",
+                   "must be none in a refinement study: the study sets it "
+                   "per discretisation");
+          unsigned int best = 0, levels = 0;
+          for (const Discretisation &d : rs.discretisations)
+            if (d.refinement == StudyRefinement::uniform &&
+                (rs.reference_degree == 0 ? d.degree >= best :
+                                            d.degree == rs.reference_degree))
+              {
+                best   = d.degree;
+                levels = d.last_level - d.first_level + 1;
+              }
+          if (best == 0)
+            reject("Refinement study",
+                   "Reference degree",
+                   to_string(rs.reference_degree),
+                   "no uniform discretisation of " +
+                     std::string(rs.reference_degree == 0 ? "any degree" :
+                                                            "this degree") +
+                     " is listed in 'Discretisations' to extrapolate the "
+                     "reference from");
+          if (levels < rs.richardson_levels)
+            reject("Refinement study",
+                   "Discretisations",
+                   "'Q" + to_string(best) + " uniform' with " +
+                     to_string(levels) + " levels",
+                   "the reference discretisation needs at least 'Richardson "
+                   "levels' = " +
+                     to_string(rs.richardson_levels) + " levels");
+        }
+      // both kinds of study sample the surface points
+      if (!rs.discretisations.empty() || !all.model_reductions.reductions.empty())
+        for (const double x : rs.surface_points)
+          if (!(x >= 0 && x <= g.length) ||
+              (x > g.wound_centre - wl && x < g.wound_centre + wr))
+            reject("Refinement study",
+                   "Surface points",
+                   to_string(x),
+                   "must lie on the top surface: in [0, Length] outside "
+                   "the opening (" +
+                     to_string(g.wound_centre - wl) + ", " +
+                     to_string(g.wound_centre + wr) + ")");
     }
 
     // ------------------------------------------------------- LinearSolver
@@ -1282,6 +1726,41 @@ namespace Suture
       prm.leave_subsection();
     }
 
+    void
+    ModelReductions::validate(const AllParameters &all) const
+    {
+      if (!reductions.empty())
+        {
+          const std::string first = "'" + reductions[0] + "'";
+          if (!all.refinement_study.discretisations.empty() || !all.sequence_study.orders.empty() ||
+              all.verification.domain != ManufacturedDomain::none)
+            reject("Model reductions",
+                   "Reductions",
+                   first,
+                   "cannot be combined with a refinement, sequence or "
+                   "manufactured-solution study; leave the others empty / "
+                   "none");
+          if (all.solver.mode != SolutionMode::newton || all.material.small_strain ||
+              all.adaptivity.mode != AdaptiveRefinement::none)
+            reject("Model reductions",
+                   "Reductions",
+                   first,
+                   "are compared with the full model: set 'Solver/Solution "
+                   "mode = newton', 'Material/Kinematics = finite_strain' "
+                   "and 'Adaptivity/Refinement = none'");
+          for (const std::string &r : reductions)
+            if (all.contact.mode != ContactMode::off &&
+                (r == "half_domain" || r == "incremental"))
+              reject("Model reductions",
+                     "Reductions",
+                     "'" + r + "'",
+                     "has no contact between the wound faces (the half "
+                     "model has one flank, the incremental scheme no "
+                     "Newton iterations); with 'Contact/Mode' on or auto "
+                     "compare small_strain only");
+        }
+    }
+
     // ------------------------------------------------------- AllParameters
     void
     AllParameters::declare_parameters(ParameterHandler &prm)
@@ -1335,356 +1814,17 @@ namespace Suture
     void
     AllParameters::validate() const
     {
-      const Geometry &g = geometry;
-      if (!(g.length > 0))
-        reject("Geometry", "Length", to_string(g.length), "must be > 0");
-      if (!(g.height > 0))
-        reject("Geometry", "Height", to_string(g.height), "must be > 0");
-      if (!(g.notch_depth > 0 && g.notch_depth < g.height))
-        reject("Geometry",
-               "Notch depth",
-               to_string(g.notch_depth),
-               "must lie in (0, Height = " + to_string(g.height) + ")");
-
-      double wl = 0, wr = 0;
-      if (g.flank_definition == FlankDefinition::width)
-        {
-          if (!(g.opening_width > 0))
-            reject("Geometry",
-                   "Opening width",
-                   to_string(g.opening_width),
-                   "must be > 0");
-          if (!(g.left_share > 0 && g.left_share < 1))
-            reject("Geometry",
-                   "Left share of opening",
-                   to_string(g.left_share),
-                   "must lie in (0, 1)");
-          wl = g.left_share * g.opening_width;
-          wr = (1 - g.left_share) * g.opening_width;
-        }
-      else
-        {
-          for (const auto &[name, a] :
-               {std::make_pair("Left flank angle", g.left_flank_angle),
-                std::make_pair("Right flank angle", g.right_flank_angle)})
-            if (!(a > 0 && a < 90))
-              reject("Geometry", name, to_string(a), "must lie in (0, 90)");
-          wl = g.notch_depth * std::tan(g.left_flank_angle * M_PI / 180);
-          wr = g.notch_depth * std::tan(g.right_flank_angle * M_PI / 180);
-        }
-      if (!(g.wound_centre - wl > 0 && g.wound_centre + wr < g.length))
-        reject("Geometry",
-               "Wound centre",
-               to_string(g.wound_centre),
-               "the opening [" + to_string(g.wound_centre - wl) + ", " +
-                 to_string(g.wound_centre + wr) +
-                 "] must lie inside (0, Length = " + to_string(g.length) + ")");
-      if (g.dimension == 3 && !(g.wound_length > 0))
-        reject("Geometry",
-               "Wound length",
-               to_string(g.wound_length),
-               "must be > 0 in 3D");
-
-      if (mesh.generator == MeshGenerator::builtin &&
-          mesh.elements_along_flank % stitches.n_sites != 0)
-        reject("Mesh",
-               "Elements along flank",
-               to_string(mesh.elements_along_flank),
-               "must be a multiple of 'Stitches/Number of sites' = " +
-                 to_string(stitches.n_sites) +
-                 " so that every stitch site is a vertex");
-      if (mesh.generator == MeshGenerator::gmsh)
-        {
-          const std::string geo = resolve_path(mesh.gmsh_file);
-          if (!std::ifstream(geo))
-            reject("Mesh",
-                   "Gmsh geometry file",
-                   mesh.gmsh_file,
-                   "cannot read '" + geo +
-                     "' (a relative path refers to "
-                     "the folder of the parameter file)");
-          if (!(mesh.gmsh_size_far >= mesh.gmsh_size_at_wound))
-            reject("Mesh",
-                   "Gmsh size far",
-                   to_string(mesh.gmsh_size_far),
-                   "must be >= 'Gmsh size at wound' = " +
-                     to_string(mesh.gmsh_size_at_wound));
-        }
-
-      const double nu = material.poissons_ratio;
-      if (!(nu > -1.0 && nu < 0.5))
-        reject("Material",
-               "Poisson's ratio",
-               to_string(nu),
-               "must lie in (-1, 0.5); 0.5 (incompressible) needs a mixed "
-               "formulation");
-      if (material.plane_model == PlaneModel::plane_stress &&
-          material.law != ConstitutiveLaw::st_venant_kirchhoff &&
-          geometry.dimension == 2)
-        reject("Material",
-               "Plane model",
-               "plane_stress",
-               "is available with 'Constitutive law = st_venant_kirchhoff' "
-               "only; use plane_strain");
-      if (material.formulation == Formulation::mixed)
-        {
-          const auto needs = [&](const bool ok, const std::string &what) {
-            if (!ok)
-              reject("Material", "Formulation", "mixed", "needs " + what);
-          };
-          needs(material.law == ConstitutiveLaw::neo_hookean,
-                "'Material/Constitutive law = neo_hookean' (its volumetric "
-                "part is what the pressure carries)");
-          needs(!material.small_strain,
-                "'Material/Kinematics = finite_strain'");
-          needs(solver.mode == SolutionMode::newton,
-                "'Solver/Solution mode = newton'");
-          needs(model_reductions.reductions.empty() &&
-                  verification.domain == ManufacturedDomain::none,
-                "no model-reduction or manufactured-solution study (they "
-                "use the displacement formulation)");
-        }
-      if (material.law == ConstitutiveLaw::demiray &&
-          !(material.stiffening_exponent > 0))
-        reject("Material",
-               "Stiffening exponent",
-               to_string(material.stiffening_exponent),
-               "must be > 0 with 'Constitutive law = demiray' (b -> 0 is "
-               "neo_hookean)");
-      if (!(material.youngs_modulus > 0))
-        reject("Material",
-               "Young's modulus",
-               to_string(material.youngs_modulus),
-               "must be > 0");
-
-      const Stitches &s = stitches;
-      if (s.suture_spacing > 0)
-        {
-          const auto bad = [&](const std::string &allowed) {
-            reject("Stitches",
-                   "Suture spacing along z",
-                   to_string(s.suture_spacing),
-                   allowed);
-          };
-          if (g.dimension != 3)
-            bad("needs 'Geometry/Dimension = 3' (0 in 2D)");
-          if (s.suture_spacing > g.wound_length)
-            bad("must be <= 'Geometry/Wound length' = " +
-                to_string(g.wound_length));
-          const double layer =
-            g.wound_length / mesh.elements_along_wound_length;
-          for (const double z : s.suture_positions(g.wound_length))
-            if (std::abs(z / layer - std::round(z / layer)) > 1e-6)
-              bad("puts a suture at z = " + to_string(z) +
-                  ", between the element layers (every " + to_string(layer) +
-                  " m, 'Mesh/Elements along wound length'); choose a "
-                  "spacing that lands on them");
-        }
-      if (s.order != InsertionOrder::custom && s.n_inserted > s.n_sites)
-        reject("Stitches",
-               "Stitches inserted",
-               to_string(s.n_inserted),
-               "must be <= 'Number of sites' = " + to_string(s.n_sites));
-      if (s.order == InsertionOrder::custom)
-        {
-          std::vector<bool> seen(s.n_sites + 1, false);
-          for (const unsigned int k : s.custom_order)
-            {
-              if (k > s.n_sites)
-                reject("Stitches",
-                       "Custom order",
-                       to_string(k),
-                       "site indices must lie in 1.." + to_string(s.n_sites));
-              if (seen[k])
-                reject("Stitches",
-                       "Custom order",
-                       to_string(k),
-                       "each site may be tied once only");
-              seen[k] = true;
-            }
-        }
-      {
-        // the shorter flank's site spacing, measured along the flank
-        const double w       = std::min(wl, wr);
-        const double spacing = std::hypot(g.notch_depth, w) / s.n_sites;
-        if (!(s.bite_width >= 0 && s.bite_width < spacing))
-          reject("Stitches",
-                 "Bite width",
-                 to_string(s.bite_width),
-                 "must lie in [0, flank length / Number of sites = " +
-                   to_string(spacing) +
-                   " m) so that neighbouring bites do not overlap");
-      }
-      if (!(s.closure_fraction > 0))
-        reject("Stitches",
-               "Closure fraction",
-               to_string(s.closure_fraction),
-               "must lie in (0, 1]");
-
-      if (!std::regex_match(output.run_name, std::regex("[A-Za-z0-9_.-]+")) ||
-          output.run_name == "." || output.run_name == "..")
-        reject("Output",
-               "Run name",
-               "'" + output.run_name + "'",
-               "use letters, digits, '_', '-' and '.' only");
-      if (output.directory.empty())
-        reject("Output", "Directory", "''", "must not be empty");
-
-      if (verification.domain != ManufacturedDomain::none &&
-          geometry.dimension != 2)
-        reject("Verification",
-               "Manufactured solution",
-               verification.domain == ManufacturedDomain::square ? "square" :
-                                                                   "v_wound",
-               "is available in 2D only ('Geometry/Dimension = 2')");
-      if (verification.domain != ManufacturedDomain::none &&
-          !sequence_study.orders.empty())
-        reject("Sequence study",
-               "Orders",
-               "'" + sequence_study.orders[0] + "'",
-               "cannot be combined with a manufactured-solution study; "
-               "leave one of them empty / none");
-
-      if (adaptivity.mode != AdaptiveRefinement::none &&
-          solver.mode != SolutionMode::newton)
-        reject("Adaptivity",
-               "Refinement",
-               adaptivity.mode == AdaptiveRefinement::final_state ?
-                 "final_state" :
-                 "between_increments",
-               "needs 'Solver/Solution mode = newton' (the state is "
-               "re-equilibrated on the new mesh)");
-
-      if (contact.mode != ContactMode::off)
-        {
-          const std::string mode =
-            contact.mode == ContactMode::on ? "on" : "auto";
-          if (geometry.dimension != 2)
-            reject("Contact", "Mode", mode, "is available in 2D only");
-          if (solver.mode != SolutionMode::newton)
-            reject("Contact",
-                   "Mode",
-                   mode,
-                   "needs 'Solver/Solution mode = newton' (the contact "
-                   "forces are not linear in the increment)");
-          if (geometry.domain == Domain::left_half)
-            reject("Contact",
-                   "Mode",
-                   mode,
-                   "needs 'Geometry/Domain = full' (the mirrored flank is "
-                   "not a surface of the half model)");
-          if (contact.slave == contact.master)
-            reject("Contact",
-                   "Surfaces",
-                   BoundaryIds::name(contact.slave),
-                   "needs two different surfaces");
-        }
-
-      const RefinementStudy &rs = refinement_study;
-      if (!rs.discretisations.empty())
-        {
-          const std::string spec = "'" + rs.discretisations[0].label() + "'";
-          if (verification.domain != ManufacturedDomain::none ||
-              !sequence_study.orders.empty())
-            reject("Refinement study",
-                   "Discretisations",
-                   spec,
-                   "cannot be combined with a manufactured-solution or a "
-                   "sequence study; leave the others empty / none");
-          if (solver.mode != SolutionMode::newton)
-            reject("Refinement study",
-                   "Discretisations",
-                   spec,
-                   "needs 'Solver/Solution mode = newton' (a study compares "
-                   "converged equilibria)");
-          if (adaptivity.mode != AdaptiveRefinement::none)
-            reject("Adaptivity",
-                   "Refinement",
-                   adaptivity.mode == AdaptiveRefinement::final_state ?
-                     "final_state" :
-                     "between_increments",
-                   "must be none in a refinement study: the study sets it "
-                   "per discretisation");
-          unsigned int best = 0, levels = 0;
-          for (const Discretisation &d : rs.discretisations)
-            if (d.refinement == StudyRefinement::uniform &&
-                (rs.reference_degree == 0 ? d.degree >= best :
-                                            d.degree == rs.reference_degree))
-              {
-                best   = d.degree;
-                levels = d.last_level - d.first_level + 1;
-              }
-          if (best == 0)
-            reject("Refinement study",
-                   "Reference degree",
-                   to_string(rs.reference_degree),
-                   "no uniform discretisation of " +
-                     std::string(rs.reference_degree == 0 ? "any degree" :
-                                                            "this degree") +
-                     " is listed in 'Discretisations' to extrapolate the "
-                     "reference from");
-          if (levels < rs.richardson_levels)
-            reject("Refinement study",
-                   "Discretisations",
-                   "'Q" + to_string(best) + " uniform' with " +
-                     to_string(levels) + " levels",
-                   "the reference discretisation needs at least 'Richardson "
-                   "levels' = " +
-                     to_string(rs.richardson_levels) + " levels");
-        }
-      // both kinds of study sample the surface points
-      if (!rs.discretisations.empty() || !model_reductions.reductions.empty())
-        for (const double x : rs.surface_points)
-          if (!(x >= 0 && x <= g.length) ||
-              (x > g.wound_centre - wl && x < g.wound_centre + wr))
-            reject("Refinement study",
-                   "Surface points",
-                   to_string(x),
-                   "must lie on the top surface: in [0, Length] outside "
-                   "the opening (" +
-                     to_string(g.wound_centre - wl) + ", " +
-                     to_string(g.wound_centre + wr) + ")");
-
-      if (!model_reductions.reductions.empty())
-        {
-          const std::string first = "'" + model_reductions.reductions[0] + "'";
-          if (!rs.discretisations.empty() || !sequence_study.orders.empty() ||
-              verification.domain != ManufacturedDomain::none)
-            reject("Model reductions",
-                   "Reductions",
-                   first,
-                   "cannot be combined with a refinement, sequence or "
-                   "manufactured-solution study; leave the others empty / "
-                   "none");
-          if (solver.mode != SolutionMode::newton || material.small_strain ||
-              adaptivity.mode != AdaptiveRefinement::none)
-            reject("Model reductions",
-                   "Reductions",
-                   first,
-                   "are compared with the full model: set 'Solver/Solution "
-                   "mode = newton', 'Material/Kinematics = finite_strain' "
-                   "and 'Adaptivity/Refinement = none'");
-        }
-
-      std::vector<unsigned int> study_set;
-      for (const std::string &o : sequence_study.orders)
-        {
-          auto seq = s.sequence_of(o, "Sequence study/Orders");
-          std::sort(seq.begin(), seq.end());
-          if (std::adjacent_find(seq.begin(), seq.end()) != seq.end())
-            reject("Sequence study",
-                   "Orders",
-                   "'" + o + "'",
-                   "ties a site twice; each site may be tied once only");
-          if (study_set.empty())
-            study_set = seq;
-          else if (seq != study_set)
-            reject("Sequence study",
-                   "Orders",
-                   "'" + o + "'",
-                   "ties other stitches than '" + sequence_study.orders[0] +
-                     "'; every order must tie the same stitches");
-        }
+      geometry.validate(*this);
+      mesh.validate(*this);
+      material.validate(*this);
+      stitches.validate(*this);
+      output.validate(*this);
+      verification.validate(*this);
+      adaptivity.validate(*this);
+      contact.validate(*this);
+      refinement_study.validate(*this);
+      model_reductions.validate(*this);
+      sequence_study.validate(*this);
     }
 
     void
@@ -1709,23 +1849,48 @@ namespace Suture
                          "' cannot be read: no such readable file. Usage: "
                          "suture <file.prm>; the files in parameters/ are "
                          "examples.");
+      std::string                                       text;
+      std::vector<std::pair<std::string, unsigned int>> origin;
+      std::vector<std::filesystem::path>                stack{
+        std::filesystem::canonical(filename)};
+      expand_includes(filename, text, origin, stack);
       try
         {
-          prm.parse_input(filename, "", false, false);
+          std::istringstream input(text);
+          prm.parse_input(input, filename, "", false);
         }
       catch (const ExceptionBase &e)
         {
           std::ostringstream info;
           e.print_info(info);
-          throw InputError("in parameter file '" + filename +
-                           "': " + one_line(info.str()) +
+          // deal.II counts the lines of the expanded text: name the file
+          // and line they came from
+          std::string message = one_line(info.str());
+          std::smatch m;
+          if (std::regex_search(message,
+                                m,
+                                std::regex("Line <([0-9]+)> of file <[^>]*>")))
+            {
+              const unsigned int k = std::stoul(m[1].str());
+              if (k >= 1 && k <= origin.size())
+                message = m.prefix().str() + "line " +
+                          std::to_string(origin[k - 1].second) + " of '" +
+                          origin[k - 1].first + "'" + m.suffix().str();
+            }
+          throw InputError("in parameter file '" + filename + "': " + message +
                            " Run 'suture --defaults' for every entry and "
                            "what it allows.");
         }
 
+      return parse(prm,
+                   std::filesystem::path(filename).parent_path().string());
+    }
+
+    AllParameters
+    parse(ParameterHandler &prm, const std::string &input_directory)
+    {
       AllParameters p;
-      p.input_directory =
-        std::filesystem::path(filename).parent_path().string();
+      p.input_directory = input_directory;
       p.parse_parameters(prm);
       p.validate();
       return p;

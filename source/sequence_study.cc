@@ -72,13 +72,6 @@ namespace Suture
           parameters.stitches.sequence_of(spec, "Sequence study/Orders");
         run.label = label_of(spec, run.sequence);
 
-        Parameters::AllParameters p = parameters;
-        p.stitches.order            = Parameters::InsertionOrder::custom;
-        p.stitches.custom_order     = run.sequence;
-        p.output.directory          = study_directory;
-        p.output.run_name           = run.label;
-        p.sequence_study.orders.clear();
-
         std::string order_list;
         for (const unsigned int k : run.sequence)
           order_list += (order_list.empty() ? "" : ", ") + std::to_string(k);
@@ -87,6 +80,8 @@ namespace Suture
         Parameters::set_entry(prm, "Output", "Directory", study_directory);
         Parameters::set_entry(prm, "Output", "Run name", run.label);
         Parameters::set_entry(prm, "Sequence study", "Orders", "");
+        const Parameters::AllParameters p =
+          Parameters::parse(prm, parameters.input_directory);
 
         if (parameters.output.verbosity != Parameters::Verbosity::quiet)
           std::cout << "=== Sequence study: order " << run.label << " ("

@@ -5,6 +5,7 @@
 #include <deal.II/base/types.h>
 #include <deal.II/grid/tria.h>
 
+#include <suture/boundary_ids.h>
 #include <suture/parameters.h>
 
 #include <ostream>
@@ -12,36 +13,11 @@
 #include <vector>
 
 /**
- * The V-wound: its reference geometry, its boundary ids, and the two ways
- * of meshing it with quadrilaterals (hexahedra in 3D).
+ * The V-wound: its reference geometry and the two ways of meshing it with
+ * quadrilaterals (hexahedra in 3D); its boundary ids are in boundary_ids.h.
  */
 namespace Suture
 {
-  /**
-   * Boundary ids of the V-wound, the same for every mesh route.  Id 0 is
-   * never used on the boundary: a face left at 0 is a meshing error.
-   */
-  namespace BoundaryIds
-  {
-    constexpr dealii::types::boundary_id bottom      = 1; ///< y = 0
-    constexpr dealii::types::boundary_id left_side   = 2; ///< x = 0
-    constexpr dealii::types::boundary_id right_side  = 3; ///< x = L
-    constexpr dealii::types::boundary_id top_left    = 4; ///< y = H, left
-    constexpr dealii::types::boundary_id top_right   = 5; ///< y = H, right
-    constexpr dealii::types::boundary_id left_flank  = 6; ///< wound face
-    constexpr dealii::types::boundary_id right_flank = 7; ///< wound face
-    constexpr dealii::types::boundary_id front       = 8; ///< z = 0 (3D)
-    constexpr dealii::types::boundary_id back        = 9; ///< z = Lz (3D)
-    /** x = x_c below the apex: the symmetry line of the half domain */
-    constexpr dealii::types::boundary_id centre_line = 10;
-    /** One past the largest id. */
-    constexpr unsigned int n_ids = 11;
-
-    /** Human-readable name of an id ("bottom", "left flank", ...). */
-    std::string
-    name(const dealii::types::boundary_id id);
-  } // namespace BoundaryIds
-
   /** The two faces of the wound. */
   enum class Flank
   {

@@ -27,6 +27,8 @@ namespace Suture
 
   namespace Parameters
   {
+    struct AllParameters;
+
     /** How the two flanks of the V are given. */
     enum class FlankDefinition
     {
@@ -69,6 +71,18 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Extent of the opening left / right of the wound centre at the top
+       * surface [m]: the one place the flank definition is turned into
+       * sizes (the mesher, the stitch sites and the checks use it). */
+      double
+      left_half_width() const;
+      double
+      right_half_width() const;
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Which mesher builds the coarse quadrilateral mesh. */
@@ -96,6 +110,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Finite element space: continuous Lagrange elements of a degree. */
@@ -170,6 +189,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Order in which the stitches are tied. */
@@ -234,6 +258,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /**
@@ -249,6 +278,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Which manufactured-solution study to run instead of the scene. */
@@ -275,6 +309,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** What the outer boundaries are held by. */
@@ -420,6 +459,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Whether the wound faces touch (issue #5). */
@@ -446,6 +490,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** How a refinement study refines one discretisation. */
@@ -508,6 +557,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /**
@@ -526,6 +580,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Where and what the program writes. */
@@ -549,6 +608,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** The whole parameter file. */
@@ -579,9 +643,9 @@ namespace Suture
       parse_parameters(dealii::ParameterHandler &prm);
 
       /**
-       * Checks between entries that a Patterns:: check on a single entry
-       * cannot do (e.g. the notch must fit into the section).  Throws
-       * InputError naming the entries.
+       * Checks that a Patterns:: check on a single entry cannot do (e.g.
+       * the notch must fit into the section): each section's validate() in
+       * turn.  Throws InputError naming the entries.
        */
       void
       validate() const;
@@ -599,6 +663,16 @@ namespace Suture
      */
     AllParameters
     read(const std::string &filename, dealii::ParameterHandler &prm);
+
+    /**
+     * The parameters @p prm holds, parsed and validated (relative file
+     * entries refer to @p input_directory).  A study sets a run's entries
+     * in the handler (set_entry()) and takes the run's struct from it: the
+     * handler is the one representation, and the resolved file a run
+     * writes is exactly what it ran with.
+     */
+    AllParameters
+    parse(dealii::ParameterHandler &prm, const std::string &input_directory);
 
     /**
      * Set entry @p entry of subsection @p section of @p prm to @p value: a

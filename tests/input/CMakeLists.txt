@@ -84,3 +84,18 @@ suture_input_test(sutures_off_layer ${_dir}/sutures_off_layer.prm
   "Stitches/Suture spacing along z" "0.007" "between the element layers")
 suture_input_test(demiray_exponent ${_dir}/demiray_exponent.prm
   "Material/Stiffening exponent" "0" "must be > 0")
+
+# 'include <file>' in a .prm: the path is relative to the including file's
+# folder, the included entries apply, an error names the included file and
+# its own line, and a missing or self-including include is refused.
+suture_input_test(include_applies ${_dir}/include_applies.prm
+  "Geometry/Notch depth" "0.025" "must lie in (0, Height = 0.02)")
+suture_input_test(include_error_line ${_dir}/include_error_line.prm
+  "line 3 of '${_dir}/parts/misspelt.prm'" "Poisson ratio" "was declared")
+suture_input_test(include_missing ${_dir}/include_missing.prm
+  "line 5" "include 'parts/no_such_part.prm'"
+  "a relative path refers to the folder of the file that includes it")
+suture_input_test(include_cycle ${_dir}/include_cycle.prm
+  "include 'include_cycle.prm'" "includes itself")
+suture_input_test(reductions_contact ${_dir}/reductions_contact.prm
+  "Model reductions/Reductions" "'incremental'" "has no contact")
