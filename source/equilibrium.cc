@@ -235,6 +235,172 @@ namespace Suture
       std::vector<types::global_dof_index> dof_indices;
       StateSummary                         summary;
     };
+
+    /** What a cell's assembly reads besides its scratch: the law and the
+     * model's options. */
+    template <int dim>
+    struct CellModel
+    {
+      const Material<dim>             &material;
+      const DilatationProjection<dim> *mixed;
+      const TensorFunction<1, dim>    *body_force;
+      const bool                       small_strain;
+      const bool                       with_tangent;
+      /** small strain: the law's tangent at the reference state */
+      const SymmetricTensor<4, dim> C0;
+    };
+
+    /**
+     * The stress, tangent and energy at a point with displacement gradient
+     * @p grad_u and F = I + grad_u (det F > 0), with the mixed pressure
+     * @p p; the stretches and strain go into @p summary.
+     */
+    template <int dim>
+    MaterialState<dim>
+    point_state(const CellModel<dim> &m,
+                const Tensor<2, dim> &grad_u,
+                const Tensor<2, dim> &F,
+                const double          p,
+                StateSummary         &summary)
+    {
+      const SymmetricTensor<2, dim> C = symmetrize(transpose(F) * F);
+      const auto [c_max, c_min]       = extreme_eigenvalues(C);
+      summary.min_stretch = std::min(summary.min_stretch, std::sqrt(c_min));
+      summary.max_stretch = std::max(summary.max_stretch, std::sqrt(c_max));
+      summary.max_strain  = std::max({summary.max_strain,
+                                      std::abs(0.5 * (c_max - 1)),
+                                      std::abs(0.5 * (c_min - 1))});
+      MaterialState<dim> state;
+      if (m.small_strain)
+        {
+          const SymmetricTensor<2, dim> eps = symmetrize(grad_u);
+          state.D                           = m.C0;
+          state.S                           = m.C0 * eps;
+          state.energy                      = 0.5 * (state.S * eps);
+        }
+      else
+        state = m.material.evaluate(F);
+      if (m.mixed != nullptr)
+        {
+          add_pressure(state, F, p);
+          state.energy += p * p / (2 * m.mixed->bulk_modulus());
+        }
+      return state;
+    }
+
+    /** One cell's internal force, tangent and state summary into @p c. */
+    template <int dim, class VectorType>
+    void
+    assemble_cell(const CellModel<dim>                                 &m,
+                  const typename DoFHandler<dim>::active_cell_iterator &cell,
+                  const VectorType                                     &u,
+                  AssemblyScratch<dim>                                 &s,
+                  AssemblyCopy                                         &c)
+    {
+      using Std = Physics::Elasticity::StandardTensors<dim>;
+      const FEValuesExtractors::Vector displacement(0);
+      FEValues<dim>                   &fe_values = s.fe_values;
+      const FiniteElement<dim>        &fe        = fe_values.get_fe();
+      const unsigned int               n_dofs    = fe.n_dofs_per_cell();
+      const unsigned int               n_q = fe_values.n_quadrature_points;
+      const unsigned int n_modes = m.mixed != nullptr ? m.mixed->n_modes() : 0;
+      const auto         component = [&](const unsigned int i) {
+        return fe.system_to_component_index(i).first;
+      };
+      fe_values.reinit(cell);
+      cell->get_dof_indices(c.dof_indices);
+      fe_values[displacement].get_function_gradients(u, s.grad_u);
+      c.cell_matrix         = 0;
+      c.cell_force          = 0;
+      c.summary             = StateSummary();
+      StateSummary &summary = c.summary;
+      if (m.mixed != nullptr)
+        {
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              s.J_q[q]   = volume_change(s.grad_u[q]);
+              s.JxW_q[q] = fe_values.JxW(q);
+            }
+          m.mixed->project(s.J_q, s.JxW_q, s.psi, s.mass_inverse, s.pressure);
+          s.B = 0;
+        }
+
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          const Tensor<2, dim> F = Std::I + s.grad_u[q];
+          const double         J = determinant(F);
+          summary.min_det_F      = std::min(summary.min_det_F, J);
+          if (!(J > 0))
+            continue;
+          double p = 0; // mixed: the projected pressure p~ here
+          for (unsigned int k = 0; k < n_modes; ++k)
+            p += s.pressure[k] * s.psi(q, k);
+          const MaterialState<dim> state =
+            point_state(m, s.grad_u[q], F, p, summary);
+          const double JxW = fe_values.JxW(q);
+          summary.energy += state.energy * JxW;
+
+          // small strain: the strain variation of the reference state
+          const Tensor<2, dim> FT =
+            m.small_strain ? Tensor<2, dim>(Std::I) : transpose(F);
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              s.grad_phi[i] = fe_values[displacement].gradient(i, q);
+              s.dE[i]       = symmetrize(FT * s.grad_phi[i]);
+              c.cell_force(i) += (state.S * s.dE[i]) * JxW;
+            }
+          if (m.mixed != nullptr && m.with_tangent)
+            {
+              const SymmetricTensor<2, dim> JCinv =
+                J * invert(symmetrize(transpose(F) * F));
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                {
+                  const double dJ = JCinv * s.dE[i] * JxW;
+                  for (unsigned int k = 0; k < n_modes; ++k)
+                    s.B(k, i) += s.psi(q, k) * dJ;
+                }
+            }
+          if (m.body_force != nullptr)
+            {
+              const Tensor<1, dim> b =
+                m.body_force->value(fe_values.quadrature_point(q));
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                c.cell_force(i) -=
+                  b * fe_values[displacement].value(i, q) * JxW;
+            }
+          if (!m.with_tangent)
+            continue;
+
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            s.D_dE[i] = state.D * s.dE[i];
+          const Tensor<2, dim> S(state.S);
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              // Grad phi_i = e_c (x) grad N_i: the geometric term couples
+              // equal components only
+              const Tensor<1, dim> S_grad_N = S * s.grad_phi[i][component(i)];
+              for (unsigned int j = 0; j <= i; ++j)
+                {
+                  double k = s.D_dE[i] * s.dE[j];
+                  if (component(i) == component(j) && !m.small_strain)
+                    k += S_grad_N * s.grad_phi[j][component(j)];
+                  c.cell_matrix(i, j) += k * JxW;
+                }
+            }
+        }
+
+      if (m.with_tangent)
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          for (unsigned int j = i + 1; j < n_dofs; ++j)
+            c.cell_matrix(i, j) = c.cell_matrix(j, i);
+      if (m.with_tangent && m.mixed != nullptr)
+        {
+          // the variation of p~ through Pi_h (J - 1): kappa B^T M^-1 B
+          s.mass_inverse.mmult(s.MinvB, s.B);
+          s.B *= m.mixed->bulk_modulus();
+          s.B.Tmmult(c.cell_matrix, s.MinvB, true);
+        }
+    }
   } // namespace
 
   template <int dim, class LA>
@@ -256,144 +422,23 @@ namespace Suture
     rhs            = 0;
     internal_force = 0;
 
-    const FiniteElement<dim>        &fe = dof_handler.get_fe();
-    const FEValuesExtractors::Vector displacement(0);
-    const unsigned int               n_dofs = fe.n_dofs_per_cell();
-    const unsigned int               n_q    = quadrature.size();
-    std::vector<unsigned int>        component(n_dofs);
-    for (unsigned int i = 0; i < n_dofs; ++i)
-      component[i] = fe.system_to_component_index(i).first;
-
-    // small strain: the law's tangent at the reference state
-    const SymmetricTensor<4, dim> C0 =
-      material.evaluate(Tensor<2, dim>(Std::I)).D;
-
-    const unsigned int       n_modes = mixed != nullptr ? mixed->n_modes() : 0;
-    const FullMatrix<double> psi =
-      mixed != nullptr ? mixed->modes(quadrature) : FullMatrix<double>(n_q, 0);
-
-    const auto worker =
+    const FiniteElement<dim> &fe     = dof_handler.get_fe();
+    const unsigned int        n_dofs = fe.n_dofs_per_cell();
+    const CellModel<dim>      model{material,
+                               mixed,
+                               body_force,
+                               small_strain,
+                               with_tangent,
+                               // small strain: the law's tangent at the
+                               // reference state
+                               material.evaluate(Tensor<2, dim>(Std::I)).D};
+    const FullMatrix<double>  psi = mixed != nullptr ?
+                                      mixed->modes(quadrature) :
+                                      FullMatrix<double>(quadrature.size(), 0);
+    const auto                worker =
       [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
           AssemblyScratch<dim>                                 &s,
-          AssemblyCopy                                         &c) {
-        FEValues<dim> &fe_values = s.fe_values;
-        fe_values.reinit(cell);
-        cell->get_dof_indices(c.dof_indices);
-        fe_values[displacement].get_function_gradients(u, s.grad_u);
-        c.cell_matrix         = 0;
-        c.cell_force          = 0;
-        c.summary             = StateSummary();
-        StateSummary &summary = c.summary;
-        if (mixed != nullptr)
-          {
-            for (unsigned int q = 0; q < n_q; ++q)
-              {
-                s.J_q[q]   = volume_change(s.grad_u[q]);
-                s.JxW_q[q] = fe_values.JxW(q);
-              }
-            mixed->project(s.J_q, s.JxW_q, s.psi, s.mass_inverse, s.pressure);
-            s.B = 0;
-          }
-
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            const Tensor<2, dim> F = Std::I + s.grad_u[q];
-            const double         J = determinant(F);
-            summary.min_det_F      = std::min(summary.min_det_F, J);
-            if (!(J > 0))
-              continue;
-
-            const SymmetricTensor<2, dim> C = symmetrize(transpose(F) * F);
-            const auto [c_max, c_min]       = extreme_eigenvalues(C);
-            summary.min_stretch =
-              std::min(summary.min_stretch, std::sqrt(c_min));
-            summary.max_stretch =
-              std::max(summary.max_stretch, std::sqrt(c_max));
-            summary.max_strain = std::max({summary.max_strain,
-                                           std::abs(0.5 * (c_max - 1)),
-                                           std::abs(0.5 * (c_min - 1))});
-
-            MaterialState<dim> state;
-            if (small_strain)
-              {
-                const SymmetricTensor<2, dim> eps = symmetrize(s.grad_u[q]);
-                state.D                           = C0;
-                state.S                           = C0 * eps;
-                state.energy                      = 0.5 * (state.S * eps);
-              }
-            else
-              state = material.evaluate(F);
-            double p = 0; // mixed: the projected pressure p~ here
-            if (mixed != nullptr)
-              {
-                for (unsigned int k = 0; k < n_modes; ++k)
-                  p += s.pressure[k] * s.psi(q, k);
-                add_pressure(state, F, p);
-                state.energy += p * p / (2 * mixed->bulk_modulus());
-              }
-            const double JxW = fe_values.JxW(q);
-            summary.energy += state.energy * JxW;
-
-            // small strain: the strain variation of the reference state
-            const Tensor<2, dim> FT =
-              small_strain ? Tensor<2, dim>(Std::I) : transpose(F);
-            for (unsigned int i = 0; i < n_dofs; ++i)
-              {
-                s.grad_phi[i] = fe_values[displacement].gradient(i, q);
-                s.dE[i]       = symmetrize(FT * s.grad_phi[i]);
-                c.cell_force(i) += (state.S * s.dE[i]) * JxW;
-              }
-            if (mixed != nullptr && with_tangent)
-              {
-                const SymmetricTensor<2, dim> JCinv = J * invert(C);
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                  {
-                    const double dJ = JCinv * s.dE[i] * JxW;
-                    for (unsigned int k = 0; k < n_modes; ++k)
-                      s.B(k, i) += s.psi(q, k) * dJ;
-                  }
-              }
-            if (body_force != nullptr)
-              {
-                const Tensor<1, dim> b =
-                  body_force->value(fe_values.quadrature_point(q));
-                for (unsigned int i = 0; i < n_dofs; ++i)
-                  c.cell_force(i) -=
-                    b * fe_values[displacement].value(i, q) * JxW;
-              }
-            if (!with_tangent)
-              continue;
-
-            for (unsigned int i = 0; i < n_dofs; ++i)
-              s.D_dE[i] = state.D * s.dE[i];
-            const Tensor<2, dim> S(state.S);
-            for (unsigned int i = 0; i < n_dofs; ++i)
-              {
-                // Grad phi_i = e_c (x) grad N_i: the geometric term couples
-                // equal components only
-                const Tensor<1, dim> S_grad_N = S * s.grad_phi[i][component[i]];
-                for (unsigned int j = 0; j <= i; ++j)
-                  {
-                    double k = s.D_dE[i] * s.dE[j];
-                    if (component[i] == component[j] && !small_strain)
-                      k += S_grad_N * s.grad_phi[j][component[j]];
-                    c.cell_matrix(i, j) += k * JxW;
-                  }
-              }
-          }
-
-        if (with_tangent)
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            for (unsigned int j = i + 1; j < n_dofs; ++j)
-              c.cell_matrix(i, j) = c.cell_matrix(j, i);
-        if (with_tangent && mixed != nullptr)
-          {
-            // the variation of p~ through Pi_h (J - 1): kappa B^T M^-1 B
-            s.mass_inverse.mmult(s.MinvB, s.B);
-            s.B *= mixed->bulk_modulus();
-            s.B.Tmmult(c.cell_matrix, s.MinvB, true);
-          }
-      };
+          AssemblyCopy &c) { assemble_cell(model, cell, u, s, c); };
 
     // the copier runs in cell order, one at a time: the sums are the same
     // on every run, whatever the number of threads

@@ -48,6 +48,12 @@ namespace Suture
                                   centre + s * right_half_width;
   }
 
+  double
+  VWound::half_bite_height(const double bite_width) const
+  {
+    return 0.5 * bite_width * depth / std::hypot(depth, left_half_width);
+  }
+
   Point<2>
   VWound::stitch_site(const Flank flank, const unsigned int k) const
   {
@@ -162,9 +168,8 @@ namespace Suture
       rows.emplace_back(y_apex + k * spacing, k % (m / g.n_sites) == 0);
     if (bite_width > 0)
       {
-        // half the bite along the left flank, in y (as make_tie_lines)
-        const double reach =
-          0.5 * bite_width * g.depth / std::hypot(g.depth, g.left_half_width);
+        // the rows the ties of make_tie_lines end at
+        const double reach = g.half_bite_height(bite_width);
         for (unsigned int k = 1; k <= g.n_sites; ++k)
           for (const double e : {y_apex + k * g.depth / g.n_sites - reach,
                                  y_apex + k * g.depth / g.n_sites + reach})

@@ -49,6 +49,74 @@ namespace Suture
     {
       return name.rfind("tension_", 0) == 0 && name != "tension_sum";
     }
+
+    /** One reduction's errors against the full model @p ref (stitch
+     * forces against the largest @p t_max) and its verdict. */
+    void
+    report_reduction(std::ostream   &out,
+                     const ModelRun &ref,
+                     const ModelRun &r,
+                     const double    t_max,
+                     const double    tol,
+                     const bool      test)
+    {
+      double worst_tension = 0;
+      for (const auto &[n, v] : ref.sample.quantities)
+        if (is_tension(n))
+          worst_tension =
+            std::max(worst_tension, std::abs(r.sample.quantity(n) - v) / t_max);
+      const auto rel = [&](const std::string &n) {
+        const double q = ref.sample.quantity(n);
+        return std::abs(r.sample.quantity(n) - q) / std::abs(q);
+      };
+      const double e_sum = rel("tension_sum"), e_energy = rel("energy");
+      double       e_u = 0, u_scale = 0;
+      for (const auto &[n, v] : ref.sample.quantities)
+        if (n.rfind("ux(", 0) == 0 || n.rfind("uy(", 0) == 0)
+          {
+            e_u     = std::max(e_u, std::abs(r.sample.quantity(n) - v));
+            u_scale = std::max(u_scale, std::abs(v));
+          }
+      const double worst = std::max({worst_tension, e_sum, e_energy});
+      // errors at round-off level differ between machines: a test run
+      // states the bound they stay below
+      const double round_off = 1e-8;
+      const auto   shown     = [&](const double e) {
+        std::ostringstream s;
+        if (test && e < round_off)
+          s << "below " << round_off;
+        else
+          s << std::setprecision(3) << e;
+        return s.str();
+      };
+      out << std::endl
+          << "    error: stitch tensions " << shown(worst_tension)
+          << " of the largest, their sum " << shown(e_sum) << ", energy "
+          << shown(e_energy) << ", surface displacements "
+          << shown(u_scale > 0 ? e_u / u_scale : 0.0) << " of the largest"
+          << std::endl;
+      if (r.name == "half_domain")
+        out << "    the half model "
+            << (worst < round_off ? "reproduces" : "does NOT reproduce")
+            << " the full model's stitch forces and energy to solver "
+               "tolerance (largest error "
+            << shown(worst)
+            << (test && worst < round_off ? "" :
+                worst < round_off         ? " < 1e-08" :
+                                            " >= 1e-08")
+            << "), on " << r.sample.dofs << " DoFs against " << ref.sample.dofs
+            << std::endl;
+      out << "    linear solves " << r.sample.newton_iterations
+          << " (full model " << ref.sample.newton_iterations << ")";
+      if (!test)
+        out << ", wall time " << std::setprecision(3) << r.sample.wall_time
+            << " s against " << ref.sample.wall_time << " s (ratio "
+            << r.sample.wall_time / ref.sample.wall_time << ")";
+      out << std::endl
+          << "    " << (worst <= tol ? "ADEQUATE" : "NOT ADEQUATE")
+          << " for this scene: largest error " << shown(worst)
+          << (worst <= tol ? " <= " : " > ") << tol << std::endl;
+    }
   } // namespace
 
   void
@@ -119,8 +187,9 @@ namespace Suture
                 "Increments per stitch",
                 std::to_string(std::max<long>(
                   1,
-                  std::lround(double(parameters.stitches.increments_per_stitch) *
-                              solves / n_increments))));
+                  std::lround(
+                    double(parameters.stitches.increments_per_stitch) * solves /
+                    n_increments))));
           }
         run(name);
       }
@@ -161,63 +230,7 @@ namespace Suture
             any_failed = true;
             continue;
           }
-        double worst_tension = 0;
-        for (const auto &[n, v] : ref.sample.quantities)
-          if (is_tension(n))
-            worst_tension =
-              std::max(worst_tension,
-                       std::abs(r.sample.quantity(n) - v) / t_max);
-        const auto rel = [&](const std::string &n) {
-          const double q = ref.sample.quantity(n);
-          return std::abs(r.sample.quantity(n) - q) / std::abs(q);
-        };
-        const double e_sum = rel("tension_sum"), e_energy = rel("energy");
-        double       e_u = 0, u_scale = 0;
-        for (const auto &[n, v] : ref.sample.quantities)
-          if (n.rfind("ux(", 0) == 0 || n.rfind("uy(", 0) == 0)
-            {
-              e_u     = std::max(e_u, std::abs(r.sample.quantity(n) - v));
-              u_scale = std::max(u_scale, std::abs(v));
-            }
-        const double worst = std::max({worst_tension, e_sum, e_energy});
-        // errors at round-off level differ between machines: a test run
-        // states the bound they stay below
-        const double round_off = 1e-8;
-        const auto   shown     = [&](const double e) {
-          std::ostringstream s;
-          if (test && e < round_off)
-            s << "below " << round_off;
-          else
-            s << std::setprecision(3) << e;
-          return s.str();
-        };
-        out << std::endl
-            << "    error: stitch tensions " << shown(worst_tension)
-            << " of the largest, their sum " << shown(e_sum) << ", energy "
-            << shown(e_energy) << ", surface displacements "
-            << shown(u_scale > 0 ? e_u / u_scale : 0.0) << " of the largest"
-            << std::endl;
-        if (r.name == "half_domain")
-          out << "    the half model "
-              << (worst < round_off ? "reproduces" : "does NOT reproduce")
-              << " the full model's stitch forces and energy to solver "
-                 "tolerance (largest error "
-              << shown(worst)
-              << (test && worst < round_off ? "" :
-                  worst < round_off         ? " < 1e-08" :
-                                              " >= 1e-08")
-              << "), on " << r.sample.dofs << " DoFs against "
-              << ref.sample.dofs << std::endl;
-        out << "    linear solves " << r.sample.newton_iterations
-            << " (full model " << ref.sample.newton_iterations << ")";
-        if (!test)
-          out << ", wall time " << std::setprecision(3) << r.sample.wall_time
-              << " s against " << ref.sample.wall_time << " s (ratio "
-              << r.sample.wall_time / ref.sample.wall_time << ")";
-        out << std::endl
-            << "    " << (worst <= tol ? "ADEQUATE" : "NOT ADEQUATE")
-            << " for this scene: largest error " << shown(worst)
-            << (worst <= tol ? " <= " : " > ") << tol << std::endl;
+        report_reduction(out, ref, r, t_max, tol, test);
       }
 
     const fs::path report = fs::path(folder) / "model_reductions.txt";

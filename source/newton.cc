@@ -106,6 +106,277 @@ namespace Suture
     }
   } // namespace
 
+  namespace
+  {
+    /**
+     * The state of one load step while it iterates: the displacement, the
+     * last update and the state before it, and what the report collects.
+     * solve_load_step() drives it.
+     */
+    template <int dim, class LA>
+    class NewtonStep
+    {
+    public:
+      using VectorType = typename EquilibriumSystem<dim, LA>::VectorType;
+
+      NewtonStep(EquilibriumSystem<dim, LA>      &system,
+                 LinearSolver                    &linear_solver,
+                 const AffineConstraints<double> &correction_constraints,
+                 const Parameters::Solver        &parameters,
+                 VectorType                      &u,
+                 std::ostream                    *log)
+        : system(system)
+        , linear_solver(linear_solver)
+        , correction_constraints(correction_constraints)
+        , parameters(parameters)
+        , u(u)
+        , log(log)
+      {
+        du.reinit(u);
+        u_before.reinit(u);
+        trial.reinit(u);
+      }
+
+      /** Assemble at u, constrained by @p c. */
+      void
+      assemble(const AffineConstraints<double> &c,
+               const bool                       with_tangent,
+               const bool                       with_residual)
+      {
+        Timer t;
+        report.state = system.assemble(u, c, with_tangent, with_residual);
+        report.assembly_time += t.wall_time();
+        ++report.assemblies;
+      }
+
+      /** One linear solve on the assembled system, constrained by @p c,
+       * and the update of u. */
+      void
+      solve_and_update(const AffineConstraints<double> &c,
+                       const double                     forcing = 0)
+      {
+        Timer t;
+        linear_solver.solve(system.tangent, du, system.rhs, forcing);
+        report.solve_time += t.wall_time();
+        c.distribute(du);
+        u_before = u;
+        u += du;
+        du_constraints = &c;
+        report.updates.push_back(du.l2_norm());
+        ++report.iterations;
+      }
+
+      /**
+       * Shorten the last update until no quadrature point is inverted: by
+       * 1/2, 1/4, ...  Returns the factor, or 0.
+       */
+      double
+      backtrack(const bool with_tangent)
+      {
+        double alpha = 1;
+        for (unsigned int k = 0; k < 10 && report.state.inverted(); ++k)
+          {
+            alpha *= 0.5;
+            shorten(alpha, with_tangent);
+          }
+        if (report.state.inverted())
+          return 0.0;
+        report.updates.back() = trial.l2_norm();
+        ++report.backtracks;
+        return alpha;
+      }
+
+      /**
+       * Energy line search on a Newton correction.  With the constraints
+       * of a correction homogeneous, the strain energy W is the merit
+       * function of the step and the Newton direction a descent direction
+       * (slope dW/dalpha = -rhs . du < 0 for a positive definite tangent).
+       * A correction with W(1) > W(0) + 1e-4 slope is shortened: its free
+       * part scaled by 1/2, 1/4, ... (at most 'Line search steps' times,
+       * the constraints recomputed) until the Armijo condition holds; if
+       * none does, the lowest-energy trial is kept.
+       */
+      void
+      line_search()
+      {
+        const double w_full     = report.state.energy;
+        const double sufficient = 1e-4 * slope;
+        // below round-off of the energy the comparison means nothing
+        if (!(slope < -1e-12 * std::abs(energy_before)) ||
+            w_full <= energy_before + sufficient)
+          return;
+        VectorType best;
+        best.reinit(u);
+        double alpha = 1, best_alpha = 1, best_w = w_full;
+        bool   best_is_last = true;
+        if (report.state.inverted())
+          best_w = std::numeric_limits<double>::infinity();
+        for (unsigned int k = 0; k < parameters.line_search_steps; ++k)
+          {
+            alpha *= 0.5;
+            shorten(alpha, true);
+            const double w = report.state.energy;
+            best_is_last   = false;
+            if (!report.state.inverted() && std::isfinite(w) && w < best_w)
+              {
+                best_w       = w;
+                best_alpha   = alpha;
+                best         = trial;
+                best_is_last = true;
+              }
+            if (best_is_last && w <= energy_before + alpha * sufficient)
+              break;
+          }
+        u = u_before;
+        if (best_alpha == 1)
+          u += du;
+        else
+          {
+            u += best;
+            report.updates.back() = best.l2_norm();
+          }
+        if (!best_is_last)
+          assemble(correction_constraints, true, true);
+        ++report.line_searches;
+        if (log != nullptr)
+          *log << "    update " << report.iterations << " raised the energy by "
+               << std::setprecision(3) << w_full - energy_before
+               << ": line search kept " << best_alpha << " of it" << std::endl;
+      }
+
+      /** A converged state below 'Min admissible stretch' is rejected. */
+      bool
+      admissible()
+      {
+        if (!(report.state.min_stretch < parameters.min_admissible_stretch))
+          return true;
+        std::ostringstream m;
+        m << "the smallest principal stretch reached "
+          << report.state.min_stretch << ", below 'Min admissible stretch' = "
+          << parameters.min_admissible_stretch;
+        report.failure = m.str();
+        return false;
+      }
+
+      /**
+       * After the residual of iteration k is known: true if the step ends
+       * here (converged, or failed with report.failure saying why).
+       */
+      bool
+      finished(const bool newton, const double floor)
+      {
+        const double       r = report.residuals.back();
+        std::ostringstream m;
+        if (report.state.inverted())
+          m << "det F = " << report.state.min_det_F
+            << " <= 0 at a quadrature point after iteration "
+            << report.iterations << " (an inverted element)";
+        else if (!std::isfinite(r))
+          m << "the residual is not finite";
+        else if (!newton)
+          {
+            // one solve is the whole scheme
+            report.converged = admissible();
+            return true;
+          }
+        else if (converged(r, floor))
+          return true;
+        else if (report.iterations >= parameters.max_newton_iterations)
+          m << "Newton did not converge in " << report.iterations
+            << " iterations (residual " << r << ", reactions "
+            << report.reaction_norm << ")";
+        else if (report.residuals.size() > 3 &&
+                 r > 1e3 * report.residuals.front() && r > floor)
+          m << "Newton diverges (residual grew by 1e3)";
+        else if (stagnates(r, floor))
+          m << "Newton stagnates (the residual did not halve in " << window
+            << " iterations)";
+        else
+          return false;
+        report.failure = m.str();
+        return true;
+      }
+
+      /** Energy and slope of the correction just solved, for the line
+       * search of the next iteration. */
+      void
+      correct(const AffineConstraints<double> &c, const double forcing)
+      {
+        energy_before = report.state.energy;
+        solve_and_update(c, forcing);
+        // rhs = -dW/du on the free DoFs (zero on the constrained ones)
+        slope = -(system.rhs * du);
+      }
+
+      StepReport report;
+
+    private:
+      /** Newton converges quadratically near a solution; a residual that
+       * has not halved in this many iterations is not approaching one. */
+      static constexpr unsigned int window = 8;
+
+      /**
+       * u = u_before + the last update with its free part scaled by
+       * alpha, the constrained DoFs recomputed (so prescribed increments
+       * stay whole), assembled; the shortened update is left in trial.
+       */
+      void
+      shorten(const double alpha, const bool with_tangent)
+      {
+        trial = du;
+        trial *= alpha;
+        du_constraints->distribute(trial);
+        u = u_before;
+        u += trial;
+        assemble(correction_constraints, with_tangent, true);
+      }
+
+      /** Both tolerances met and the state admissible (an inadmissible
+       * state ends the step too, with its failure). */
+      bool
+      converged(const double r, const double floor)
+      {
+        const bool residual_ok =
+          r <= std::max(parameters.residual_tolerance_absolute,
+                        parameters.residual_tolerance_relative *
+                          report.reaction_norm);
+        const bool update_ok =
+          report.updates.back() <= parameters.update_tolerance * u.l2_norm();
+        if (!(residual_ok && update_ok))
+          return false;
+        if (!admissible())
+          return true;
+        report.converged = true;
+        // the rate near convergence, from residuals clear of the round-off
+        // floor the last iterations reach
+        const double r_min =
+          *std::min_element(report.residuals.begin(), report.residuals.end());
+        report.rate =
+          observed_rate(report.residuals, std::max(floor, 1e2 * r_min));
+        return true;
+      }
+
+      bool
+      stagnates(const double r, const double floor) const
+      {
+        const std::size_t n = report.residuals.size();
+        return n > window && r > floor &&
+               r > 0.5 * report.residuals[n - 1 - window];
+      }
+
+      EquilibriumSystem<dim, LA>      &system;
+      LinearSolver                    &linear_solver;
+      const AffineConstraints<double> &correction_constraints;
+      const Parameters::Solver        &parameters;
+      VectorType                      &u;
+      std::ostream                    *log;
+      /** the last update, the state before it and its constraints */
+      VectorType                       du, u_before, trial;
+      const AffineConstraints<double> *du_constraints = nullptr;
+      double                           energy_before = 0, slope = 0;
+    };
+  } // namespace
+
   template <int dim, class LA>
   StepReport
   solve_load_step(EquilibriumSystem<dim, LA>      &system,
@@ -117,153 +388,32 @@ namespace Suture
                   std::ostream                                    *log,
                   const std::vector<bool> *reaction_dofs)
   {
-    using VectorType  = typename EquilibriumSystem<dim, LA>::VectorType;
     const bool newton = parameters.mode == Parameters::SolutionMode::newton;
-    StepReport report;
-    VectorType du;
-    du.reinit(u);
-    // one linear solve on the assembled system, constrained by `c`
-    const auto assemble = [&](const AffineConstraints<double> &c,
-                              const bool                       with_tangent,
-                              const bool                       with_residual) {
-      Timer t;
-      report.state = system.assemble(u, c, with_tangent, with_residual);
-      report.assembly_time += t.wall_time();
-      ++report.assemblies;
-    };
-    // the last update: the state before it and its constraints
-    VectorType u_before;
-    u_before.reinit(u);
-    const AffineConstraints<double> *du_constraints = nullptr;
-    const auto solve_and_update = [&](const AffineConstraints<double> &c,
-                                      const double forcing = 0) {
-      Timer t;
-      linear_solver.solve(system.tangent, du, system.rhs, forcing);
-      report.solve_time += t.wall_time();
-      c.distribute(du);
-      u_before = u;
-      u += du;
-      du_constraints = &c;
-      report.updates.push_back(du.l2_norm());
-      ++report.iterations;
-    };
-    // u = u_before + the last update with its free part scaled by alpha,
-    // the constrained DoFs recomputed (so prescribed increments stay
-    // whole), assembled; the shortened update is left in `trial`
-    VectorType trial;
-    trial.reinit(u);
-    const auto shorten = [&](const double alpha, const bool with_tangent) {
-      trial = du;
-      trial *= alpha;
-      du_constraints->distribute(trial);
-      u = u_before;
-      u += trial;
-      assemble(correction_constraints, with_tangent, true);
-    };
-    // Shorten the last update until no quadrature point is inverted: by
-    // 1/2, 1/4, ...  Returns the factor, or 0.
-    const auto backtrack = [&](const bool with_tangent) {
-      double alpha = 1;
-      for (unsigned int k = 0; k < 10 && report.state.inverted(); ++k)
-        {
-          alpha *= 0.5;
-          shorten(alpha, with_tangent);
-        }
-      if (report.state.inverted())
-        return 0.0;
-      report.updates.back() = trial.l2_norm();
-      ++report.backtracks;
-      return alpha;
-    };
-
-    // Energy line search on a Newton correction.  With the constraints of
-    // a correction homogeneous, the strain energy W is the merit function
-    // of the step and the Newton direction a descent direction (slope
-    // dW/dalpha = -rhs . du < 0 for a positive definite tangent).  A
-    // correction with W(1) > W(0) + 1e-4 slope is shortened: its free part
-    // scaled by 1/2, 1/4, ... (at most 'Line search steps' times, the
-    // constraints recomputed) until the Armijo condition holds; if none
-    // does, the lowest-energy trial is kept.
-    double     energy_before = 0, slope = 0;
-    const auto line_search = [&]() {
-      const double w_full     = report.state.energy;
-      const double sufficient = 1e-4 * slope;
-      // below round-off of the energy the comparison means nothing
-      if (!(slope < -1e-12 * std::abs(energy_before)) ||
-          w_full <= energy_before + sufficient)
-        return;
-      VectorType best;
-      best.reinit(u);
-      double alpha = 1, best_alpha = 1, best_w = w_full;
-      bool   best_is_last = true;
-      if (report.state.inverted())
-        best_w = std::numeric_limits<double>::infinity();
-      for (unsigned int k = 0; k < parameters.line_search_steps; ++k)
-        {
-          alpha *= 0.5;
-          shorten(alpha, true);
-          const double w = report.state.energy;
-          best_is_last   = false;
-          if (!report.state.inverted() && std::isfinite(w) && w < best_w)
-            {
-              best_w       = w;
-              best_alpha   = alpha;
-              best         = trial;
-              best_is_last = true;
-            }
-          if (best_is_last && w <= energy_before + alpha * sufficient)
-            break;
-        }
-      u = u_before;
-      if (best_alpha == 1)
-        u += du;
-      else
-        {
-          u += best;
-          report.updates.back() = best.l2_norm();
-        }
-      if (!best_is_last)
-        assemble(correction_constraints, true, true);
-      ++report.line_searches;
-      if (log != nullptr)
-        *log << "    update " << report.iterations << " raised the energy by "
-             << std::setprecision(3) << w_full - energy_before
-             << ": line search kept " << best_alpha << " of it" << std::endl;
-    };
-
-    // A converged state below 'Min admissible stretch' is rejected.
-    const auto admissible = [&]() {
-      if (!(report.state.min_stretch < parameters.min_admissible_stretch))
-        return true;
-      std::ostringstream m;
-      m << "the smallest principal stretch reached " << report.state.min_stretch
-        << ", below 'Min admissible stretch' = "
-        << parameters.min_admissible_stretch;
-      report.failure = m.str();
-      return false;
-    };
+    NewtonStep<dim, LA> step(
+      system, linear_solver, correction_constraints, parameters, u, log);
+    StepReport &report = step.report;
 
     // The step's prescribed increments, on the tangent at the converged
     // state; in Newton mode with the (round-off) residual left there.
-    assemble(step_constraints, true, newton);
+    step.assemble(step_constraints, true, newton);
     if (report.state.inverted())
       {
         report.failure = "the start state has det F <= 0";
         return report;
       }
-    solve_and_update(step_constraints);
+    step.solve_and_update(step_constraints);
 
     for (;;)
       {
-        assemble(correction_constraints, newton, true);
+        step.assemble(correction_constraints, newton, true);
         if (newton && report.state.inverted())
-          if (const double alpha = backtrack(newton);
+          if (const double alpha = step.backtrack(newton);
               alpha > 0 && log != nullptr)
             *log << "    update " << report.iterations
                  << " inverted elements: backtracked to " << alpha << " of it"
                  << std::endl;
         if (newton && parameters.line_search && !report.residuals.empty())
-          line_search();
+          step.line_search();
         report.reaction_norm = reaction_norm(system.internal_force,
                                              correction_constraints,
                                              reaction_dofs,
@@ -273,83 +423,13 @@ namespace Suture
         if (newton)
           print_iteration(log, report, floor);
         report.rate = observed_rate(report.residuals, floor);
-
-        const double r = report.residuals.back();
-        if (report.state.inverted())
-          {
-            std::ostringstream m;
-            m << "det F = " << report.state.min_det_F
-              << " <= 0 at a quadrature point after iteration "
-              << report.iterations << " (an inverted element)";
-            report.failure = m.str();
-            return report;
-          }
-        if (!std::isfinite(r))
-          {
-            report.failure = "the residual is not finite";
-            return report;
-          }
-        if (!newton)
-          {
-            // one solve is the whole scheme
-            report.converged = admissible();
-            return report;
-          }
-        const bool residual_ok =
-          r <= std::max(parameters.residual_tolerance_absolute,
-                        parameters.residual_tolerance_relative *
-                          report.reaction_norm);
-        const bool update_ok =
-          report.updates.back() <= parameters.update_tolerance * u.l2_norm();
-        if (residual_ok && update_ok)
-          {
-            if (!admissible())
-              return report;
-            report.converged = true;
-            // the rate near convergence, from residuals clear of the
-            // round-off floor the last iterations reach
-            const double r_min = *std::min_element(report.residuals.begin(),
-                                                   report.residuals.end());
-            report.rate =
-              observed_rate(report.residuals, std::max(floor, 1e2 * r_min));
-            return report;
-          }
-        if (report.iterations >= parameters.max_newton_iterations)
-          {
-            std::ostringstream m;
-            m << "Newton did not converge in " << report.iterations
-              << " iterations (residual " << r << ", reactions "
-              << report.reaction_norm << ")";
-            report.failure = m.str();
-            return report;
-          }
-        if (report.residuals.size() > 3 && r > 1e3 * report.residuals.front() &&
-            r > floor)
-          {
-            report.failure = "Newton diverges (residual grew by 1e3)";
-            return report;
-          }
-        // Newton converges quadratically near a solution; a residual that
-        // has not halved in 8 iterations is not approaching one
-        constexpr unsigned int window = 8;
-        if (const std::size_t n = report.residuals.size();
-            n > window && r > floor &&
-            r > 0.5 * report.residuals[n - 1 - window])
-          {
-            report.failure =
-              "Newton stagnates (the residual did not halve in " +
-              std::to_string(window) + " iterations)";
-            return report;
-          }
-
-        energy_before = report.state.energy;
-        solve_and_update(correction_constraints,
-                         forcing_term(linear_solver,
-                                      report.residuals,
-                                      parameters.residual_tolerance_relative *
-                                        report.reaction_norm));
-        // rhs = -dW/du on the free DoFs (zero on the constrained ones)
-        slope = -(system.rhs * du);
+        if (step.finished(newton, floor))
+          return report;
+        step.correct(correction_constraints,
+                     forcing_term(linear_solver,
+                                  report.residuals,
+                                  parameters.residual_tolerance_relative *
+                                    report.reaction_norm));
       }
   }
 

@@ -204,12 +204,11 @@ namespace Suture
                      const Reference                 &ref,
                      const Parameters::AllParameters &parameters)
     {
-      const auto &[ref_degree,
-                   ref_rows,
-                   names,
-                   reference,
-                   extrapolated,
-                   sum_index] = ref;
+      const auto &ref_degree   = ref.ref_degree;
+      const auto &ref_rows     = ref.ref_rows;
+      const auto &names        = ref.names;
+      const auto &reference    = ref.reference;
+      const auto &extrapolated = ref.extrapolated;
       const char *force_unit = parameters.geometry.dimension == 2 ? "N/m" : "N";
       if (extrapolated)
         {
@@ -328,12 +327,10 @@ namespace Suture
                       const Reference                   &ref,
                       const bool                         test_mode)
     {
-      const auto &[ref_degree,
-                   ref_rows,
-                   names,
-                   reference,
-                   extrapolated,
-                   sum_index] = ref;
+      const auto &names        = ref.names;
+      const auto &reference    = ref.reference;
+      const auto &extrapolated = ref.extrapolated;
+      const auto &sum_index    = ref.sum_index;
       // ---- the cheapest run per tolerance
       if (sum_index >= long(names.size()))
         return;
@@ -402,13 +399,10 @@ namespace Suture
                  const std::vector<StudyRow> &rows,
                  const Reference             &ref)
     {
-      namespace fs            = std::filesystem;
-      const auto &[ref_degree,
-                   ref_rows,
-                   names,
-                   reference,
-                   extrapolated,
-                   sum_index] = ref;
+      namespace fs                = std::filesystem;
+      const auto    &names        = ref.names;
+      const auto    &reference    = ref.reference;
+      const auto    &extrapolated = ref.extrapolated;
       const fs::path csv = fs::path(study_directory) / "refinement_study.csv";
       {
         std::ofstream f(rank_file(csv));

@@ -122,6 +122,152 @@ namespace Suture
     return s;
   }
 
+  namespace
+  {
+    /** Left-flank DoFs: (dof, (component, reference support point)). */
+    template <int dim>
+    using FlankDofs =
+      std::map<types::global_dof_index, std::pair<unsigned int, Point<dim>>>;
+
+    /** Every rank's left-flank DoFs (gathered), and this rank's own cells
+     * on the right flank in @p right_cells. */
+    template <int dim>
+    FlankDofs<dim>
+    left_flank_dofs(
+      const Mapping<dim>                                          &mapping,
+      const DoFHandler<dim>                                       &dof_handler,
+      std::vector<typename DoFHandler<dim>::active_cell_iterator> &right_cells)
+    {
+      const FiniteElement<dim> &fe = dof_handler.get_fe();
+      FlankDofs<dim>            left;
+      // (distributed: of the locally relevant DoFs)
+      std::map<types::global_dof_index, Point<dim>> support_points;
+      DoFTools::map_dofs_to_support_points(mapping,
+                                           dof_handler,
+                                           support_points);
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_face());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                const auto id = cell->face(f)->boundary_id();
+                if (id == BoundaryIds::right_flank)
+                  right_cells.push_back(cell);
+                if (id != BoundaryIds::left_flank)
+                  continue;
+                cell->face(f)->get_dof_indices(dofs);
+                for (unsigned int i = 0; i < dofs.size(); ++i)
+                  left[dofs[i]] = {fe.face_system_to_component_index(i).first,
+                                   support_points[dofs[i]]};
+              }
+
+      // every rank's, as (dof, component, X) rows
+      std::vector<double> mine;
+      for (const auto &[dof, cp] : left)
+        {
+          mine.push_back(dof);
+          mine.push_back(cp.first);
+          for (unsigned int d = 0; d < dim; ++d)
+            mine.push_back(cp.second[d]);
+        }
+      for (const auto &theirs :
+           Utilities::MPI::all_gather(dof_handler.get_communicator(), mine))
+        for (std::size_t r = 0; r < theirs.size(); r += 2 + dim)
+          {
+            Point<dim> X;
+            for (unsigned int d = 0; d < dim; ++d)
+              X[d] = theirs[r + 2 + d];
+            left[types::global_dof_index(theirs[r])] = {
+              static_cast<unsigned int>(theirs[r + 1]), X};
+          }
+      return left;
+    }
+
+    /** The weights of the right-flank point @p partner in component @p c,
+     * if one of @p right_cells holds it (else none). */
+    template <int dim>
+    std::vector<std::pair<types::global_dof_index, double>>
+    partner_weights(
+      const Mapping<dim> &mapping,
+      const std::vector<typename DoFHandler<dim>::active_cell_iterator>
+                        &right_cells,
+      const Point<dim>  &partner,
+      const unsigned int c)
+    {
+      std::vector<std::pair<types::global_dof_index, double>> partners;
+      for (const auto &cell : right_cells)
+        {
+          Point<dim> unit;
+          try
+            {
+              unit = mapping.transform_real_to_unit_cell(cell, partner);
+            }
+          catch (const typename Mapping<dim>::ExcTransformationFailed &)
+            {
+              continue;
+            }
+          if (!GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10))
+            continue;
+          const FiniteElement<dim>            &fe = cell->get_fe();
+          std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+          cell->get_dof_indices(dofs);
+          for (unsigned int j = 0; j < dofs.size(); ++j)
+            if (fe.system_to_component_index(j).first == c)
+              {
+                const double w = fe.shape_value_component(j, unit, c);
+                if (std::abs(w) > 1e-12)
+                  partners.emplace_back(dofs[j],
+                                        std::abs(w - 1) < 1e-12 ? 1.0 : w);
+              }
+          break;
+        }
+      return partners;
+    }
+
+    /** Every line's partners from the first rank that found them; throws
+     * if no rank did. */
+    void
+    gather_partners(const MPI_Comm comm, std::vector<TieLine> &lines)
+    {
+      // as (line, n, (dof, weight) x n) rows
+      std::vector<double> mine;
+      for (std::size_t l = 0; l < lines.size(); ++l)
+        if (!lines[l].partners.empty())
+          {
+            mine.push_back(l);
+            mine.push_back(lines[l].partners.size());
+            for (const auto &[j, w] : lines[l].partners)
+              {
+                mine.push_back(j);
+                mine.push_back(w);
+              }
+          }
+      std::vector<bool> found(lines.size(), false);
+      for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
+        for (std::size_t r = 0; r < theirs.size();)
+          {
+            const std::size_t  l = theirs[r];
+            const unsigned int m = theirs[r + 1];
+            if (!found[l])
+              {
+                lines[l].partners.clear();
+                for (unsigned int e = 0; e < m; ++e)
+                  lines[l].partners.emplace_back(types::global_dof_index(
+                                                   theirs[r + 2 + 2 * e]),
+                                                 theirs[r + 3 + 2 * e]);
+              }
+            found[l] = true;
+            r += 2 + 2 * m;
+          }
+      for (std::size_t l = 0; l < lines.size(); ++l)
+        AssertThrow(lines[l].mirrored || found[l],
+                    ExcMessage("stitch " + std::to_string(lines[l].site) +
+                               ": no right-flank cell holds the partner "
+                               "of a left-flank node"));
+    }
+  } // namespace
+
   template <int dim>
   std::vector<TieLine>
   make_tie_lines(const Mapping<dim>              &mapping,
@@ -132,58 +278,10 @@ namespace Suture
                  const bool                       half_domain,
                  const std::vector<double>       &suture_z)
   {
-    const FiniteElement<dim> &fe  = dof_handler.get_fe();
-    const double              tol = 1e-9 * g.length;
-    // flank length per unit height: converts the bite along the flank to y
-    const double left_length = std::hypot(g.depth, g.left_half_width) / g.depth;
-
-    // left-flank DoFs: (dof, component, reference support point)
-    std::map<types::global_dof_index, std::pair<unsigned int, Point<dim>>> left;
+    const double tol = 1e-9 * g.length;
     std::vector<typename DoFHandler<dim>::active_cell_iterator> right_cells;
-    std::vector<types::global_dof_index>                        dofs;
-    // (distributed: of the locally relevant DoFs)
-    std::map<types::global_dof_index, Point<dim>> support_points;
-    DoFTools::map_dofs_to_support_points(mapping, dof_handler, support_points);
-    const MPI_Comm comm = dof_handler.get_communicator();
-    for (const auto &cell : dof_handler.active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const auto f : cell->face_indices())
-          if (cell->face(f)->at_boundary())
-            {
-              const auto id = cell->face(f)->boundary_id();
-              if (id == BoundaryIds::right_flank)
-                right_cells.push_back(cell);
-              if (id != BoundaryIds::left_flank)
-                continue;
-              dofs.resize(fe.n_dofs_per_face());
-              cell->face(f)->get_dof_indices(dofs);
-              for (unsigned int i = 0; i < dofs.size(); ++i)
-                {
-                  const Point<dim> &p = support_points[dofs[i]];
-                  left[dofs[i]] = {fe.face_system_to_component_index(i).first,
-                                   p};
-                }
-            }
-    {
-      // every rank's left-flank DoFs, as (dof, component, X) rows
-      std::vector<double> mine;
-      for (const auto &[dof, cp] : left)
-        {
-          mine.push_back(dof);
-          mine.push_back(cp.first);
-          for (unsigned int d = 0; d < dim; ++d)
-            mine.push_back(cp.second[d]);
-        }
-      for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
-        for (std::size_t r = 0; r < theirs.size(); r += 2 + dim)
-          {
-            Point<dim> X;
-            for (unsigned int d = 0; d < dim; ++d)
-              X[d] = theirs[r + 2 + d];
-            left[types::global_dof_index(theirs[r])] = {
-              static_cast<unsigned int>(theirs[r + 1]), X};
-          }
-    }
+    const FlankDofs<dim>                                        left =
+      left_flank_dofs(mapping, dof_handler, right_cells);
 
     // interrupted sutures (3D): the nodes within half the bite of a suture
     const auto in_a_suture = [&](const Point<dim> &X) {
@@ -207,12 +305,12 @@ namespace Suture
       }
 
     std::vector<TieLine> lines;
+    // reach in y of half the bite, measured along the flank
+    const double reach = g.half_bite_height(bite_width) + tol;
     for (const unsigned int k : tied_sites)
       {
         const double y_k = g.stitch_site(Flank::left, k)[1];
-        // reach in y of half the bite, measured along the flank
-        const double reach = 0.5 * bite_width / left_length + tol;
-        unsigned int n     = 0;
+        unsigned int n   = 0;
         for (const auto &[dof, cp] : left)
           {
             const auto &[c, X] = cp;
@@ -227,39 +325,9 @@ namespace Suture
             line.dof           = dof;
             line.component     = c;
             line.reference_gap = partner[c] - X[c];
-            if (half_domain)
-              {
-                line.mirrored = true;
-                lines.push_back(line);
-                ++n;
-                continue;
-              }
-            // the partner, if one of this rank's cells holds it
-            for (const auto &cell : right_cells)
-              {
-                Point<dim> unit;
-                try
-                  {
-                    unit = mapping.transform_real_to_unit_cell(cell, partner);
-                  }
-                catch (const typename Mapping<dim>::ExcTransformationFailed &)
-                  {
-                    continue;
-                  }
-                if (!GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10))
-                  continue;
-                dofs.resize(fe.n_dofs_per_cell());
-                cell->get_dof_indices(dofs);
-                for (unsigned int j = 0; j < dofs.size(); ++j)
-                  if (fe.system_to_component_index(j).first == c)
-                    {
-                      const double w = fe.shape_value_component(j, unit, c);
-                      if (std::abs(w) > 1e-12)
-                        line.partners.emplace_back(
-                          dofs[j], std::abs(w - 1) < 1e-12 ? 1.0 : w);
-                    }
-                break;
-              }
+            line.mirrored      = half_domain;
+            if (!half_domain)
+              line.partners = partner_weights(mapping, right_cells, partner, c);
             lines.push_back(line);
             ++n;
           }
@@ -267,43 +335,7 @@ namespace Suture
                     ExcMessage("stitch " + std::to_string(k) +
                                ": no left-flank node within the bite"));
       }
-
-    // every line's partners from the first rank that found them, as
-    // (line, n, (dof, weight) x n) rows
-    std::vector<double> mine;
-    for (std::size_t l = 0; l < lines.size(); ++l)
-      if (!lines[l].partners.empty())
-        {
-          mine.push_back(l);
-          mine.push_back(lines[l].partners.size());
-          for (const auto &[j, w] : lines[l].partners)
-            {
-              mine.push_back(j);
-              mine.push_back(w);
-            }
-        }
-    std::vector<bool> found(lines.size(), false);
-    for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
-      for (std::size_t r = 0; r < theirs.size();)
-        {
-          const std::size_t  l = theirs[r];
-          const unsigned int m = theirs[r + 1];
-          if (!found[l])
-            {
-              lines[l].partners.clear();
-              for (unsigned int e = 0; e < m; ++e)
-                lines[l].partners.emplace_back(types::global_dof_index(
-                                                 theirs[r + 2 + 2 * e]),
-                                               theirs[r + 3 + 2 * e]);
-            }
-          found[l] = true;
-          r += 2 + 2 * m;
-        }
-    for (std::size_t l = 0; l < lines.size(); ++l)
-      AssertThrow(lines[l].mirrored || found[l],
-                  ExcMessage("stitch " + std::to_string(lines[l].site) +
-                             ": no right-flank cell holds the partner "
-                             "of a left-flank node"));
+    gather_partners(dof_handler.get_communicator(), lines);
     return lines;
   }
 

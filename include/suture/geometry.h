@@ -54,6 +54,14 @@ namespace Suture
     double
     flank_x(const Flank flank, const double y) const;
 
+    /**
+     * Half a bite of width @p bite_width (measured along the left flank)
+     * as a height: a tie takes the left-flank nodes within this distance
+     * in y of its site, and the mesher puts element rows there.
+     */
+    double
+    half_bite_height(const double bite_width) const;
+
     /** Reference position of stitch site k = 1..n on a flank. */
     dealii::Point<2>
     stitch_site(const Flank flank, const unsigned int k) const;

@@ -160,13 +160,6 @@ namespace Suture
                  const std::vector<double>       &suture_z    = {});
 
   /**
-   * Add the lines of the stitches with a non-zero factor to @p constraints:
-   * u_dof - sum_j w_j u_j = inhomogeneity(line) (2 u_dof = inhomogeneity
-   * for a mirrored line).  Throws, naming the
-   * stitch and the node, if a DoF is already constrained (by a support or a
-   * hanging node): a tie may not override another constraint.
-   */
-  /**
    * The constraints of the load step from @p t_a to @p t_b: @p base (open)
    * with the lines of every stitch inserted by @p t_b, in @p step with the
    * gap increment the step prescribes, closure_fraction * (progress(t_b) -
