@@ -119,8 +119,9 @@ namespace Suture
                 "Increments per stitch",
                 std::to_string(std::max<long>(
                   1,
-                  std::lround(double(parameters.stitches.increments_per_stitch) *
-                              solves / n_increments))));
+                  std::lround(
+                    double(parameters.stitches.increments_per_stitch) * solves /
+                    n_increments))));
           }
         run(name);
       }

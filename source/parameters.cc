@@ -40,16 +40,16 @@ namespace Suture
      * too deeply nested include is an InputError naming the line.
      */
     void
-    expand_includes(const std::filesystem::path                     &file,
-                    std::string                                     &text,
+    expand_includes(const std::filesystem::path                       &file,
+                    std::string                                       &text,
                     std::vector<std::pair<std::string, unsigned int>> &origin,
-                    std::vector<std::filesystem::path>               &stack)
+                    std::vector<std::filesystem::path>                &stack)
     {
       std::ifstream in(file);
       std::string   line;
       for (unsigned int n = 1; std::getline(in, line); ++n)
         {
-          std::smatch m;
+          std::smatch       m;
           const std::string code = line.substr(0, line.find('#'));
           if (!std::regex_match(code,
                                 m,
@@ -60,9 +60,9 @@ namespace Suture
               origin.emplace_back(file.string(), n);
               continue;
             }
-          const std::string where =
-            "in parameter file '" + file.string() + "', line " +
-            std::to_string(n) + ": include '" + m[1].str() + "': ";
+          const std::string where = "in parameter file '" + file.string() +
+                                    "', line " + std::to_string(n) +
+                                    ": include '" + m[1].str() + "': ";
           std::filesystem::path target(m[1].str());
           if (target.is_relative())
             target = file.parent_path() / target;
@@ -568,8 +568,7 @@ namespace Suture
           needs(law == ConstitutiveLaw::neo_hookean,
                 "'Material/Constitutive law = neo_hookean' (its volumetric "
                 "part is what the pressure carries)");
-          needs(!small_strain,
-                "'Material/Kinematics = finite_strain'");
+          needs(!small_strain, "'Material/Kinematics = finite_strain'");
           needs(all.solver.mode == SolutionMode::newton,
                 "'Solver/Solution mode = newton'");
           needs(all.model_reductions.reductions.empty() &&
@@ -577,8 +576,7 @@ namespace Suture
                 "no model-reduction or manufactured-solution study (they "
                 "use the displacement formulation)");
         }
-      if (law == ConstitutiveLaw::demiray &&
-          !(stiffening_exponent > 0))
+      if (law == ConstitutiveLaw::demiray && !(stiffening_exponent > 0))
         reject("Material",
                "Stiffening exponent",
                to_string(stiffening_exponent),
@@ -752,9 +750,8 @@ namespace Suture
           all.solver.mode != SolutionMode::newton)
         reject("Adaptivity",
                "Refinement",
-               mode == AdaptiveRefinement::final_state ?
-                 "final_state" :
-                 "between_increments",
+               mode == AdaptiveRefinement::final_state ? "final_state" :
+                                                         "between_increments",
                "needs 'Solver/Solution mode = newton' (the state is "
                "re-equilibrated on the new mesh)");
     }
@@ -808,12 +805,10 @@ namespace Suture
     void
     Verification::validate(const AllParameters &all) const
     {
-      if (domain != ManufacturedDomain::none &&
-          all.geometry.dimension != 2)
+      if (domain != ManufacturedDomain::none && all.geometry.dimension != 2)
         reject("Verification",
                "Manufactured solution",
-               domain == ManufacturedDomain::square ? "square" :
-                                                                   "v_wound",
+               domain == ManufacturedDomain::square ? "square" : "v_wound",
                "is available in 2D only ('Geometry/Dimension = 2')");
       if (domain != ManufacturedDomain::none &&
           !all.sequence_study.orders.empty())
@@ -987,9 +982,9 @@ namespace Suture
     void
     Stitches::validate(const AllParameters &all) const
     {
-      const Stitches  &s = *this;
-      const Geometry  &g = all.geometry;
-      const double     wl = g.left_half_width(), wr = g.right_half_width();
+      const Stitches &s  = *this;
+      const Geometry &g  = all.geometry;
+      const double    wl = g.left_half_width(), wr = g.right_half_width();
       if (s.suture_spacing > 0)
         {
           const auto bad = [&](const std::string &allowed) {
@@ -1576,7 +1571,8 @@ namespace Suture
                      to_string(rs.richardson_levels) + " levels");
         }
       // both kinds of study sample the surface points
-      if (!rs.discretisations.empty() || !all.model_reductions.reductions.empty())
+      if (!rs.discretisations.empty() ||
+          !all.model_reductions.reductions.empty())
         for (const double x : rs.surface_points)
           if (!(x >= 0 && x <= g.length) ||
               (x > g.wound_centre - wl && x < g.wound_centre + wr))
@@ -1732,7 +1728,8 @@ namespace Suture
       if (!reductions.empty())
         {
           const std::string first = "'" + reductions[0] + "'";
-          if (!all.refinement_study.discretisations.empty() || !all.sequence_study.orders.empty() ||
+          if (!all.refinement_study.discretisations.empty() ||
+              !all.sequence_study.orders.empty() ||
               all.verification.domain != ManufacturedDomain::none)
             reject("Model reductions",
                    "Reductions",
@@ -1740,7 +1737,8 @@ namespace Suture
                    "cannot be combined with a refinement, sequence or "
                    "manufactured-solution study; leave the others empty / "
                    "none");
-          if (all.solver.mode != SolutionMode::newton || all.material.small_strain ||
+          if (all.solver.mode != SolutionMode::newton ||
+              all.material.small_strain ||
               all.adaptivity.mode != AdaptiveRefinement::none)
             reject("Model reductions",
                    "Reductions",
@@ -1882,8 +1880,7 @@ namespace Suture
                            "what it allows.");
         }
 
-      return parse(prm,
-                   std::filesystem::path(filename).parent_path().string());
+      return parse(prm, std::filesystem::path(filename).parent_path().string());
     }
 
     AllParameters

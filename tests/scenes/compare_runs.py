@@ -12,7 +12,8 @@ increments and every row is compared (the same run on another number of
 MPI ranks); the scale of a column is then its own largest |value| over the
 rows (a displacement is not judged against a force).  A column given as 'tension_*' stands for
 every column of that prefix the tables have; 'cells' and 'dofs' must agree
-exactly.
+exactly.  A study's folder (one run per subfolder) is compared subfolder by
+subfolder.
 """
 import os
 import sys
@@ -35,12 +36,35 @@ def expand(patterns, table):
     return columns
 
 
+def runs_of(a_dir, b_dir):
+    """The run folders to compare: the two given, or, for a study (whose
+    folder holds one run per subfolder), each subfolder of a with its
+    namesake in b."""
+    if os.path.isfile(os.path.join(a_dir, "increments.txt")):
+        return [(a_dir, b_dir)]
+    subs = sorted(d for d in os.listdir(a_dir)
+                  if os.path.isfile(os.path.join(a_dir, d, "increments.txt")))
+    if not subs:
+        sys.exit(f"no increments.txt in {a_dir} nor in its subfolders")
+    return [(os.path.join(a_dir, d), os.path.join(b_dir, d)) for d in subs]
+
+
 def main():
     args = sys.argv[1:]
     every_row = args and args[0] == "--every-row"
     if every_row:
         args = args[1:]
     a_dir, b_dir, tol, patterns = args[0], args[1], float(args[2]), args[3:]
+    failed = 0
+    for a_run, b_run in runs_of(a_dir, b_dir):
+        if (a_run, b_run) != (a_dir, b_dir):
+            print(f"-- {os.path.basename(a_run)}")
+        failed += compare(a_run, b_run, tol, patterns, every_row)
+    if failed:
+        sys.exit(f"{failed} values differ by more than {tol}")
+
+
+def compare(a_dir, b_dir, tol, patterns, every_row):
     a, rows_a = read_table(os.path.join(a_dir, "increments.txt"))
     b, rows_b = read_table(os.path.join(b_dir, "increments.txt"))
     columns = expand(patterns, a)
@@ -73,8 +97,7 @@ def main():
     if every_row and not failed:
         print(f"PASS {len(columns)} columns agree in all {len(rows)} rows "
               f"to {tol:g}: {' '.join(columns)}")
-    if failed:
-        sys.exit(f"{failed} values differ by more than {tol}")
+    return failed
 
 
 if __name__ == "__main__":
