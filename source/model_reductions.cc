@@ -28,19 +28,19 @@ namespace Suture
       std::string not_applicable;
     };
 
-    template <int dim>
     void
     run_model(const Parameters::AllParameters &p,
               ParameterHandler                &prm,
               ModelRun                        &run)
     {
-      Solid<dim> solid(p, prm);
-      solid.sample_final_states(p.refinement_study.surface_points,
-                                p.refinement_study.exclusion_radius);
-      run.failure = solid.run_reporting_failure();
-      if (!solid.samples().empty())
-        run.sample = solid.samples().back();
-      run.max_strain = solid.max_strain();
+      with_solid(p, prm, [&](auto &solid) {
+        solid.sample_final_states(p.refinement_study.surface_points,
+                                  p.refinement_study.exclusion_radius);
+        run.failure = solid.run_reporting_failure();
+        if (!solid.samples().empty())
+          run.sample = solid.samples().back();
+        run.max_strain = solid.max_strain();
+      });
     }
 
     /** a stitch tension, not their sum */
@@ -66,45 +66,35 @@ namespace Suture
       [&](const char *section, const char *entry, const std::string &v) {
         Parameters::set_entry(prm, section, entry, v);
       };
+    // each run's entries are set in prm, and its parameters parsed from it
     std::vector<ModelRun> runs;
-    const auto            run = [&](const std::string         &name,
-                         Parameters::AllParameters &p) {
-      p.output.directory = folder;
-      p.output.run_name  = name;
-      p.model_reductions.reductions.clear();
-      set("Geometry",
-          "Domain",
-          p.geometry.domain == Parameters::Domain::full ? "full" : "left_half");
+    const auto            run = [&](const std::string &name) {
       set("Output", "Directory", folder);
       set("Output", "Run name", name);
       set("Model reductions", "Reductions", "");
+      const Parameters::AllParameters p =
+        Parameters::parse(prm, parameters.input_directory);
       if (!quiet)
         std::cout << "=== Model reductions: " << name << std::endl;
       ModelRun r;
       r.name = name;
-      if (parameters.geometry.dimension == 2)
-        run_model<2>(p, prm, r);
-      else
-        run_model<3>(p, prm, r);
+      run_model(p, prm, r);
       runs.push_back(r);
+      return p;
     };
 
-    Parameters::AllParameters full = parameters;
-    full.geometry.domain           = Parameters::Domain::full;
-    run("full", full);
+    set("Geometry", "Domain", "full");
+    const Parameters::AllParameters full = run("full");
     for (const std::string &name : parameters.model_reductions.reductions)
       {
-        Parameters::AllParameters p = full;
+        set("Geometry", "Domain", "full");
         set("Material", "Kinematics", "finite_strain");
         set("Solver", "Solution mode", "newton");
         set("Stitches",
             "Increments per stitch",
             std::to_string(parameters.stitches.increments_per_stitch));
         if (name == "small_strain")
-          {
-            p.material.small_strain = true;
-            set("Material", "Kinematics", "small_strain");
-          }
+          set("Material", "Kinematics", "small_strain");
         else if (name == "half_domain")
           {
             const std::string defect = mirror_symmetry_defect(full);
@@ -116,7 +106,7 @@ namespace Suture
                 runs.push_back(r);
                 continue;
               }
-            p.geometry.domain = Parameters::Domain::left_half;
+            set("Geometry", "Domain", "left_half");
           }
         else
           {
@@ -124,17 +114,16 @@ namespace Suture
             const unsigned int solves = runs.front().sample.newton_iterations;
             const unsigned int n_increments =
               LoadSequence(parameters.stitches).n_increments();
-            p.solver.mode = Parameters::SolutionMode::incremental;
-            p.stitches.increments_per_stitch = std::max<unsigned int>(
-              1,
-              std::lround(double(parameters.stitches.increments_per_stitch) *
-                          solves / n_increments));
             set("Solver", "Solution mode", "incremental");
             set("Stitches",
                 "Increments per stitch",
-                std::to_string(p.stitches.increments_per_stitch));
+                std::to_string(std::max<long>(
+                  1,
+                  std::lround(
+                    double(parameters.stitches.increments_per_stitch) * solves /
+                    n_increments))));
           }
-        run(name, p);
+        run(name);
       }
 
     // ---- the comparison
@@ -234,7 +223,7 @@ namespace Suture
 
     const fs::path report = fs::path(folder) / "model_reductions.txt";
     {
-      std::ofstream f(report);
+      std::ofstream f(rank_file(report));
       f << out.str();
       AssertThrow(f, ExcIO());
     }

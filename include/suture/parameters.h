@@ -27,6 +27,8 @@ namespace Suture
 
   namespace Parameters
   {
+    struct AllParameters;
+
     /** How the two flanks of the V are given. */
     enum class FlankDefinition
     {
@@ -69,6 +71,18 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Extent of the opening left / right of the wound centre at the top
+       * surface [m]: the one place the flank definition is turned into
+       * sizes (the mesher, the stitch sites and the checks use it). */
+      double
+      left_half_width() const;
+      double
+      right_half_width() const;
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Which mesher builds the coarse quadrilateral mesh. */
@@ -78,36 +92,29 @@ namespace Suture
       gmsh
     };
 
-    /** Where the mesh lives. */
-    enum class TriangulationKind
-    {
-      /** distributed when the program runs on more than one MPI rank */
-      automatic,
-      /** one process holds the whole mesh (every feature) */
-      serial,
-      /** parallel::distributed::Triangulation (p4est) over the ranks */
-      distributed
-    };
-
     /** Mesh of the V-wound: structured mapped blocks or a gmsh .geo file. */
     struct Mesh
     {
-      TriangulationKind triangulation = TriangulationKind::automatic;
-      MeshGenerator     generator;
-      unsigned int      elements_along_flank;
-      unsigned int      elements_below_apex;
-      unsigned int      elements_along_half_length;
-      double            grading;
-      std::string       gmsh_file;
-      double            gmsh_size_at_wound;
-      double            gmsh_size_far;
-      unsigned int      elements_along_wound_length;
-      unsigned int      global_refinements;
+      MeshGenerator generator;
+      unsigned int  elements_along_flank;
+      unsigned int  elements_below_apex;
+      unsigned int  elements_along_half_length;
+      double        grading;
+      std::string   gmsh_file;
+      double        gmsh_size_at_wound;
+      double        gmsh_size_far;
+      unsigned int  elements_along_wound_length;
+      unsigned int  global_refinements;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Finite element space: continuous Lagrange elements of a degree. */
@@ -182,6 +189,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Order in which the stitches are tied. */
@@ -246,6 +258,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /**
@@ -261,6 +278,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Which manufactured-solution study to run instead of the scene. */
@@ -287,6 +309,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** What the outer boundaries are held by. */
@@ -356,8 +383,20 @@ namespace Suture
     };
 
     /** The linear solves of the equilibrium iterations. */
+    /** Whose vectors and matrices the linear algebra uses. */
+    enum class BackEnd
+    {
+      /** deal.II's on one MPI rank, Trilinos' on more */
+      automatic,
+      /** deal.II's sparse matrices (UMFPACK direct solves): one rank */
+      dealii,
+      /** Trilinos' distributed ones (Amesos KLU direct solves) */
+      trilinos
+    };
+
     struct LinearSolver
     {
+      BackEnd          back_end     = BackEnd::automatic;
       LinearSolverType type         = LinearSolverType::automatic;
       unsigned int     direct_limit = 150000;
       /** hand ML the rotations too, not only the translations */
@@ -420,6 +459,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Whether the wound faces touch (issue #5). */
@@ -446,6 +490,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** How a refinement study refines one discretisation. */
@@ -508,6 +557,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /**
@@ -526,6 +580,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Where and what the program writes. */
@@ -549,6 +608,11 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** The whole parameter file. */
@@ -579,9 +643,9 @@ namespace Suture
       parse_parameters(dealii::ParameterHandler &prm);
 
       /**
-       * Checks between entries that a Patterns:: check on a single entry
-       * cannot do (e.g. the notch must fit into the section).  Throws
-       * InputError naming the entries.
+       * Checks that a Patterns:: check on a single entry cannot do (e.g.
+       * the notch must fit into the section): each section's validate() in
+       * turn.  Throws InputError naming the entries.
        */
       void
       validate() const;
@@ -599,6 +663,16 @@ namespace Suture
      */
     AllParameters
     read(const std::string &filename, dealii::ParameterHandler &prm);
+
+    /**
+     * The parameters @p prm holds, parsed and validated (relative file
+     * entries refer to @p input_directory).  A study sets a run's entries
+     * in the handler (set_entry()) and takes the run's struct from it: the
+     * handler is the one representation, and the resolved file a run
+     * writes is exactly what it ran with.
+     */
+    AllParameters
+    parse(dealii::ParameterHandler &prm, const std::string &input_directory);
 
     /**
      * Set entry @p entry of subsection @p section of @p prm to @p value: a
