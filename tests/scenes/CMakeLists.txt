@@ -337,3 +337,20 @@ foreach(_file ${_two_rank_outputs})
   set_tests_properties(scenes/${_scene}_two_ranks PROPERTIES
     FIXTURES_REQUIRED "scene_${_scene}_one_rank;scene_${_scene}_two_ranks")
 endforeach()
+
+# The resolved parameter file is exact, also for a study's runs (whose
+# entries the study sets): the small-strain run of
+# model_reductions_small_closure, run again from its own parameters.prm in
+# another folder, repeats its table (the same program on the same input:
+# 1e-12).
+set_tests_properties(scenes/model_reductions_small_closure.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_model_reductions_small_closure)
+suture_scene_run_dir(_small model_reductions_small_closure)
+add_test(NAME scenes/resolved_parameters_rerun
+  COMMAND bash ${_src}/rerun_resolved.sh $<TARGET_FILE:suture>
+    ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_small}/small_strain
+    ${_scene_dir}/resolved_parameters_rerun 1e-12
+    cells dofs "tension_*" energy corner_ux corner_uy displacement_norm
+    min_det_F max_strain)
+set_tests_properties(scenes/resolved_parameters_rerun PROPERTIES
+  FIXTURES_REQUIRED scene_model_reductions_small_closure)
