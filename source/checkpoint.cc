@@ -202,7 +202,7 @@ namespace Suture
         std::ostringstream resolved;
         prm.print_parameters(resolved, ParameterHandler::Text);
         check_same_parameters(listing, resolved.str());
-        AssertThrow(d == dim && increment <= load.n_increments(),
+        AssertThrow(d == dim && increment <= stitches.load().n_increments(),
                     ExcMessage("checkpoint '" + file +
                                "' does not fit this run"));
 
@@ -210,7 +210,7 @@ namespace Suture
         // checkpoint (on any number of ranks)
         Triangulation<dim> coarse;
         make_coarse_mesh(parameters, coarse);
-        sites = locate_stitch_sites(coarse, geometry, half_domain);
+        stitches.locate(coarse);
         triangulation.copy_triangulation(coarse);
         triangulation.load(
           (std::filesystem::path(run_directory) / mesh).string());
@@ -244,8 +244,8 @@ namespace Suture
     take_carried_fields(fields, inserted);
     // the internal force of the state, for the reactions of the next output
     AffineConstraints<double> unused, correction;
-    make_step_constraints(load.time(increment),
-                          load.time(increment),
+    make_step_constraints(stitches.load().time(increment),
+                          stitches.load().time(increment),
                           unused,
                           correction);
     system->assemble(solution, correction, false, true);

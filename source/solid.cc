@@ -110,7 +110,7 @@ namespace Suture
               TimerOutput::summary,
             TimerOutput::wall_times)
     , geometry(parameters.geometry, parameters.stitches.n_sites)
-    , load(parameters.stitches)
+    , stitches(parameters, geometry)
     , material(create_material<dim>(parameters.material))
     , triangulation(comm)
     , fe(FE_Q<dim>(parameters.finite_element.polynomial_degree), dim)
@@ -128,7 +128,7 @@ namespace Suture
     // refinements keep them vertices), refined by p4est on each
     Triangulation<dim> coarse;
     make_coarse_mesh(parameters, coarse);
-    sites = locate_stitch_sites(coarse, geometry, half_domain);
+    stitches.locate(coarse);
     triangulation.copy_triangulation(coarse);
     triangulation.refine_global(parameters.mesh.global_refinements);
 
@@ -164,7 +164,7 @@ namespace Suture
   {
     DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
     // a stitch couples DoFs of different ranks: every rank reads them all
-    for (const TieLine &line : ties)
+    for (const TieLine &line : stitches.ties())
       {
         relevant.add_index(line.dof);
         for (const auto &[j, w] : line.partners)
@@ -172,7 +172,7 @@ namespace Suture
       }
     relevant.compress();
     // hanging partners of other ranks: their lines and what they hang from
-    auto remote = remote_hanging_lines(dof_handler, ties, relevant);
+    auto remote = remote_hanging_lines(dof_handler, stitches.ties(), relevant);
     for (const auto &[j, entries] : remote)
       {
         relevant.add_index(j);
@@ -249,20 +249,7 @@ namespace Suture
       DoFRenumbering::Cuthill_McKee(dof_handler);
     owned = dof_handler.locally_owned_dofs();
 
-    // every site, so that the open ones' gaps are measured too; only the
-    // inserted ones are ever constrained
-    std::vector<unsigned int> all_sites;
-    for (unsigned int k = 1; k <= geometry.n_sites; ++k)
-      all_sites.push_back(k);
-    ties = make_tie_lines(mapping,
-                          dof_handler,
-                          geometry,
-                          all_sites,
-                          parameters.stitches.bite_width,
-                          half_domain,
-                          dim == 3 ? parameters.stitches.suture_positions(
-                                       parameters.geometry.wound_length) :
-                                     std::vector<double>());
+    stitches.make_ties(mapping, dof_handler);
     if (parameters.contact.mode != Parameters::ContactMode::off)
       {
         const auto  &m = parameters.material;
@@ -283,18 +270,14 @@ namespace Suture
     // the pattern must hold every stitch that will be tied
     AffineConstraints<double> all;
     all.copy_from(base);
-    add_tie_constraints(
-      ties,
-      [](const TieLine &) { return true; },
-      [](const TieLine &) { return 0.0; },
-      all);
+    stitches.add_all_ties(all);
     all.close();
     // the DoFs whose force is a reaction: supports and tied stitch nodes
     // (not hanging nodes, whose force the condensation passes on)
     reaction_dofs.assign(dof_handler.n_dofs(), false);
     for (const auto &line : supports.get_lines())
       reaction_dofs[line.index] = true;
-    for (const TieLine &line : ties)
+    for (const TieLine &line : stitches.ties())
       reaction_dofs[line.dof] = true;
 
     system = std::make_unique<EquilibriumSystem<dim, LA>>(dof_handler,
@@ -331,8 +314,8 @@ namespace Suture
     // ties whose two ends lie on different ranks (their partners are
     // ghosts of the rank that owns the tied DoF)
     unsigned int across = 0, tied = 0;
-    const auto  &seq = load.sequence();
-    for (const TieLine &line : ties)
+    const auto  &seq = stitches.load().sequence();
+    for (const TieLine &line : stitches.ties())
       {
         if (std::find(seq.begin(), seq.end(), line.site) != seq.end())
           ++tied;
@@ -372,7 +355,7 @@ namespace Suture
     if (linear_solver.iterative() || (LA::distributed && !test_mode))
       pcout << "Linear solver: " << linear_solver.name() << std::endl;
     const double b = parameters.stitches.bite_width;
-    pcout << "Stitches: " << load.sequence().size() << " of "
+    pcout << "Stitches: " << stitches.load().sequence().size() << " of "
           << geometry.n_sites << " sites, ";
     if (b > 0)
       pcout << "bite " << b * 1e3 << " mm";
@@ -477,21 +460,8 @@ namespace Suture
                                         AffineConstraints<double> &step,
                                         AffineConstraints<double> &correction)
   {
-    const double      f = parameters.stitches.closure_fraction;
-    const VectorType &u = ghosted_solution();
-    for (TieLine &line : ties)
-      if (load.progress(line.site, t_a) == 0 &&
-          load.progress(line.site, t_b) > 0)
-        {
-          line.insertion_offset = line.offset(u); // inserted now
-          // kept for a refined mesh or a checkpoint (which another
-          // partition may read, with other tie lines)
-          if (parameters.adaptivity.mode !=
-                Parameters::AdaptiveRefinement::none ||
-              parameters.output.checkpoint_every > 0)
-            insertion_states[line.site] = solution;
-        }
-    make_step_tie_constraints(ties, load, f, t_a, t_b, base, step, correction);
+    stitches.step_constraints(
+      t_a, t_b, solution, ghosted_solution(), base, step, correction);
   }
 
   template <int dim, class LA>
@@ -572,10 +542,11 @@ namespace Suture
         for (const double r : report.residuals)
           history << ' ' << std::setprecision(3) << r;
         std::ostringstream m;
-        m << "increment " << increment << " of " << load.n_increments()
-          << " failed at load " << std::setprecision(10) << b
-          << " (load step from " << a << std::setprecision(6) << ", after "
-          << cuts << " cuts): " << report.failure
+        m << "increment " << increment << " of "
+          << stitches.load().n_increments() << " failed at load "
+          << std::setprecision(10) << b << " (load step from " << a
+          << std::setprecision(6) << ", after " << cuts
+          << " cuts): " << report.failure
           << ". Residual history:" << history.str()
           << "; min det F = " << report.state.min_det_F << ". Increments 0.."
           << increment - 1 << " converged and are "
@@ -592,7 +563,7 @@ namespace Suture
   {
     std::vector<VectorType> fields(1, ghosted_solution());
     carried_sites.clear();
-    for (const auto &[k, v] : insertion_states)
+    for (const auto &[k, v] : stitches.insertion_states())
       {
         if constexpr (LA::distributed)
           {
@@ -614,19 +585,18 @@ namespace Suture
   {
     AssertDimension(fields.size(), 1 + carried_sites.size());
     solution = fields[0];
-    for (unsigned int j = 0; j < carried_sites.size(); ++j)
-      {
-        insertion_states[carried_sites[j]] = fields[j + 1];
-        const VectorType *state            = &fields[j + 1];
-        if constexpr (LA::distributed)
-          {
-            ghosted = fields[j + 1];
-            state   = &ghosted;
-          }
-        for (TieLine &line : ties)
-          if (line.site == carried_sites[j])
-            line.insertion_offset = line.offset(*state);
-      }
+    stitches.take_states(carried_sites,
+                         std::vector<VectorType>(fields.begin() + 1,
+                                                 fields.end()),
+                         [this](const VectorType &v) -> const VectorType & {
+                           if constexpr (LA::distributed)
+                             {
+                               ghosted = v;
+                               return ghosted;
+                             }
+                           else
+                             return v;
+                         });
   }
 
   template <int dim, class LA>
@@ -640,7 +610,7 @@ namespace Suture
                                 ghosted_solution(),
                                 parameters.adaptivity,
                                 geometry,
-                                load,
+                                stitches.load(),
                                 t,
                                 triangulation);
 
@@ -674,13 +644,7 @@ namespace Suture
     // target through the tangent, along a pseudo load path that is halved
     // when Newton fails, never by moving single nodes.
     std::vector<double> start, target;
-    reequilibration_offsets(ties,
-                            load,
-                            parameters.stitches.closure_fraction,
-                            t,
-                            ghosted_solution(),
-                            start,
-                            target);
+    stitches.reequilibration_offsets(t, ghosted_solution(), start, target);
     AffineConstraints<double> unused, correction;
     make_step_constraints(t, t, unused, correction);
     march(
@@ -689,8 +653,8 @@ namespace Suture
       "re-equilibration after refinement",
       [&](const double a, const double b) {
         AffineConstraints<double> step;
-        make_reequilibration_constraints(
-          ties, load, t, start, target, a, b, base, step);
+        stitches.reequilibration_constraints(
+          t, start, target, a, b, base, step);
         return solve_step(step, correction);
       },
       [&](const StepReport  &report,
@@ -742,9 +706,7 @@ namespace Suture
   std::vector<unsigned int>
   Solid<dim, LA>::tied_sites() const
   {
-    std::vector<unsigned int> tied = load.sequence();
-    std::sort(tied.begin(), tied.end());
-    return tied;
+    return stitches.tied_sites();
   }
 
   template <int dim, class LA>
@@ -792,7 +754,7 @@ namespace Suture
       pcout << "Writing to " << run_directory << "/" << std::endl;
 
     pcout << "Stitch sequence:";
-    for (const unsigned int k : load.sequence())
+    for (const unsigned int k : stitches.load().sequence())
       pcout << ' ' << k;
     pcout << " ("
           << (parameters.stitches.mode ==
@@ -800,7 +762,7 @@ namespace Suture
                 "simultaneously, " :
                 "")
           << parameters.stitches.increments_per_stitch << " increments each, "
-          << load.n_increments() << " in all, "
+          << stitches.load().n_increments() << " in all, "
           << (parameters.solver.mode == Parameters::SolutionMode::newton ?
                 "Newton" :
                 "incremental")
@@ -817,8 +779,9 @@ namespace Suture
           }
         const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
         pcout << "Restarted from the checkpoint of increment " << first - 1
-              << " (load " << load.time(first - 1) << ") on " << ranks
-              << (ranks == 1 ? " MPI rank" : " MPI ranks") << std::endl;
+              << " (load " << stitches.load().time(first - 1) << ") on "
+              << ranks << (ranks == 1 ? " MPI rank" : " MPI ranks")
+              << std::endl;
       }
     else
       {
@@ -831,12 +794,12 @@ namespace Suture
         output_results(0);
         print_progress(0);
       }
-    for (unsigned int i = first; i <= load.n_increments(); ++i)
+    for (unsigned int i = first; i <= stitches.load().n_increments(); ++i)
       {
         increment_iterations   = 0;
         increment_cuts         = 0;
         const VectorType start = solution;
-        advance(i, load.time(i - 1), load.time(i));
+        advance(i, stitches.load().time(i - 1), stitches.load().time(i));
         if (contact != nullptr && !contact_active)
           if (const double crossing =
                 nodes->flank_overlap(localized_solution());
@@ -850,27 +813,28 @@ namespace Suture
               contact_active = true;
               system->enable_contact(true);
               solution = start;
-              advance(i, load.time(i - 1), load.time(i));
+              advance(i, stitches.load().time(i - 1), stitches.load().time(i));
             }
         if (parameters.adaptivity.mode ==
               Parameters::AdaptiveRefinement::between_increments &&
-            i < load.n_increments())
-          refine_mesh(load.time(i));
-        if (sampling && i == load.n_increments())
-          record_sample(load.time(i), 0);
+            i < stitches.load().n_increments())
+          refine_mesh(stitches.load().time(i));
+        if (sampling && i == stitches.load().n_increments())
+          record_sample(stitches.load().time(i), 0);
         if (parameters.adaptivity.mode ==
               Parameters::AdaptiveRefinement::final_state &&
-            i == load.n_increments())
+            i == stitches.load().n_increments())
           for (unsigned int c = 0; c < parameters.adaptivity.cycles; ++c)
             {
-              refine_mesh(load.time(i));
+              refine_mesh(stitches.load().time(i));
               if (sampling)
-                record_sample(load.time(i), c + 1);
+                record_sample(stitches.load().time(i), c + 1);
             }
         total_iterations += increment_iterations;
         output_results(i);
         print_progress(i);
-        if (every > 0 && (i % every == 0 || i == load.n_increments()))
+        if (every > 0 &&
+            (i % every == 0 || i == stitches.load().n_increments()))
           write_checkpoint(i);
       }
     print_summary();

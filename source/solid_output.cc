@@ -85,18 +85,18 @@ namespace Suture
                       u,
                       {&stress},
                       increment,
-                      load.time(increment),
+                      stitches.load().time(increment),
                       parameters.finite_element.polynomial_degree);
       }
-    const double                    t_now   = load.time(increment);
+    const double                    t_now   = stitches.load().time(increment);
     const std::vector<unsigned int> by_site = tied_sites();
     // forces at hanging nodes belong to their parents
-    const VectorType force   = condensed_force();
-    const auto       forces  = stitch_forces<dim>(ties, by_site, force, u);
-    double           max_gap = 0, tie_balance = 0;
+    const VectorType force = condensed_force();
+    const auto forces  = stitch_forces<dim>(stitches.ties(), by_site, force, u);
+    double     max_gap = 0, tie_balance = 0;
     for (const auto &s : forces)
       {
-        if (load.progress(s.site, t_now) == 1 &&
+        if (stitches.load().progress(s.site, t_now) == 1 &&
             parameters.stitches.closure_fraction == 1)
           max_gap = std::max(max_gap, s.gap);
         // on the half domain the right end is the mirror image of the left
@@ -106,7 +106,7 @@ namespace Suture
             on_right    = s.on_left;
             on_right[0] = -s.on_left[0];
           }
-        if (load.progress(s.site, t_now) > 0 && s.on_left.norm() > 0)
+        if (stitches.load().progress(s.site, t_now) > 0 && s.on_left.norm() > 0)
           tie_balance =
             std::max(tie_balance,
                      (s.on_left + on_right).norm() / s.on_left.norm());
@@ -177,7 +177,7 @@ namespace Suture
     std::vector<unsigned int> all_sites;
     for (unsigned int k = 1; k <= geometry.n_sites; ++k)
       all_sites.push_back(k);
-    const auto gaps = stitch_forces<dim>(ties, all_sites, force, u);
+    const auto gaps = stitch_forces<dim>(stitches.ties(), all_sites, force, u);
     for (const auto &s : gaps)
       table->add("gap_" + std::to_string(s.site), s.gap, 8);
     if (writing_rank())
@@ -190,7 +190,8 @@ namespace Suture
     for (const auto &s : forces)
       {
         run_history.tension.back().push_back(s.tension);
-        run_history.inserted.back().push_back(load.progress(s.site, t_now) > 0);
+        run_history.inserted.back().push_back(
+          stitches.load().progress(s.site, t_now) > 0);
       }
     run_history.gap.emplace_back();
     for (const auto &s : gaps)
@@ -203,13 +204,15 @@ namespace Suture
   {
     const double elapsed = wall_clock.wall_time();
     const double eta =
-      increment == 0 ? 0.0 :
-                       elapsed / increment * (load.n_increments() - increment);
+      increment == 0 ?
+        0.0 :
+        elapsed / increment * (stitches.load().n_increments() - increment);
     const bool newton =
       parameters.solver.mode == Parameters::SolutionMode::newton;
     pcout << "Increment " << std::setw(3) << increment << " of "
-          << load.n_increments() << "  load " << std::fixed
-          << std::setprecision(3) << load.time(increment) << std::defaultfloat;
+          << stitches.load().n_increments() << "  load " << std::fixed
+          << std::setprecision(3) << stitches.load().time(increment)
+          << std::defaultfloat;
     if (increment > 0)
       {
         pcout << (newton ? "  newton " : "  solves ") << increment_iterations;
@@ -233,11 +236,12 @@ namespace Suture
   void
   Solid<dim, LA>::print_summary()
   {
-    const double                    t_end   = load.time(load.n_increments());
+    const double t_end = stitches.load().time(stitches.load().n_increments());
     const std::vector<unsigned int> by_site = tied_sites();
     const VectorType               &u       = ghosted_solution();
-    const auto forces = stitch_forces<dim>(ties, by_site, condensed_force(), u);
-    const char *unit  = dim == 2 ? " N/m" : " N";
+    const auto                      forces =
+      stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u);
+    const char *unit = dim == 2 ? " N/m" : " N";
     pcout << "Final state (load " << t_end << "):" << std::endl;
     std::vector<unsigned int> pushing;
     for (const auto &s : forces)
@@ -319,7 +323,8 @@ namespace Suture
                   "scene needs contact between the wound faces.";
         wout << std::endl;
       }
-    if (parameters.stitches.bite_width == 0 && !load.sequence().empty())
+    if (parameters.stitches.bite_width == 0 &&
+        !stitches.load().sequence().empty())
       wout << "Note: 'Bite width = 0' ties single node pairs; "
            << (dim == 2 ? "in 2D such a point tie" :
                           "in 3D such a tie (a point per interrupted suture, "
@@ -348,7 +353,7 @@ namespace Suture
       std::vector<double> t;
       const VectorType   &u = ghosted_solution();
       for (const auto &f :
-           stitch_forces<dim>(ties, by_site, condensed_force(), u))
+           stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u))
         t.push_back(f.tension);
       return t;
     };
@@ -357,19 +362,19 @@ namespace Suture
 
     // the same sequence from the undeformed state, on this mesh
     solution = 0;
-    insertion_states.clear();
-    for (unsigned int i = 1; i <= load.n_increments(); ++i)
+    stitches.clear_states();
+    for (unsigned int i = 1; i <= stitches.load().n_increments(); ++i)
       {
         increment_iterations = 0;
-        advance(i, load.time(i - 1), load.time(i));
+        advance(i, stitches.load().time(i - 1), stitches.load().time(i));
       }
     const auto fresh_tensions = tensions_of();
     // the residual of the transferred state in the fresh solve's system
     const VectorType fresh = solution;
     solution               = transferred;
     AffineConstraints<double> unused, correction;
-    make_step_constraints(load.time(load.n_increments()),
-                          load.time(load.n_increments()),
+    make_step_constraints(stitches.load().time(stitches.load().n_increments()),
+                          stitches.load().time(stitches.load().n_increments()),
                           unused,
                           correction);
     system->assemble(solution, correction, false, true);
@@ -462,7 +467,7 @@ namespace Suture
     const VectorType               &u           = ghosted_solution();
     double                          tension_sum = 0;
     for (const auto &f :
-         stitch_forces<dim>(ties, by_site, condensed_force(), u))
+         stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u))
       {
         s.quantities.emplace_back("tension_" + std::to_string(f.site),
                                   f.tension);
@@ -493,8 +498,8 @@ namespace Suture
     apex[0] = geometry.centre;
     apex[1] = geometry.height - geometry.depth;
     singular.push_back(apex);
-    for (const StitchSite &site : sites)
-      if (load.progress(site.k, t) > 0)
+    for (const StitchSite &site : stitches.sites())
+      if (stitches.load().progress(site.k, t) > 0)
         for (const Point<2> &x : {site.left_position, site.right_position})
           {
             Point<dim> q;

@@ -23,6 +23,7 @@
 #include <suture/newton.h>
 #include <suture/output.h>
 #include <suture/parameters.h>
+#include <suture/stitch_set.h>
 #include <suture/stitches.h>
 
 #include <functional>
@@ -309,8 +310,10 @@ namespace Suture
     dealii::TimerOutput        timer;
     dealii::Timer              wall_clock;
 
-    const VWound                   geometry;
-    const LoadSequence             load;
+    const VWound geometry;
+    /** the sites, the load sequence, the tie lines and their insertion
+     * states */
+    StitchSet<dim, VectorType>     stitches;
     std::unique_ptr<Material<dim>> material;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
@@ -332,8 +335,6 @@ namespace Suture
     dealii::AffineConstraints<double> base, closed_base;
     VectorType                        solution, ghosted;
     dealii::Vector<double>            localized;
-    std::vector<StitchSite>           sites;
-    std::vector<TieLine>              ties;
     std::vector<bool>                 reaction_dofs;
 
     /** contact between the wound faces ('Contact/Mode' on or auto) */
@@ -357,10 +358,7 @@ namespace Suture
     double       assembly_time = 0, solve_time = 0;
     unsigned int assemblies = 0;
 
-    /** the displacement when each stitch was inserted, to recompute its
-     * insertion offset on a refined mesh or another partition */
-    std::map<unsigned int, VectorType> insertion_states;
-    RunHistory                         run_history;
+    RunHistory run_history;
     /** of a study: where to sample, and the samples */
     bool                          sampling = false;
     std::vector<double>           sample_surface_x;

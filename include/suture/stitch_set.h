@@ -1,0 +1,230 @@
+#ifndef suture_stitch_set_h
+#define suture_stitch_set_h
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+
+#include <suture/geometry.h>
+#include <suture/parameters.h>
+#include <suture/refinement.h>
+#include <suture/stitches.h>
+
+#include <map>
+#include <vector>
+
+/**
+ * The stitches of a run as one owner: where they sit, when each is pulled,
+ * the tie lines on the current mesh with their insertion offsets, and the
+ * displacement each was inserted at.  The driver asks it for the
+ * constraints of a load step or a re-equilibration, hands it the fields a
+ * refinement or a checkpoint carries, and reads its ties for the forces.
+ */
+namespace Suture
+{
+  /**
+   * @tparam VectorType the displacement vector of the back end (the
+   * insertion states are kept in it; offsets are read from ghosted ones).
+   */
+  template <int dim, class VectorType>
+  class StitchSet
+  {
+  public:
+    StitchSet(const Parameters::AllParameters &parameters,
+              const VWound                    &geometry)
+      : geometry(geometry)
+      , sequence(parameters.stitches)
+      , closure_fraction(parameters.stitches.closure_fraction)
+      , bite_width(parameters.stitches.bite_width)
+      , half_domain(parameters.geometry.domain == Parameters::Domain::left_half)
+      , suture_z(dim == 3 ? parameters.stitches.suture_positions(
+                              parameters.geometry.wound_length) :
+                            std::vector<double>())
+      // a refined mesh or a checkpoint (which another partition may read,
+      // with other tie lines) recomputes the offsets from these states
+      , keep_states(parameters.adaptivity.mode !=
+                      Parameters::AdaptiveRefinement::none ||
+                    parameters.output.checkpoint_every > 0)
+    {}
+
+    /** When each stitch is pulled. */
+    const LoadSequence &
+    load() const
+    {
+      return sequence;
+    }
+
+    /** Find the sites on the coarse mesh (p4est's refinements keep them
+     * vertices); throws if one is not a vertex of its flank. */
+    void
+    locate(const dealii::Triangulation<dim> &coarse)
+    {
+      site_list = locate_stitch_sites(coarse, geometry, half_domain);
+    }
+
+    const std::vector<StitchSite> &
+    sites() const
+    {
+      return site_list;
+    }
+
+    /**
+     * The tie lines of every site on this mesh (the open ones too, whose
+     * gaps are measured; only the inserted ones are ever constrained).
+     * Their offsets are recomputed by take_states().
+     */
+    void
+    make_ties(const dealii::Mapping<dim>    &mapping,
+              const dealii::DoFHandler<dim> &dof_handler)
+    {
+      std::vector<unsigned int> all_sites;
+      for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+        all_sites.push_back(k);
+      lines = make_tie_lines(mapping,
+                             dof_handler,
+                             geometry,
+                             all_sites,
+                             bite_width,
+                             half_domain,
+                             suture_z);
+    }
+
+    const std::vector<TieLine> &
+    ties() const
+    {
+      return lines;
+    }
+
+    /** The sites the sequence ties, ascending. */
+    std::vector<unsigned int>
+    tied_sites() const
+    {
+      std::vector<unsigned int> tied = sequence.sequence();
+      std::sort(tied.begin(), tied.end());
+      return tied;
+    }
+
+    /**
+     * Insert the stitches the load step from @p t_a to @p t_b starts, at
+     * the displacement @p u (@p u_ghosted: with the tied DoFs as ghosts),
+     * and build the step's constraints on @p base (see
+     * make_step_tie_constraints()).
+     */
+    void
+    step_constraints(const double                             t_a,
+                     const double                             t_b,
+                     const VectorType                        &u,
+                     const VectorType                        &u_ghosted,
+                     const dealii::AffineConstraints<double> &base,
+                     dealii::AffineConstraints<double>       &step,
+                     dealii::AffineConstraints<double>       &correction)
+    {
+      for (TieLine &line : lines)
+        if (sequence.progress(line.site, t_a) == 0 &&
+            sequence.progress(line.site, t_b) > 0)
+          {
+            line.insertion_offset = line.offset(u_ghosted); // inserted now
+            if (keep_states)
+              states[line.site] = u;
+          }
+      make_step_tie_constraints(
+        lines, sequence, closure_fraction, t_a, t_b, base, step, correction);
+    }
+
+    /** Every stitch tied (the sparsity pattern's constraints) on
+     * @p constraints. */
+    void
+    add_all_ties(dealii::AffineConstraints<double> &constraints) const
+    {
+      add_tie_constraints(
+        lines,
+        [](const TieLine &) { return true; },
+        [](const TieLine &) { return 0.0; },
+        constraints);
+    }
+
+    /**
+     * After a refinement at load @p t: where the transferred state
+     * @p u_ghosted has the ties (@p start) and where they belong
+     * (@p target); see reequilibration_offsets().
+     */
+    void
+    reequilibration_offsets(const double         t,
+                            const VectorType    &u_ghosted,
+                            std::vector<double> &start,
+                            std::vector<double> &target) const
+    {
+      Suture::reequilibration_offsets(
+        lines, sequence, closure_fraction, t, u_ghosted, start, target);
+    }
+
+    /** The re-equilibration's constraints from @p a to @p b of its pseudo
+     * load path; see make_reequilibration_constraints(). */
+    void
+    reequilibration_constraints(const double                             t,
+                                const std::vector<double>               &start,
+                                const std::vector<double>               &target,
+                                const double                             a,
+                                const double                             b,
+                                const dealii::AffineConstraints<double> &base,
+                                dealii::AffineConstraints<double> &step) const
+    {
+      make_reequilibration_constraints(
+        lines, sequence, t, start, target, a, b, base, step);
+    }
+
+    /** The displacement each inserted stitch was inserted at, by site: the
+     * fields a refinement or a checkpoint carries besides the state. */
+    const std::map<unsigned int, VectorType> &
+    insertion_states() const
+    {
+      return states;
+    }
+
+    /**
+     * Take the insertion states @p fields of the stitches @p sites carried
+     * to a new mesh or partition, and recompute each tie's insertion offset
+     * from its stitch's state (@p ghost gives a ghosted copy).
+     */
+    template <class Ghost>
+    void
+    take_states(const std::vector<unsigned int> &sites,
+                const std::vector<VectorType>   &fields,
+                const Ghost                     &ghost)
+    {
+      AssertDimension(sites.size(), fields.size());
+      states.clear();
+      for (unsigned int j = 0; j < sites.size(); ++j)
+        {
+          states[sites[j]]        = fields[j];
+          const VectorType &state = ghost(fields[j]);
+          for (TieLine &line : lines)
+            if (line.site == sites[j])
+              line.insertion_offset = line.offset(state);
+        }
+    }
+
+    /** Forget the insertion states (a solve of the sequence from u = 0). */
+    void
+    clear_states()
+    {
+      states.clear();
+    }
+
+  private:
+    const VWound             &geometry;
+    const LoadSequence        sequence;
+    const double              closure_fraction;
+    const double              bite_width;
+    const bool                half_domain;
+    const std::vector<double> suture_z;
+    const bool                keep_states;
+
+    std::vector<StitchSite>            site_list;
+    std::vector<TieLine>               lines;
+    std::map<unsigned int, VectorType> states;
+  };
+} // namespace Suture
+
+#endif
