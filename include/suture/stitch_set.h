@@ -123,11 +123,11 @@ namespace Suture
       for (TieLine &line : lines)
         if (sequence.progress(line.site, t_a) == 0 &&
             sequence.progress(line.site, t_b) > 0)
-          {
-            line.insertion_offset = line.offset(u_ghosted); // inserted now
-            if (keep_states)
-              states[line.site] = u;
-          }
+          line.insertion_offset = line.offset(u_ghosted); // inserted now
+      if (keep_states)
+        for (const unsigned int k : sequence.sequence())
+          if (sequence.progress(k, t_a) == 0 && sequence.progress(k, t_b) > 0)
+            states[k] = u; // one copy per stitch, not per tie line
       make_step_tie_constraints(
         lines, sequence, closure_fraction, t_a, t_b, base, step, correction);
     }
