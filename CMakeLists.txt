@@ -5,7 +5,7 @@
 ## deal.II's testing macros.  Configure one build directory per build type:
 ##   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release   (main runs)
 ##   cmake -S . -B build/debug   -DCMAKE_BUILD_TYPE=Debug     (tests)
-cmake_minimum_required(VERSION 3.13.4)
+cmake_minimum_required(VERSION 3.18)
 
 find_package(deal.II 9.4 REQUIRED
   HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
@@ -26,12 +26,18 @@ endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 
+# CHOLMOD (SuiteSparse, which deal.II's UMFPACK comes with): the sparse
+# Cholesky factorisation of the direct solves
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+
 file(GLOB SUTURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM SUTURE_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 
 add_library(suture_core SHARED ${SUTURE_SOURCES})
 target_include_directories(suture_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(suture_core Eigen3::Eigen)
+target_include_directories(suture_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(suture_core Eigen3::Eigen ${CHOLMOD_LIBRARY})
 deal_ii_setup_target(suture_core)
 
 add_executable(suture ${CMAKE_SOURCE_DIR}/source/main.cc)

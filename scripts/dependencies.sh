@@ -2,7 +2,9 @@
 # Make sure the Debian 12 packages this project needs are installed.
 # Sourced by scripts/run.sh and scripts/test.sh.  Installs what is missing when
 # run as root; otherwise prints the exact apt-get line and stops.
-SUTURE_PACKAGES=(libdeal.ii-dev openmpi-bin libeigen3-dev gmsh numdiff cmake g++ ccache
+# libopenblas0-pthread: an optimised BLAS for the direct solvers (CHOLMOD,
+# UMFPACK); the program runs it on one thread (see single_threaded_blas())
+SUTURE_PACKAGES=(libdeal.ii-dev libopenblas0-pthread openmpi-bin libeigen3-dev gmsh numdiff cmake g++ ccache
                  python3-meshio python3-matplotlib)
 # only the format check of the test suite needs it (scripts/test.sh)
 SUTURE_DEVELOPER_PACKAGES=(clang-format)

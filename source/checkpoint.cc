@@ -37,7 +37,7 @@ namespace Suture
 
   namespace
   {
-    const std::string magic = "suture checkpoint 4";
+    const std::string magic = "suture checkpoint 5";
 
     /** CRC-32 of @p n bytes at @p data. */
     std::uint32_t

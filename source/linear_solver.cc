@@ -17,6 +17,8 @@ DEAL_II_DISABLE_EXTRA_DIAGNOSTICS
 #include <Teuchos_ParameterList.hpp>
 DEAL_II_ENABLE_EXTRA_DIAGNOSTICS
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -100,6 +102,15 @@ namespace Suture
     return out;
   }
 
+  void
+  single_threaded_blas()
+  {
+    using SetThreads = void (*)(int);
+    if (auto *set = reinterpret_cast<SetThreads>(
+          dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+      set(1);
+  }
+
   double
   LinearSolverStatistics::iterations_per_solve() const
   {
@@ -133,6 +144,13 @@ namespace Suture
     modes.clear();
     owned            = dof_handler.locally_owned_dofs();
     distributed_mesh = trilinos;
+    // a new space: a new symbolic analysis
+    cholesky.reset();
+    if (!use_amg && !trilinos &&
+        parameters.direct == Parameters::DirectSolver::cholmod)
+      cholesky = std::make_unique<SparseCholesky>(
+        parameters.nested_dissection ? CholeskyOrdering::nested_dissection :
+                                       CholeskyOrdering::minimum_degree);
     if (use_amg)
       modes =
         rigid_body_modes(mapping, dof_handler, parameters.rigid_body_modes);
@@ -189,11 +207,34 @@ namespace Suture
   void
   LinearSolver::solve_directly(const SparseMatrix<double> &K,
                                Vector<double>             &x,
-                               const Vector<double>       &b)
+                               const Vector<double>       &b,
+                               const bool                  descent)
   {
+    ++stats.direct_solves;
+    if (cholesky != nullptr)
+      {
+        const unsigned int analyses = cholesky->analyses;
+        bool               definite = cholesky->factorize(K);
+        stats.analyses += cholesky->analyses - analyses;
+        stats.last_indefinite = !definite;
+        if (!definite)
+          {
+            ++stats.indefinite;
+            stats.indefinite_dof = cholesky->pivot();
+            for (double mu = 1e-6; descent && !definite && mu < 2e3; mu *= 10)
+              definite = cholesky->factorize(K, mu);
+            if (definite)
+              ++stats.shifted;
+          }
+        if (definite)
+          {
+            cholesky->solve(x, b);
+            return;
+          }
+      }
+    // LU pivots where Cholesky cannot
     direct.initialize(K);
     direct.vmult(x, b);
-    ++stats.direct_solves;
   }
 
   void
@@ -213,20 +254,22 @@ namespace Suture
   LinearSolver::solve(const SparseMatrix<double> &K,
                       Vector<double>             &x,
                       const Vector<double>       &b,
-                      const double                relative_tolerance)
+                      const double                relative_tolerance,
+                      const bool                  descent)
   {
     ++stats.solves;
     if (use_amg)
       solve_iteratively(K, x, b, relative_tolerance);
     else
-      solve_directly(K, x, b);
+      solve_directly(K, x, b, descent);
   }
 
   void
   LinearSolver::solve(const TrilinosWrappers::SparseMatrix &K,
                       TrilinosWrappers::MPI::Vector        &x,
                       const TrilinosWrappers::MPI::Vector  &b,
-                      const double                          relative_tolerance)
+                      const double                          relative_tolerance,
+                      const bool)
   {
     ++stats.solves;
     if (use_amg)
@@ -282,7 +325,9 @@ namespace Suture
   LinearSolver::name() const
   {
     if (!use_amg)
-      return distributed_mesh ? "direct (Amesos KLU)" : "direct (UMFPACK)";
+      return distributed_mesh    ? "direct (Amesos KLU)" :
+             cholesky != nullptr ? "direct (CHOLMOD Cholesky)" :
+                                   "direct (UMFPACK)";
     return std::string("AMG-CG (ML, ") +
            (settings.rigid_body_modes ? "rigid-body modes" : "translations") +
            ")";
@@ -325,6 +370,12 @@ namespace Suture
           << stats.setup_time << " s)";
     if (stats.fallbacks > 0)
       out << ", " << stats.fallbacks << " CG solves repeated";
+    if (stats.analyses > 0)
+      out << "; " << stats.analyses << " symbolic analyses";
+    if (stats.indefinite > 0)
+      out << "; " << stats.indefinite << " tangents not positive definite ("
+          << stats.shifted << " solved shifted, "
+          << stats.indefinite - stats.shifted << " by UMFPACK)";
     return out.str();
   }
 

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <suture/linear_solver.h>
 #include <suture/model_reductions.h>
 #include <suture/newton.h>
 #include <suture/parameters.h>
@@ -91,6 +92,7 @@ main(int argc, char *argv[])
   // assembly runs on them; DEAL_II_NUM_THREADS=k caps them)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(
     argc, argv, dealii::numbers::invalid_unsigned_int);
+  single_threaded_blas();
   // input errors and failed solves are the same on every rank: rank 0 says
   // them
   const bool first_rank =

@@ -153,13 +153,15 @@ namespace Suture
                  const AffineConstraints<double> &correction_constraints,
                  const Parameters::Solver        &parameters,
                  VectorType                      &u,
-                 std::ostream                    *log)
+                 std::ostream                    *log,
+                 const VectorType                *held_residual)
         : system(system)
         , linear_solver(linear_solver)
         , correction_constraints(correction_constraints)
         , parameters(parameters)
         , u(u)
         , log(log)
+        , held_residual(held_residual)
       {
         du.reinit(u);
         u_before.reinit(u);
@@ -174,6 +176,13 @@ namespace Suture
       {
         Timer t;
         report.state = system.assemble(u, c, with_tangent, with_residual);
+        if (held_residual != nullptr && with_residual)
+          {
+            // r(u) - r0 with r = -dW/du: the merit of the held pseudo load
+            // is W + r0 . u
+            system.rhs -= *held_residual;
+            merit_offset = (*held_residual) * u;
+          }
         report.assembly_time += t.wall_time();
         ++report.assemblies;
       }
@@ -184,10 +193,17 @@ namespace Suture
       solve_and_update(const AffineConstraints<double> &c,
                        const double                     forcing = 0)
       {
-        Timer t;
+        Timer              t;
+        const unsigned int indefinite = linear_solver.statistics().indefinite;
         try
           {
-            linear_solver.solve(system.tangent, du, system.rhs, forcing);
+            linear_solver.solve(system.tangent,
+                                du,
+                                system.rhs,
+                                forcing,
+                                parameters.mode ==
+                                    Parameters::SolutionMode::newton &&
+                                  parameters.shift_indefinite);
           }
         catch (const std::exception &e)
           {
@@ -209,6 +225,8 @@ namespace Suture
             return;
           }
         report.solve_time += t.wall_time();
+        report.indefinite_tangents +=
+          linear_solver.statistics().indefinite - indefinite;
         c.distribute(du);
         u_before = u;
         u += du;
@@ -250,7 +268,7 @@ namespace Suture
       void
       line_search()
       {
-        const double w_full     = report.state.energy;
+        const double w_full     = merit();
         const double sufficient = 1e-4 * slope;
         // below round-off of the energy the comparison means nothing
         if (!(slope < -1e-12 * std::abs(energy_before)) ||
@@ -266,7 +284,7 @@ namespace Suture
           {
             alpha *= 0.5;
             shorten(alpha, true);
-            const double w = report.state.energy;
+            const double w = merit();
             best_is_last   = false;
             if (!report.state.inverted() && std::isfinite(w) && w < best_w)
               {
@@ -355,7 +373,7 @@ namespace Suture
       void
       correct(const AffineConstraints<double> &c, const double forcing)
       {
-        energy_before = report.state.energy;
+        energy_before = merit();
         solve_and_update(c, forcing);
         // rhs = -dW/du on the free DoFs (zero on the constrained ones)
         slope = -(system.rhs * du);
@@ -364,6 +382,14 @@ namespace Suture
       StepReport report;
 
     private:
+      /** The energy of the last assembled state, with the potential of a
+       * held residual: the line search's merit function. */
+      double
+      merit() const
+      {
+        return report.state.energy + merit_offset;
+      }
+
       /** Newton converges quadratically near a solution; a residual that
        * has not halved in this many iterations is not approaching one. */
       static constexpr unsigned int window = 8;
@@ -429,24 +455,34 @@ namespace Suture
       double                           energy_before = 0, slope = 0;
       /** why the last linear solve failed, or empty */
       std::string linear_failure;
+      /** the pseudo load the step holds (nullptr: none) and r0 . u */
+      const VectorType *held_residual = nullptr;
+      double            merit_offset  = 0;
     };
   } // namespace
 
   template <int dim, class LA>
   StepReport
-  solve_load_step(EquilibriumSystem<dim, LA>      &system,
-                  LinearSolver                    &linear_solver,
-                  const AffineConstraints<double> &step_constraints,
-                  const AffineConstraints<double> &correction_constraints,
-                  const Parameters::Solver        &parameters,
-                  typename EquilibriumSystem<dim, LA>::VectorType &u,
-                  std::ostream                                    *log,
-                  const std::vector<bool> *reaction_dofs)
+  solve_load_step(
+    EquilibriumSystem<dim, LA>                      &system,
+    LinearSolver                                    &linear_solver,
+    const AffineConstraints<double>                 &step_constraints,
+    const AffineConstraints<double>                 &correction_constraints,
+    const Parameters::Solver                        &parameters,
+    typename EquilibriumSystem<dim, LA>::VectorType &u,
+    std::ostream                                    *log,
+    const std::vector<bool>                         *reaction_dofs,
+    const typename EquilibriumSystem<dim, LA>::VectorType *held_residual)
   {
     const bool newton = parameters.mode == Parameters::SolutionMode::newton;
-    NewtonStep<dim, LA> step(
-      system, linear_solver, correction_constraints, parameters, u, log);
-    StepReport &report = step.report;
+    NewtonStep<dim, LA> step(system,
+                             linear_solver,
+                             correction_constraints,
+                             parameters,
+                             u,
+                             log,
+                             held_residual);
+    StepReport         &report = step.report;
 
     // The step's prescribed increments, on the tangent at the converged
     // state; in Newton mode with the (round-off) residual left there.
@@ -550,7 +586,8 @@ namespace Suture
     const Parameters::Solver &,                        \
     typename EquilibriumSystem<dim, LA>::VectorType &, \
     std::ostream *,                                    \
-    const std::vector<bool> *);
+    const std::vector<bool> *,                         \
+    const typename EquilibriumSystem<dim, LA>::VectorType *);
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)
   SUTURE_INSTANTIATE(2, DistributedAlgebra)

@@ -1284,6 +1284,20 @@ namespace Suture
                           Patterns::Integer(1, 1000),
                           "Newton iterations per increment before the "
                           "increment fails.");
+        prm.declare_entry(
+          "Indefinite tangent",
+          "auto",
+          Patterns::Selection("auto|shift|exact"),
+          "What a Newton correction does where the tangent is not positive "
+          "definite (found by 'Linear solver/Direct solver = cholmod'; the "
+          "other solvers solve as it is). 'shift': solve it on the tangent "
+          "with its diagonal raised until it is positive definite, a "
+          "direction in which the energy falls, toward a stable state (what "
+          "carries the adaptive study past the apex's loss of stability). "
+          "'exact': the Newton step on the tangent as it is (LU). 'auto': "
+          "shift, except for St. Venant-Kirchhoff, whose energy falls "
+          "toward collapse under compression, so that descent there "
+          "crushes elements.");
         prm.declare_entry("Line search",
                           "false",
                           Patterns::Bool(),
@@ -1763,9 +1777,27 @@ namespace Suture
           "Type",
           "auto",
           Patterns::Selection("auto|direct|amg_cg"),
-          "'direct': sparse LU (UMFPACK). 'amg_cg': conjugate gradients "
+          "'direct': sparse direct ('Direct solver'). 'amg_cg': conjugate gradients "
           "preconditioned by Trilinos ML smoothed-aggregation AMG. 'auto': "
           "direct up to 'Direct solver limit' DoFs, amg_cg above.");
+        prm.declare_entry(
+          "Direct solver",
+          "cholmod",
+          Patterns::Selection("cholmod|umfpack"),
+          "The sparse direct solver of the deal.II back end. 'cholmod': "
+          "CHOLMOD's supernodal Cholesky factorisation of the symmetric "
+          "tangent, its symbolic analysis (ordering, supernodes) done once "
+          "per mesh and reused by every Newton iteration; a tangent that "
+          "is not positive definite (an instability, a locking scene) is "
+          "factorised by UMFPACK instead and counted. 'umfpack': UMFPACK's "
+          "LU for every solve. The Trilinos back end solves directly with "
+          "Amesos KLU.");
+        prm.declare_entry(
+          "Cholesky ordering",
+          "nested_dissection",
+          Patterns::Selection("nested_dissection|minimum_degree"),
+          "The fill-reducing ordering of 'Direct solver = cholmod': METIS' "
+          "nested dissection or approximate minimum degree (AMD).");
         prm.declare_entry("Direct solver limit",
                           "150000",
                           Patterns::Integer(0),
@@ -1817,18 +1849,21 @@ namespace Suture
     {
       prm.enter_subsection("Linear solver");
       {
-        const std::string b   = prm.get("Back end");
-        back_end              = b == "deal.II"  ? BackEnd::dealii :
-                                b == "trilinos" ? BackEnd::trilinos :
-                                                  BackEnd::automatic;
-        const std::string t   = prm.get("Type");
-        type                  = t == "auto"   ? LinearSolverType::automatic :
-                                t == "direct" ? LinearSolverType::direct :
-                                                LinearSolverType::amg_cg;
-        direct_limit          = prm.get_integer("Direct solver limit");
-        rigid_body_modes      = prm.get("Near null space") == "rigid_body";
-        krylov_tolerance      = prm.get_double("Krylov tolerance");
-        eisenstat_walker      = prm.get_bool("Eisenstat-Walker");
+        const std::string b = prm.get("Back end");
+        back_end            = b == "deal.II"  ? BackEnd::dealii :
+                              b == "trilinos" ? BackEnd::trilinos :
+                                                BackEnd::automatic;
+        const std::string t = prm.get("Type");
+        type                = t == "auto"   ? LinearSolverType::automatic :
+                              t == "direct" ? LinearSolverType::direct :
+                                              LinearSolverType::amg_cg;
+        direct_limit        = prm.get_integer("Direct solver limit");
+        direct = prm.get("Direct solver") == "cholmod" ? DirectSolver::cholmod :
+                                                         DirectSolver::umfpack;
+        nested_dissection = prm.get("Cholesky ordering") == "nested_dissection";
+        rigid_body_modes  = prm.get("Near null space") == "rigid_body";
+        krylov_tolerance  = prm.get_double("Krylov tolerance");
+        eisenstat_walker  = prm.get_bool("Eisenstat-Walker");
         max_krylov_iterations = prm.get_integer("Max Krylov iterations");
         rebuild_growth        = prm.get_double("AMG rebuild growth");
       }
@@ -1954,6 +1989,14 @@ namespace Suture
       adaptivity.parse_parameters(prm);
       refinement_study.parse_parameters(prm);
       model_reductions.parse_parameters(prm);
+      {
+        prm.enter_subsection("Solver");
+        const std::string t = prm.get("Indefinite tangent");
+        prm.leave_subsection();
+        solver.shift_indefinite =
+          t == "shift" ||
+          (t == "auto" && material.law != ConstitutiveLaw::st_venant_kirchhoff);
+      }
     }
 
     std::string

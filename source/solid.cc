@@ -468,7 +468,8 @@ namespace Suture
   template <int dim, class LA>
   StepReport
   Solid<dim, LA>::solve_step(const AffineConstraints<double> &step,
-                             const AffineConstraints<double> &correction)
+                             const AffineConstraints<double> &correction,
+                             const VectorType                *held_residual)
   {
     std::ostream *log =
       (vout.is_active() && !test_mode) ? &vout.get_stream() : nullptr;
@@ -482,14 +483,20 @@ namespace Suture
                                parameters.solver,
                                solution,
                                log,
-                               &reaction_dofs);
+                               &reaction_dofs,
+                               held_residual);
     }
     increment_iterations += report.iterations;
     assembly_time += report.assembly_time;
     solve_time += report.solve_time;
     assemblies += report.assemblies;
     if (report.converged)
-      last_step = report;
+      {
+        last_step = report;
+        // the tangent of the last iteration: at (nearly) the converged state
+        if (linear_solver.statistics().last_indefinite)
+          ++unstable_steps;
+      }
     return report;
   }
 
@@ -602,8 +609,9 @@ namespace Suture
 
   template <int dim, class LA>
   void
-  Solid<dim, LA>::refine_mesh(const double t)
+  Solid<dim, LA>::refine_mesh(const unsigned int increment)
   {
+    const double t = stitches.load().time(increment);
     {
       TimerOutput::Scope timer_scope(timer, "refinement");
       mark_cells_for_refinement(mapping,
@@ -640,14 +648,50 @@ namespace Suture
       take_carried_fields(out, carried_sites);
     }
 
-    // Re-equilibrate on the new mesh.  Ties the transferred field does not
-    // meet (nodes that refinement brought into a bite) are pulled to their
-    // target through the tangent, along a pseudo load path that is halved
-    // when Newton fails, never by moving single nodes.
+    std::string failure;
+    try
+      {
+        reequilibrate(t);
+        return;
+      }
+    catch (const SolveFailure &e)
+      {
+        failure = e.what();
+      }
+    // cheap at adaptive sizes, and it needs no transferred state
+    wout << "Warning: " << failure << " Solving increments 1.." << increment
+         << " afresh on the refined mesh (" << dof_handler.n_dofs() << " DoFs)."
+         << std::endl;
+    try
+      {
+        solve_afresh(increment);
+      }
+    catch (const SolveFailure &e)
+      {
+        throw SolveFailure(failure +
+                           " The fresh solve on the refined mesh failed "
+                           "too: " +
+                           e.what());
+      }
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::reequilibrate(const double t)
+  {
+    // Ties the transferred field does not meet (nodes that refinement
+    // brought into a bite) are pulled to their target through the tangent,
+    // never by moving single nodes.  The out-of-balance force of the
+    // transferred state is released along the same pseudo load: at b the
+    // share 1 - b of it is held, so that the step a .. b solves a problem
+    // whose size is b - a (a cut halves it).
     std::vector<double> start, target;
     stitches.reequilibration_offsets(t, ghosted_solution(), start, target);
     AffineConstraints<double> unused, correction;
     make_step_constraints(t, t, unused, correction);
+    system->assemble(solution, correction, false, true);
+    const VectorType transferred_residual = system->rhs;
+    VectorType       held                 = transferred_residual;
     march(
       0,
       1,
@@ -656,7 +700,9 @@ namespace Suture
         AffineConstraints<double> step;
         stitches.reequilibration_constraints(
           t, start, target, a, b, base, step);
-        return solve_step(step, correction);
+        held = transferred_residual;
+        held *= 1 - b;
+        return solve_step(step, correction, b < 1 ? &held : nullptr);
       },
       [&](const StepReport  &report,
           const double       a,
@@ -664,7 +710,7 @@ namespace Suture
           const unsigned int cuts) {
         std::ostringstream m;
         m << "re-equilibration after mesh refinement at load " << t
-          << " failed on the closure step " << a << " .. " << b << " after "
+          << " failed on the pseudo-load step " << a << " .. " << b << " after "
           << cuts << " cuts: " << report.failure << "."
           << material_diagnosis(report);
         throw SolveFailure(m.str());
@@ -672,18 +718,62 @@ namespace Suture
   }
 
   template <int dim, class LA>
+  void
+  Solid<dim, LA>::solve_afresh(const unsigned int last)
+  {
+    solution = 0;
+    stitches.clear_states();
+    for (unsigned int i = 1; i <= last; ++i)
+      advance(i, stitches.load().time(i - 1), stitches.load().time(i));
+  }
+
+  template <int dim, class LA>
   std::string
   Solid<dim, LA>::material_diagnosis(const StepReport &report) const
   {
+    std::ostringstream stability;
+    if (report.indefinite_tangents > 0)
+      stability << " The tangent was not positive definite in "
+                << report.indefinite_tangents << " of the step's "
+                << report.iterations << " solves (the last time "
+                << indefinite_location()
+                << "): the state has lost stability there (a buckling or "
+                   "creasing mode, or a softening material), where "
+                   "equilibrium is no longer unique.";
     if (material->name() != "st_venant_kirchhoff" ||
         !(report.state.min_stretch < 0.7))
-      return "";
+      return stability.str();
     std::ostringstream m;
+    m << stability.str();
     m << " The smallest principal stretch reached " << report.state.min_stretch
       << ": St. Venant-Kirchhoff softens in compression (its stress peaks at "
          "a stretch of 1/sqrt(3) = 0.577), so this is likely the material, "
          "not the solver; 'Constitutive law = neo_hookean' stays stable.";
     return m.str();
+  }
+
+  template <int dim, class LA>
+  std::string
+  Solid<dim, LA>::indefinite_location() const
+  {
+    const types::global_dof_index dof =
+      linear_solver.statistics().indefinite_dof;
+    std::ostringstream where;
+    where << "at DoF " << dof;
+    if constexpr (!LA::distributed)
+      {
+        // the DoF's reference position, in mm (one rank holds every cell)
+        std::map<types::global_dof_index, Point<dim>> points;
+        DoFTools::map_dofs_to_support_points(mapping, dof_handler, points);
+        if (const auto p = points.find(dof); p != points.end())
+          {
+            where << ", at (" << std::setprecision(4);
+            for (unsigned int d = 0; d < dim; ++d)
+              where << (d > 0 ? ", " : "") << p->second[d] * 1e3;
+            where << ") mm" << std::setprecision(6);
+          }
+      }
+    return where.str();
   }
 
   template <int dim, class LA>
@@ -819,7 +909,7 @@ namespace Suture
         if (parameters.adaptivity.mode ==
               Parameters::AdaptiveRefinement::between_increments &&
             i < stitches.load().n_increments())
-          refine_mesh(stitches.load().time(i));
+          refine_mesh(i);
         if (sampling && i == stitches.load().n_increments())
           record_sample(stitches.load().time(i), 0);
         if (parameters.adaptivity.mode ==
@@ -827,7 +917,7 @@ namespace Suture
             i == stitches.load().n_increments())
           for (unsigned int c = 0; c < parameters.adaptivity.cycles; ++c)
             {
-              refine_mesh(stitches.load().time(i));
+              refine_mesh(i);
               if (sampling)
                 record_sample(stitches.load().time(i), c + 1);
             }

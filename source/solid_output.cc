@@ -390,6 +390,15 @@ namespace Suture
                   "scene needs contact between the wound faces.";
         wout << std::endl;
       }
+    if (unstable_steps > 0)
+      wout << "Warning: " << unstable_steps
+           << " load steps ended in a state whose tangent is not positive "
+              "definite (the last one "
+           << indefinite_location()
+           << "): an equilibrium, but not a stable one (a buckling or "
+              "creasing mode; at a re-entrant corner such as the apex, the "
+              "compressed tissue folds)."
+           << std::endl;
     if (parameters.stitches.bite_width == 0 &&
         !stitches.load().sequence().empty())
       wout << "Note: 'Bite width = 0' ties single node pairs; "
@@ -428,13 +437,7 @@ namespace Suture
     const double reactions            = last_step.reaction_norm;
 
     // the same sequence from the undeformed state, on this mesh
-    solution = 0;
-    stitches.clear_states();
-    for (unsigned int i = 1; i <= stitches.load().n_increments(); ++i)
-      {
-        increment_iterations = 0;
-        advance(i, stitches.load().time(i - 1), stitches.load().time(i));
-      }
+    solve_afresh(stitches.load().n_increments());
     const auto fresh_tensions = tensions_of();
     // the residual of the transferred state in the fresh solve's system
     const VectorType fresh = solution;

@@ -12,15 +12,17 @@
 #include <deal.II/lac/vector.h>
 
 #include <suture/parameters.h>
+#include <suture/sparse_cholesky.h>
 
 #include <memory>
 #include <string>
 #include <vector>
 
 /**
- * The linear solves of the equilibrium iterations: sparse direct (UMFPACK)
- * or conjugate gradients preconditioned by Trilinos ML smoothed-aggregation
- * AMG with the rigid-body modes of elasticity as its near null space.
+ * The linear solves of the equilibrium iterations: sparse direct (CHOLMOD's
+ * Cholesky, UMFPACK's LU, Amesos KLU on distributed matrices) or conjugate
+ * gradients preconditioned by Trilinos ML smoothed-aggregation AMG with the
+ * rigid-body modes of elasticity as its near null space.
  */
 namespace Suture
 {
@@ -37,6 +39,16 @@ namespace Suture
                    const dealii::DoFHandler<dim> &dof_handler,
                    const bool                     rotations);
 
+  /**
+   * Run the BLAS behind the direct solvers on one thread, if it is
+   * OpenBLAS (found at run time; nothing happens with another BLAS).
+   * Measured on the bite scenes (Q2, 51k DoFs, 2 cores): CHOLMOD's
+   * factorisation takes 0.25 s on one OpenBLAS thread and 0.47 s on two,
+   * whose threads compete with each other and with the assembly's.
+   */
+  void
+  single_threaded_blas();
+
   /** What the linear solves of a run cost. */
   struct LinearSolverStatistics
   {
@@ -49,6 +61,17 @@ namespace Suture
     unsigned int fallbacks = 0;
     /** wall time in AMG setups [s] */
     double setup_time = 0;
+    /**
+     * direct solves whose tangent CHOLMOD found not positive definite; of
+     * those, solved on a shifted tangent (a descent direction), and
+     * CHOLMOD's symbolic analyses
+     */
+    unsigned int indefinite = 0, shifted = 0, analyses = 0;
+    /** the DoF whose pivot the last indefinite factorisation failed at */
+    dealii::types::global_dof_index indefinite_dof = 0;
+    /** whether the tangent of the last direct solve was not positive
+     * definite */
+    bool last_indefinite = false;
 
     /** CG iterations per iterative solve, 0 if there was none */
     double
@@ -60,7 +83,8 @@ namespace Suture
     serialize(Archive &ar, const unsigned int)
     {
       ar &solves &direct_solves &krylov_iterations &amg_setups &fallbacks;
-      ar                                                       &setup_time;
+      ar &setup_time &indefinite &shifted &analyses            &indefinite_dof;
+      ar                                                       &last_indefinite;
     }
   };
 
@@ -93,21 +117,30 @@ namespace Suture
      * Solve K x = b (x is overwritten), iteratively to @p relative_tolerance
      * of |b| (0: the configured Krylov tolerance).  K must be symmetric
      * positive definite for CG; a CG solve that fails is repeated on a fresh
-     * hierarchy, then directly.
+     * hierarchy, then directly.  A tangent CHOLMOD finds not positive
+     * definite is counted; with @p descent (a Newton step that only needs
+     * a direction in which the energy falls) its diagonal is raised,
+     * K_ii (1 + mu) for mu = 1e-6, 1e-5, ..., 1e3, until it is (Newton with
+     * a modified Hessian, Nocedal & Wright, Numerical Optimization,
+     * sec. 3.4), so that the iteration goes down in energy, toward a stable
+     * state; without @p descent, or if no shift helps, UMFPACK solves the
+     * system as it is.
      */
     void
     solve(const dealii::SparseMatrix<double> &K,
           dealii::Vector<double>             &x,
           const dealii::Vector<double>       &b,
-          const double                        relative_tolerance = 0);
+          const double                        relative_tolerance = 0,
+          const bool                          descent            = false);
     void
     solve(const dealii::TrilinosWrappers::SparseMatrix &K,
           dealii::TrilinosWrappers::MPI::Vector        &x,
           const dealii::TrilinosWrappers::MPI::Vector  &b,
-          const double                                  relative_tolerance = 0);
+          const double                                  relative_tolerance = 0,
+          const bool                                    descent = false);
 
-    /** 'direct (UMFPACK)', 'direct (Amesos KLU)' on a distributed mesh, or
-     * 'AMG-CG (ML, rigid-body modes)' */
+    /** 'direct (CHOLMOD Cholesky)', 'direct (UMFPACK)', 'direct (Amesos
+     * KLU)' on a distributed mesh, or 'AMG-CG (ML, rigid-body modes)' */
     std::string
     name() const;
 
@@ -117,6 +150,7 @@ namespace Suture
 
     const LinearSolverStatistics &
     statistics() const;
+
 
     /**
      * "every CG solve converged", or how many failed and were solved
@@ -163,7 +197,8 @@ namespace Suture
     void
     solve_directly(const dealii::SparseMatrix<double> &K,
                    dealii::Vector<double>             &x,
-                   const dealii::Vector<double>       &b);
+                   const dealii::Vector<double>       &b,
+                   const bool                          descent = false);
     void
     solve_directly(const dealii::TrilinosWrappers::SparseMatrix &K,
                    dealii::TrilinosWrappers::MPI::Vector        &x,
@@ -176,8 +211,9 @@ namespace Suture
     /** the DoFs the modes' entries belong to (this rank's) */
     dealii::IndexSet owned;
     /** configured for Trilinos' matrices (direct: Amesos KLU) */
-    bool                        distributed_mesh = false;
-    dealii::SparseDirectUMFPACK direct;
+    bool                            distributed_mesh = false;
+    dealii::SparseDirectUMFPACK     direct;
+    std::unique_ptr<SparseCholesky> cholesky;
     /** the ML hierarchy and the matrix it was built on (Trilinos types) */
     struct Amg;
     std::unique_ptr<Amg> amg;

@@ -62,6 +62,9 @@ namespace Suture
     unsigned int backtracks = 0;
     /** Newton corrections shortened by the energy line search */
     unsigned int line_searches = 0;
+    /** solves whose tangent the Cholesky factorisation found not positive
+     * definite (a loss of stability; counted by 'Direct solver = cholmod') */
+    unsigned int indefinite_tangents = 0;
 
     /** the out-of-balance force left at the end of the step */
     double
@@ -90,6 +93,13 @@ namespace Suture
    * @p log (iteration, residual, update, rate) when it is given.  The force
    * scale |reactions| is |f| over @p reaction_dofs when given, else over
    * every constrained DoF (right without hanging nodes).
+   *
+   * With @p held_residual r0 (condensed, zero at constrained DoFs) the step
+   * solves r(u) = r0 instead of r(u) = 0: a pseudo load that a homotopy
+   * lowers to zero.  The re-equilibration after a mesh change holds
+   * (1 - b) r(u_0) of the transferred state u_0 at its pseudo load b, so
+   * that a shorter step is a smaller problem.  The energy line search then
+   * measures W(u) + r0 . u.
    */
   template <int dim, class LA>
   StepReport
@@ -101,7 +111,9 @@ namespace Suture
     const Parameters::Solver                        &parameters,
     typename EquilibriumSystem<dim, LA>::VectorType &u,
     std::ostream                                    *log,
-    const std::vector<bool>                         *reaction_dofs = nullptr);
+    const std::vector<bool>                         *reaction_dofs = nullptr,
+    const typename EquilibriumSystem<dim, LA>::VectorType *held_residual =
+      nullptr);
 
   /**
    * Go from @p a to @p b (a load, or a closure fraction) in sub-steps,

@@ -381,6 +381,13 @@ namespace Suture
       /** energy line search on Newton corrections, and its halvings */
       bool         line_search       = false;
       unsigned int line_search_steps = 6;
+      /**
+       * Newton corrections on a tangent that is not positive definite
+       * are solved on a shifted one (a descent direction); resolved from
+       * 'Indefinite tangent' (auto: not for St. Venant-Kirchhoff, whose
+       * energy falls toward collapse)
+       */
+      bool shift_indefinite = true;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -399,7 +406,16 @@ namespace Suture
       amg_cg
     };
 
-    /** The linear solves of the equilibrium iterations. */
+    /** Which sparse direct solver factorises a deal.II matrix. */
+    enum class DirectSolver
+    {
+      /** CHOLMOD's supernodal Cholesky, symbolic analysis reused; LU where
+       * the tangent is not positive definite */
+      cholmod,
+      /** UMFPACK's LU */
+      umfpack
+    };
+
     /** Whose vectors and matrices the linear algebra uses. */
     enum class BackEnd
     {
@@ -416,6 +432,9 @@ namespace Suture
       BackEnd          back_end     = BackEnd::automatic;
       LinearSolverType type         = LinearSolverType::automatic;
       unsigned int     direct_limit = 150000;
+      DirectSolver     direct       = DirectSolver::cholmod;
+      /** nested dissection (METIS) for CHOLMOD, else minimum degree */
+      bool nested_dissection = true;
       /** hand ML the rotations too, not only the translations */
       bool   rigid_body_modes = true;
       double krylov_tolerance = 1e-8;

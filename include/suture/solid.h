@@ -192,7 +192,8 @@ namespace Suture
      */
     StepReport
     solve_step(const dealii::AffineConstraints<double> &step,
-               const dealii::AffineConstraints<double> &correction);
+               const dealii::AffineConstraints<double> &correction,
+               const VectorType *held_residual = nullptr);
     /**
      * march_load_steps() from @p a to @p b, the solution restored after
      * every failed @p attempt; the cuts are counted in the increment's.  On
@@ -209,12 +210,28 @@ namespace Suture
     void
     advance(const unsigned int increment, const double t_a, const double t_b);
     /**
-     * Estimate, mark and refine (and coarsen) the mesh at load @p t,
-     * transfer the displacement and the stitches' insertion states (p4est's
-     * SolutionTransfer), and re-equilibrate on the new mesh.
+     * Estimate, mark and refine (and coarsen) the mesh at the load of
+     * @p increment, transfer the displacement and the stitches' insertion
+     * states (p4est's SolutionTransfer), and re-equilibrate on the new mesh
+     * (reequilibrate()).  If that fails, warn and solve increments
+     * 1..@p increment afresh on the new mesh (solve_afresh()).
      */
     void
-    refine_mesh(const double t);
+    refine_mesh(const unsigned int increment);
+    /**
+     * Re-equilibrate the transferred state at load @p t: a homotopy from
+     * the transferred state (pseudo load 0, which it satisfies) to
+     * equilibrium (pseudo load 1) that holds the share 1 - b of the
+     * transferred state's residual and pulls the ties it does not meet to
+     * their targets, so that a halved step is a smaller problem; march()
+     * cuts it.  Throws SolveFailure when the cuts run out.
+     */
+    void
+    reequilibrate(const double t);
+    /** Solve increments 1..@p last from the undeformed state on the
+     * current mesh (the stitches' insertion states cleared). */
+    void
+    solve_afresh(const unsigned int last);
     /**
      * The fields a mesh change or a checkpoint carries, ghosted: the
      * displacement, then the insertion state of each stitch of @p sites
@@ -244,11 +261,16 @@ namespace Suture
     const dealii::Vector<double> &
     localized_solution();
     /**
-     * Why a failed step likely failed, when the evidence points at the
-     * material (St. Venant-Kirchhoff below a stretch of 0.7), else empty.
+     * Why a failed step likely failed, when there is evidence: tangents
+     * that were not positive definite (a loss of stability), the material
+     * (St. Venant-Kirchhoff below a stretch of 0.7); else empty.
      */
     std::string
     material_diagnosis(const StepReport &report) const;
+    /** Where the last tangent that was not positive definite failed its
+     * Cholesky factorisation: the DoF and its reference position. */
+    std::string
+    indefinite_location() const;
     /** The strain energy of the whole section (twice the half domain's). */
     double
     section_energy() const;
@@ -363,6 +385,9 @@ namespace Suture
     /** of the increment being solved: its sub-steps and their reports */
     unsigned int increment_iterations = 0;
     unsigned int increment_cuts       = 0;
+    /** converged load steps whose last tangent was not positive definite
+     * (CHOLMOD): equilibria that are not stable */
+    unsigned int unstable_steps = 0;
     StepReport   last_step;
     /** over the run */
     unsigned int total_iterations = 0;

@@ -378,3 +378,11 @@ add_test(NAME scenes/singular_tangent
     runs/singular 0
     "increment 1 of 7 failed at load" "the linear solve of iteration 1 failed"
     "The tangent is singular")
+
+# An adaptive cycle whose re-equilibration needs a cut: the halved step is
+# a different problem (other iterations), converges, and reaches the fresh
+# solve's state on the refined mesh (issue #19).
+add_test(NAME scenes/reequilibration_cut
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/reequilibration_cut.py
+    $<TARGET_FILE:suture> ${_src}/cut/reequilibration_cut.prm
+    ${_scene_dir}/reequilibration_cut)

@@ -52,7 +52,7 @@ flip "$checkpoint" -1;             expect_refusal "last byte" "$checkpoint" "is 
 # the header's size field, and a truncated file
 sed -i '2s/^\([0-9]*\)/\19/' "$checkpoint"; expect_refusal "header size" "$checkpoint" "is corrupt"
 head -c $((size - 100)) pristine/checkpoint > "$checkpoint"; expect_refusal "truncated" "$checkpoint" "is corrupt"
-sed -i '1s/4$/3/' "$checkpoint";   expect_refusal "version line" "$checkpoint" "not a checkpoint of this program version"
+sed -i '1s/[0-9]*$/0/' "$checkpoint";   expect_refusal "version line" "$checkpoint" "not a checkpoint of this program version"
 # the p4est mesh files (the displacement and the insertion states live in
 # the _fixed.data file): a flipped byte, a missing file
 data=$(ls "$run"/checkpoint-*.mesh_fixed.data)

@@ -8,6 +8,12 @@
 //    the same displacement as UMFPACK (relative difference <= 1e-8 at a
 //    Krylov tolerance of 1e-12), with translations alone too, and 'auto'
 //    picks the direct solver below its DoF limit and AMG above.
+//  - CHOLMOD's Cholesky solves the plate to UMFPACK's displacement
+//    (relative difference <= 1e-10) with either ordering; a second tangent
+//    of the same pattern reuses the symbolic analysis (1 analysis for 2
+//    factorisations); a tangent made indefinite (one diagonal entry
+//    negated) is refused by Cholesky, counted, and solved by UMFPACK to a
+//    residual <= 1e-10 |b|.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -174,6 +180,70 @@ namespace
     std::cout << "  auto: direct at the limit " << yes(below)
               << ", AMG above it " << yes(amg.iterative()) << std::endl;
   }
+
+  void
+  check_cholesky(const bool nested_dissection)
+  {
+    Plate<2> plate(2, {32, 16});
+    // left clamped, right pulled by 0.01 along x
+    AffineConstraints<double> c;
+    VectorTools::interpolate_boundary_values(
+      MappingQ1<2>(), plate.dof_handler, 0, Functions::ZeroFunction<2>(2), c);
+    VectorTools::interpolate_boundary_values(MappingQ1<2>(),
+                                             plate.dof_handler,
+                                             1,
+                                             Functions::ConstantFunction<2>(
+                                               std::vector<double>{0.01, 0.0}),
+                                             c);
+    c.close();
+    const auto s = plate.system(c);
+
+    Vector<double> lu(s->rhs.size()), x(s->rhs.size());
+    LinearSolver   umfpack;
+    umfpack.solve(s->tangent, lu, s->rhs);
+
+    Parameters::LinearSolver p;
+    p.type              = Parameters::LinearSolverType::direct;
+    p.direct            = Parameters::DirectSolver::cholmod;
+    p.nested_dissection = nested_dissection;
+    LinearSolver cholesky;
+    cholesky.configure(p, MappingQ1<2>(), plate.dof_handler);
+    cholesky.solve(s->tangent, x, s->rhs);
+    Vector<double> d = x;
+    d -= lu;
+    const bool same = d.l2_norm() <= 1e-10 * lu.l2_norm();
+    // the same pattern, other values: twice the tangent, half the solution
+    SparseMatrix<double> K2(s->tangent.get_sparsity_pattern());
+    K2.copy_from(s->tangent);
+    K2 *= 2;
+    cholesky.solve(K2, x, s->rhs);
+    d = x;
+    d.add(-0.5, lu);
+    const bool  scaled = d.l2_norm() <= 1e-10 * lu.l2_norm();
+    const auto &st     = cholesky.statistics();
+    std::cout << "Cholesky ("
+              << (nested_dissection ? "nested dissection" : "minimum degree")
+              << "), " << cholesky.name()
+              << ": agrees with UMFPACK to 1e-10: " << yes(same)
+              << ", a second tangent of the pattern: " << yes(scaled)
+              << ", symbolic analyses " << st.analyses << " for "
+              << st.direct_solves << " solves" << std::endl;
+
+    // indefinite: one free DoF's diagonal entry negated
+    unsigned int free = 0;
+    while (c.is_constrained(free))
+      ++free;
+    K2.copy_from(s->tangent);
+    K2.set(free, free, -K2(free, free));
+    cholesky.solve(K2, x, s->rhs);
+    Vector<double> r(x.size());
+    K2.vmult(r, x);
+    r -= s->rhs;
+    std::cout << "  indefinite tangent: counted "
+              << yes(cholesky.statistics().indefinite == 1)
+              << ", solved by UMFPACK to 1e-10: "
+              << yes(r.l2_norm() <= 1e-10 * s->rhs.l2_norm()) << std::endl;
+  }
 } // namespace
 
 int
@@ -188,4 +258,6 @@ main(int argc, char **argv)
   for (const unsigned int degree : {1u, 2u})
     for (const bool rotations : {true, false})
       check_amg(degree, rotations);
+  check_cholesky(true);
+  check_cholesky(false);
 }
