@@ -1990,6 +1990,7 @@ namespace Suture
       refinement_study.parse_parameters(prm);
       model_reductions.parse_parameters(prm);
       {
+        // 'Solver/Indefinite tangent = auto' depends on the material
         prm.enter_subsection("Solver");
         const std::string t = prm.get("Indefinite tangent");
         prm.leave_subsection();

@@ -731,20 +731,17 @@ namespace Suture
   std::string
   Solid<dim, LA>::material_diagnosis(const StepReport &report) const
   {
-    std::ostringstream stability;
+    std::ostringstream m;
     if (report.indefinite_tangents > 0)
-      stability << " The tangent was not positive definite in "
-                << report.indefinite_tangents << " of the step's "
-                << report.iterations << " solves (the last time "
-                << indefinite_location()
-                << "): the state has lost stability there (a buckling or "
-                   "creasing mode, or a softening material), where "
-                   "equilibrium is no longer unique.";
+      m << " The tangent was not positive definite in "
+        << report.indefinite_tangents << " of the step's " << report.iterations
+        << " solves (the last time " << indefinite_location()
+        << "): the state has lost stability there (a buckling or creasing "
+           "mode, or a softening material), where equilibrium is no longer "
+           "unique.";
     if (material->name() != "st_venant_kirchhoff" ||
         !(report.state.min_stretch < 0.7))
-      return stability.str();
-    std::ostringstream m;
-    m << stability.str();
+      return m.str();
     m << " The smallest principal stretch reached " << report.state.min_stretch
       << ": St. Venant-Kirchhoff softens in compression (its stress peaks at "
          "a stretch of 1/sqrt(3) = 0.577), so this is likely the material, "

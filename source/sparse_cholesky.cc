@@ -70,13 +70,6 @@ namespace Suture
     cholmod_finish(&data->common);
   }
 
-  void
-  SparseCholesky::clear()
-  {
-    data->free_matrix();
-    data->rows = data->entries = 0;
-  }
-
   std::size_t
   SparseCholesky::pivot() const
   {
@@ -154,7 +147,6 @@ namespace Suture
       }
     cholmod_factorize(data->A, data->L, &c);
     check(c, "factorisation");
-    ++factorizations;
     if (c.status == CHOLMOD_NOT_POSDEF)
       {
         // L->minor counts in the permuted order
@@ -162,7 +154,6 @@ namespace Suture
           static_cast<const int *>(data->L->Perm)[data->L->minor];
         return false;
       }
-    factor_entries = c.lnz;
     return true;
   }
 

@@ -151,7 +151,6 @@ namespace Suture
     const LinearSolverStatistics &
     statistics() const;
 
-
     /**
      * "every CG solve converged", or how many failed and were solved
      * directly: the deterministic verdict of a test-mode run.

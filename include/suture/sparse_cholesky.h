@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <memory>
-#include <string>
 
 /**
  * Sparse Cholesky factorisation of the symmetric tangent: CHOLMOD's
@@ -51,19 +50,13 @@ namespace Suture
     void
     solve(dealii::Vector<double> &x, const dealii::Vector<double> &b);
 
-    /** Forget the symbolic analysis (the DoFs changed). */
-    void
-    clear();
-
     /** the row (DoF) at which the last failed factorisation met a
      * non-positive pivot */
     std::size_t
     pivot() const;
 
-    /** symbolic analyses and numeric factorisations so far */
-    unsigned int analyses = 0, factorizations = 0;
-    /** entries of the factor L of the last factorisation */
-    double factor_entries = 0;
+    /** symbolic analyses so far */
+    unsigned int analyses = 0;
 
   private:
     struct Data;

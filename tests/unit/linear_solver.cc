@@ -127,11 +127,10 @@ namespace
               << std::endl;
   }
 
-  void
-  check_amg(const unsigned int degree, const bool rotations)
+  /** the 2D plate's supports: left clamped, right pulled by 0.01 along x */
+  AffineConstraints<double>
+  stretched(const Plate<2> &plate)
   {
-    Plate<2> plate(degree, {32, 16});
-    // left clamped, right pulled by 0.01 along x
     AffineConstraints<double> c;
     VectorTools::interpolate_boundary_values(
       MappingQ1<2>(), plate.dof_handler, 0, Functions::ZeroFunction<2>(2), c);
@@ -142,7 +141,15 @@ namespace
                                                std::vector<double>{0.01, 0.0}),
                                              c);
     c.close();
-    const auto s = plate.system(c);
+    return c;
+  }
+
+  void
+  check_amg(const unsigned int degree, const bool rotations)
+  {
+    Plate<2>                        plate(degree, {32, 16});
+    const AffineConstraints<double> c = stretched(plate);
+    const auto                      s = plate.system(c);
 
     Vector<double> direct(s->rhs.size()), iterative(s->rhs.size());
     LinearSolver   umfpack;
@@ -184,19 +191,9 @@ namespace
   void
   check_cholesky(const bool nested_dissection)
   {
-    Plate<2> plate(2, {32, 16});
-    // left clamped, right pulled by 0.01 along x
-    AffineConstraints<double> c;
-    VectorTools::interpolate_boundary_values(
-      MappingQ1<2>(), plate.dof_handler, 0, Functions::ZeroFunction<2>(2), c);
-    VectorTools::interpolate_boundary_values(MappingQ1<2>(),
-                                             plate.dof_handler,
-                                             1,
-                                             Functions::ConstantFunction<2>(
-                                               std::vector<double>{0.01, 0.0}),
-                                             c);
-    c.close();
-    const auto s = plate.system(c);
+    Plate<2>                        plate(2, {32, 16});
+    const AffineConstraints<double> c = stretched(plate);
+    const auto                      s = plate.system(c);
 
     Vector<double> lu(s->rhs.size()), x(s->rhs.size());
     LinearSolver   umfpack;
