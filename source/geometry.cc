@@ -136,25 +136,25 @@ namespace Suture
       return t;
     }
 
-    /** Assign boundary ids by position; throws if a face fits no part. */
-    void
-    set_boundary_ids(const VWound &geometry, Triangulation<2> &tria)
-    {
-      for (const auto &cell : tria.active_cell_iterators())
-        for (const auto &face : cell->face_iterators())
-          if (face->at_boundary())
-            {
-              const types::boundary_id id = geometry.classify(face->center());
-              AssertThrow(id != 0,
-                          ExcMessage("boundary face at " +
-                                     Utilities::to_string(face->center()[0]) +
-                                     ", " +
-                                     Utilities::to_string(face->center()[1]) +
-                                     " lies on no part of the V-wound"));
-              face->set_boundary_id(id);
-            }
-    }
   } // namespace
+
+  void
+  assign_boundary_ids(const VWound &geometry, Triangulation<2> &tria)
+  {
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const types::boundary_id id = geometry.classify(face->center());
+            AssertThrow(id != 0,
+                        ExcMessage("boundary face at " +
+                                   Utilities::to_string(face->center()[0]) +
+                                   ", " +
+                                   Utilities::to_string(face->center()[1]) +
+                                   " lies on no part of the V-wound"));
+            face->set_boundary_id(id);
+          }
+  }
 
   std::vector<double>
   flank_rows(const VWound &g, const unsigned int m, const double bite_width)
@@ -277,7 +277,7 @@ namespace Suture
 
     tria.clear();
     tria.create_triangulation(vertices, cells, SubCellData());
-    set_boundary_ids(g, tria);
+    assign_boundary_ids(g, tria);
   }
 
   // ------------------------------------------------------------ make_mesh
@@ -288,10 +288,18 @@ namespace Suture
     make_full_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
     {
       const VWound g(p.geometry, p.stitches.n_sites);
-      if (p.mesh.generator == Parameters::MeshGenerator::builtin)
-        make_builtin_mesh(g, p.mesh, tria, p.stitches.bite_width);
-      else
-        make_gmsh_mesh(g, p.mesh, p.resolve_path(p.mesh.gmsh_file), tria);
+      switch (p.mesh.generator)
+        {
+          case Parameters::MeshGenerator::builtin:
+            make_builtin_mesh(g, p.mesh, tria, p.stitches.bite_width);
+            break;
+          case Parameters::MeshGenerator::graded:
+            make_graded_mesh(g, p.mesh, p.stitches.bite_width, tria);
+            break;
+          case Parameters::MeshGenerator::gmsh:
+            make_gmsh_mesh(g, p.mesh, p.resolve_path(p.mesh.gmsh_file), tria);
+            break;
+        }
     }
 
     void

@@ -82,12 +82,30 @@ namespace
     MPI_Abort(MPI_COMM_WORLD, code);
     return code;
   }
+
+  /**
+   * A run started without mpirun is an MPI singleton, for which Open MPI
+   * starts a daemon and probes every network transport: 0.4 s of each run
+   * on a workstation, longer than a small scene takes.  Without a launcher
+   * (no OMPI_COMM_WORLD_SIZE or PMIX_RANK in the environment) the
+   * singleton is told to stay isolated and to use the plain transport
+   * layer; a value the user set is kept.
+   */
+  void
+  isolate_mpi_singleton()
+  {
+    if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK"))
+      return;
+    setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+    setenv("OMPI_MCA_pml", "ob1", 0);
+  }
 } // namespace
 
 int
 main(int argc, char *argv[])
 {
   using namespace Suture;
+  isolate_mpi_singleton();
   // threads: the cores of the node shared among its MPI ranks (the
   // assembly runs on them; DEAL_II_NUM_THREADS=k caps them)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(

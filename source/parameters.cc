@@ -338,10 +338,17 @@ namespace Suture
       {
         prm.declare_entry("Generator",
                           "builtin",
-                          Patterns::Selection("builtin|gmsh"),
+                          Patterns::Selection("builtin|graded|gmsh"),
                           "'builtin': structured mapped quadrilateral blocks "
-                          "(no external tool). 'gmsh': mesh the .geo file "
-                          "given by 'Gmsh geometry file' with gmsh's API.");
+                          "(no external tool); its rows through the bite "
+                          "ends cross the whole section. 'graded': "
+                          "unstructured quadrilaterals (gmsh's API) graded "
+                          "toward the flanks, the apex and the bite ends by "
+                          "the 'Graded ...' sizes, with a vertex at every "
+                          "stitch site and bite end and near-square cells "
+                          "away from the wound; mirror-symmetric for a "
+                          "symmetric V. 'gmsh': mesh the .geo file given by "
+                          "'Gmsh geometry file' with gmsh's API.");
         prm.declare_entry("Elements along flank",
                           "10",
                           Patterns::Integer(1),
@@ -386,6 +393,44 @@ namespace Suture
                           Patterns::Double(0.0, 10.0),
                           "Target element size at the side boundaries (gmsh). "
                           "Units: m.");
+        prm.declare_entry("Graded size at flank",
+                          "0.001",
+                          Patterns::Double(1e-7, 10.0),
+                          "Element edge length along both flanks (Generator "
+                          "= graded). Units: m.");
+        prm.declare_entry("Graded size at bite ends",
+                          "0.00025",
+                          Patterns::Double(1e-7, 10.0),
+                          "Element edge length at both ends of every bite "
+                          "(at the stitch sites for node-pair ties), where "
+                          "the stress under a tie is singular and the "
+                          "stitch forces are decided (Generator = graded). "
+                          "Units: m.");
+        prm.declare_entry("Graded size at apex",
+                          "0.001",
+                          Patterns::Double(1e-7, 10.0),
+                          "Element edge length at the apex of the V "
+                          "(Generator = graded). The default is the flank's: "
+                          "the stitch forces do not need the apex refined, "
+                          "and without contact a fully closed V creases "
+                          "there once the mesh resolves it (the tangent "
+                          "loses positive definiteness near the apex and "
+                          "Newton stagnates), e.g. at 97% closure of the "
+                          "bite scene's half with 0.0625 mm apex cells. "
+                          "Units: m.");
+        prm.declare_entry("Graded size far",
+                          "0.005",
+                          Patterns::Double(1e-7, 10.0),
+                          "The largest element edge length, away from the "
+                          "wound (Generator = graded). Units: m.");
+        prm.declare_entry("Graded growth",
+                          "0.3",
+                          Patterns::Double(0.05, 2.0),
+                          "Growth of the edge length with the distance r "
+                          "from the flank and from the singular points: h = "
+                          "h_0 + growth r, so that the element layers around "
+                          "a singular point grow geometrically, by about the "
+                          "factor 1 + growth (Generator = graded).");
         prm.declare_entry("Elements along wound length",
                           "4",
                           Patterns::Integer(1),
@@ -414,16 +459,23 @@ namespace Suture
     {
       prm.enter_subsection("Mesh");
       {
-        generator = prm.get("Generator") == "builtin" ? MeshGenerator::builtin :
-                                                        MeshGenerator::gmsh;
+        const std::string g  = prm.get("Generator");
+        generator            = g == "builtin" ? MeshGenerator::builtin :
+                               g == "graded"  ? MeshGenerator::graded :
+                                                MeshGenerator::gmsh;
         elements_along_flank = prm.get_integer("Elements along flank");
         elements_below_apex  = prm.get_integer("Elements below apex");
         elements_along_half_length =
           prm.get_integer("Elements along half-length");
-        grading            = prm.get_double("Grading toward wound");
-        gmsh_file          = prm.get("Gmsh geometry file");
-        gmsh_size_at_wound = prm.get_double("Gmsh size at wound");
-        gmsh_size_far      = prm.get_double("Gmsh size far");
+        grading                  = prm.get_double("Grading toward wound");
+        gmsh_file                = prm.get("Gmsh geometry file");
+        gmsh_size_at_wound       = prm.get_double("Gmsh size at wound");
+        gmsh_size_far            = prm.get_double("Gmsh size far");
+        graded_size_at_flank     = prm.get_double("Graded size at flank");
+        graded_size_at_bite_ends = prm.get_double("Graded size at bite ends");
+        graded_size_at_apex      = prm.get_double("Graded size at apex");
+        graded_size_far          = prm.get_double("Graded size far");
+        graded_growth            = prm.get_double("Graded growth");
         elements_along_wound_length =
           prm.get_integer("Elements along wound length");
         global_refinements = prm.get_integer("Global refinements");
@@ -447,6 +499,29 @@ namespace Suture
             (all.stitches.bite_width > 0 ? 2.0 * all.stitches.n_sites : 0.0);
           cells =
             2.0 * elements_along_half_length * (elements_below_apex + rows);
+        }
+      else if (generator == MeshGenerator::graded)
+        {
+          // Cells of edge h(r) = h_0 + growth r cover an area h^2 each:
+          // the far field at h_far, a band along each flank out to where h
+          // reaches h_far (int dr / h^2 per unit length), and a half disc
+          // around each bite end and the apex out to where its size
+          // reaches the flank's (int pi r dr / h^2).
+          const Geometry &geo = all.geometry;
+          const double    g   = graded_growth;
+          const double    flank =
+            std::hypot(geo.left_half_width(), geo.notch_depth) +
+            std::hypot(geo.right_half_width(), geo.notch_depth);
+          const double n_ends = 2.0 * all.stitches.n_sites *
+                                (all.stitches.bite_width > 0 ? 2.0 : 1.0);
+          const double hf = graded_size_far, hw = graded_size_at_flank;
+          const auto   point_cells = [&](const double h0) {
+            return M_PI / (g * g) * (std::log(hw / h0) + h0 / hw - 1.0);
+          };
+          cells = geo.length * geo.height / (hf * hf) +
+                  flank / g * (1.0 / hw - 1.0 / hf) +
+                  n_ends * point_cells(graded_size_at_bite_ends) +
+                  point_cells(graded_size_at_apex);
         }
       else
         {
@@ -497,6 +572,13 @@ namespace Suture
             ", 'Elements below apex' = " + to_string(elements_below_apex) +
             ", 'Elements along half-length' = " +
             to_string(elements_along_half_length) :
+        generator == MeshGenerator::graded ?
+          "'Mesh/Graded size at flank' = " + to_string(graded_size_at_flank) +
+            ", 'Graded size at bite ends' = " +
+            to_string(graded_size_at_bite_ends) +
+            ", 'Graded size at apex' = " + to_string(graded_size_at_apex) +
+            ", 'Graded size far' = " + to_string(graded_size_far) +
+            ", 'Graded growth' = " + to_string(graded_growth) :
           "'Mesh/Gmsh size at wound' = " + to_string(gmsh_size_at_wound) +
             ", 'Gmsh size far' = " + to_string(gmsh_size_far);
       entries += ", 'Global refinements' = " + to_string(global_refinements) +
@@ -521,6 +603,49 @@ namespace Suture
                "must be a multiple of 'Stitches/Number of sites' = " +
                  to_string(all.stitches.n_sites) +
                  " so that every stitch site is a vertex");
+      if (generator == MeshGenerator::graded)
+        {
+          // gmsh's geometric tolerance is 1e-8 m: cells much below a
+          // micrometre come out degenerate
+          for (const auto &[entry, value] :
+               {std::pair<std::string, double>{"Graded size at flank",
+                                               graded_size_at_flank},
+                {"Graded size at bite ends", graded_size_at_bite_ends},
+                {"Graded size at apex", graded_size_at_apex},
+                {"Graded size far", graded_size_far}})
+            if (!(value >= 1e-5 * all.geometry.length))
+              reject("Mesh",
+                     entry,
+                     to_string(value),
+                     "must be >= 1e-5 x 'Geometry/Length' = " +
+                       to_string(1e-5 * all.geometry.length) +
+                       " m (the graded mesh resolves the bite ends "
+                       "geometrically; finer cells than that are "
+                       "degenerate in gmsh)");
+          if (!(graded_size_at_flank <= graded_size_far))
+            reject("Mesh",
+                   "Graded size at flank",
+                   to_string(graded_size_at_flank),
+                   "must be <= 'Graded size far' = " +
+                     to_string(graded_size_far));
+          for (const auto &[entry, value] :
+               {std::pair<std::string, double>{"Graded size at bite ends",
+                                               graded_size_at_bite_ends},
+                {"Graded size at apex", graded_size_at_apex}})
+            if (!(value <= graded_size_at_flank))
+              reject("Mesh",
+                     entry,
+                     to_string(value),
+                     "must be <= 'Graded size at flank' = " +
+                       to_string(graded_size_at_flank));
+          if (!(graded_size_far <= all.geometry.height))
+            reject("Mesh",
+                   "Graded size far",
+                   to_string(graded_size_far),
+                   "must be <= 'Geometry/Height' = " +
+                     to_string(all.geometry.height) +
+                     " (an element may not be thicker than the section)");
+        }
       if (generator == MeshGenerator::gmsh)
         {
           const std::string geo = all.resolve_path(gmsh_file);

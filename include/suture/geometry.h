@@ -8,6 +8,7 @@
 #include <suture/boundary_ids.h>
 #include <suture/parameters.h>
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -106,6 +107,39 @@ namespace Suture
                     const Parameters::Mesh      &mesh,
                     dealii::Triangulation<2, 2> &triangulation,
                     const double                 bite_width = 0);
+
+  /**
+   * The target edge length of the graded mesh at a point of the section:
+   * the smallest of 'Graded size at flank' + growth x (distance to the
+   * nearer flank), 'Graded size at bite ends' + growth x (distance to the
+   * nearest bite end, or stitch site for node-pair ties), 'Graded size at
+   * apex' + growth x (distance to the apex), and 'Graded size far'.
+   * An edge length that grows linearly with the distance from a point makes
+   * the element layers around it grow geometrically.
+   */
+  std::function<double(const dealii::Point<2> &)>
+  graded_mesh_size(const VWound           &geometry,
+                   const Parameters::Mesh &mesh,
+                   const double            bite_width);
+
+  /**
+   * Unstructured coarse quadrilateral mesh (gmsh's API, the size of
+   * graded_mesh_size()) with a vertex at every stitch site and, for a bite
+   * width > 0, at both ends of every bite on both flanks, at the heights
+   * make_tie_lines() ties.  A mirror-symmetric V is meshed on its left
+   * half and mirrored.
+   */
+  void
+  make_graded_mesh(const VWound                &geometry,
+                   const Parameters::Mesh      &mesh,
+                   const double                 bite_width,
+                   dealii::Triangulation<2, 2> &triangulation);
+
+  /** Boundary ids by position (VWound::classify); throws if a boundary face
+   * lies on no part of the V-wound. */
+  void
+  assign_boundary_ids(const VWound                &geometry,
+                      dealii::Triangulation<2, 2> &triangulation);
 
   /**
    * Coarse mesh of a gmsh .geo file meshed through the gmsh API; the

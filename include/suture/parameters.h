@@ -89,10 +89,12 @@ namespace Suture
     enum class MeshGenerator
     {
       builtin,
+      graded,
       gmsh
     };
 
-    /** Mesh of the V-wound: structured mapped blocks or a gmsh .geo file. */
+    /** Mesh of the V-wound: structured mapped blocks, a graded unstructured
+     * mesh, or a gmsh .geo file. */
     struct Mesh
     {
       MeshGenerator generator;
@@ -103,8 +105,14 @@ namespace Suture
       std::string   gmsh_file;
       double        gmsh_size_at_wound;
       double        gmsh_size_far;
-      unsigned int  elements_along_wound_length;
-      unsigned int  global_refinements;
+      /** graded: edge lengths [m] and their growth with distance */
+      double       graded_size_at_flank;
+      double       graded_size_at_bite_ends;
+      double       graded_size_at_apex;
+      double       graded_size_far;
+      double       graded_growth;
+      unsigned int elements_along_wound_length;
+      unsigned int global_refinements;
       /** the largest problem a run may set up (its DoFs) */
       double max_dofs;
 

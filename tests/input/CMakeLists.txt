@@ -153,6 +153,10 @@ suture_input_test(geo_empty ${_dir}/geo_empty.prm
 # builtin default mesh: 336 cells, 2 x 336 x 2^2 = 2688 DoFs).
 suture_input_test(size_refinements ${_dir}/size_refinements.prm
   "'Global refinements' = 12" "5.64e+09 cells" "beyond 'Mesh/Max DoFs' = 2e+07")
+suture_input_test(graded_sizes ${_dir}/graded_sizes.prm
+  "Mesh/Graded size at bite ends" "0.002" "must be <= 'Graded size at flank' = 0.001")
+suture_input_test(graded_size_absurd ${_dir}/graded_size_absurd.prm
+  "Mesh/Graded size at flank" "1e-07" "must be >= 1e-5 x 'Geometry/Length' = 1e-06")
 suture_input_test(size_memory ${_dir}/size_memory.prm
   "'Mesh/Elements along flank' = 100000000" "more memory than this machine has available")
 add_test(NAME input/size_estimate

@@ -67,6 +67,23 @@ add_test(NAME scenes/v_wound_bite_checks
 set_tests_properties(scenes/v_wound_bite_checks PROPERTIES
   FIXTURES_REQUIRED scene_v_wound_bite)
 
+# The graded mesh (Mesh/Generator = graded): the mirrored half mesh gives
+# the full model's forces to solver tolerance, the full model stays
+# symmetric, and the force sum is within 1.2% of the study's reference.
+set_tests_properties(scenes/graded_bite.${SUTURE_BUILD_SUFFIX} PROPERTIES
+  FIXTURES_SETUP scene_graded_bite)
+suture_scene_run_dir(_graded graded_bite)
+add_test(NAME scenes/graded_bite_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_graded}/full
+    "rows == 3" ${_equilibrium}
+    "abs(sum(final('tension_%d' % k) for k in range(1, 8)) - 1481.2) <= 0.012 * 1481.2")
+add_test(NAME scenes/graded_bite_forces
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_graded}/full
+    ${_graded}/half_domain 1e-8
+    tension_1 tension_2 tension_3 tension_4 tension_5 tension_6 tension_7 energy)
+set_tests_properties(scenes/graded_bite_checks scenes/graded_bite_forces
+  PROPERTIES FIXTURES_REQUIRED scene_graded_bite)
+
 # An increment that cannot be solved: Newton limited to 3 iterations and one
 # cut cannot reach increment 1 (it needs 4-5): exit code 3, a message with
 # the increment, the load and the reason, and only increment 0 written.

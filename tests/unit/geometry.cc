@@ -8,14 +8,28 @@
 // on the built-in mesh at three refinement levels, for the canonical V, a
 // non-symmetric off-centre V given by flank angles and another site count,
 // and the gmsh route for both (which must agree with the built-in route).
+// The graded mesh, for both V's with 0.5 mm bites, at two levels, besides:
+//  - a vertex at both ends of every bite on both flanks, at the heights
+//    the ties end at (VWound::half_bite_height),
+//  - the flank faces at every bite end no longer than 1.5 x 'Graded size at
+//    bite ends' (the grading reaches the singular points),
+//  - aspect ratio <= 4 away from the wound (2 mm from the flanks), no
+//    sliver anywhere (angles within 20 .. 170 degrees),
+//  - the symmetric V's mesh is mirror-symmetric (mirror_symmetry_defect),
+//  - the cell count within a factor 2 of Mesh::estimate_size().
 // The printed numbers are the exact values; the checks print "yes".
 
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
+#include <deal.II/lac/vector.h>
 
 #include <suture/geometry.h>
 #include <suture/parameters.h>
 #include <suture/stitches.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -114,6 +128,8 @@ namespace
     std::cout << label << " (" << dim << "D, "
               << (p.mesh.generator == Parameters::MeshGenerator::builtin ?
                     "builtin" :
+                  p.mesh.generator == Parameters::MeshGenerator::graded ?
+                    "graded" :
                     "gmsh")
               << ", refinements " << p.mesh.global_refinements
               << "): exact measure " << std::setprecision(10) << exact_area
@@ -150,6 +166,84 @@ subsection Mesh
 end
 )";
 
+  /** The graded mesh's own properties; see the top of the file. */
+  void
+  check_graded(const std::string &label, const Parameters::AllParameters &p)
+  {
+    Triangulation<2> tria;
+    make_mesh(p, tria);
+    const VWound g(p.geometry, p.stitches.n_sites);
+    const double tol   = 1e-9 * g.length;
+    const double reach = g.half_bite_height(p.stitches.bite_width);
+    const double h_end = p.mesh.graded_size_at_bite_ends /
+                         std::pow(2.0, p.mesh.global_refinements);
+    // the flank faces touching each point of a flank
+    std::map<std::pair<int, long>, double> longest;
+    const auto                             key = [&](const Point<2> &x) {
+      return std::make_pair(x[0] < g.centre ? 0 : 1, std::lround(x[1] / tol));
+    };
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary() &&
+            (face->boundary_id() == BoundaryIds::left_flank ||
+             face->boundary_id() == BoundaryIds::right_flank))
+          for (const unsigned int v : face->vertex_indices())
+            {
+              double &l = longest[key(face->vertex(v))];
+              l         = std::max(l, face->measure());
+            }
+    bool ends_are_vertices = true, ends_graded = true;
+    for (const Flank f : {Flank::left, Flank::right})
+      for (unsigned int k = 1; k <= g.n_sites; ++k)
+        for (const double y :
+             {g.stitch_site(f, k)[1] - reach, g.stitch_site(f, k)[1] + reach})
+          if (y < g.height)
+            {
+              // on the flank within the tolerance in y: the vertex found
+              // by its height and flank, then its position checked
+              const Point<2> end(g.flank_x(f, y), y);
+              const auto     it    = longest.find(key(end));
+              bool           found = false;
+              for (const Point<2> &v : tria.get_vertices())
+                found = found || v.distance(end) < tol;
+              ends_are_vertices = ends_are_vertices && found;
+              ends_graded =
+                ends_graded && it != longest.end() && it->second <= 1.5 * h_end;
+            }
+    const MeshStatistics stats = compute_mesh_statistics(tria);
+    // aspect ratio away from the wound: cells farther than 2 mm from both
+    // flanks
+    const Vector<double> aspect =
+      GridTools::compute_aspect_ratio_of_cells(MappingQ1<2>(),
+                                               tria,
+                                               QGauss<2>(2));
+    double     far_aspect = 0;
+    const auto to_flank   = [&](const Point<2> &x, const Flank f) {
+      const Point<2>     a  = g.apex(), b(g.flank_x(f, g.height), g.height);
+      const Tensor<1, 2> ab = b - a;
+      const double t = std::clamp((x - a) * ab / ab.norm_square(), 0.0, 1.0);
+      return x.distance(a + t * ab);
+    };
+    for (const auto &cell : tria.active_cell_iterators())
+      if (std::min(to_flank(cell->center(), Flank::left),
+                   to_flank(cell->center(), Flank::right)) > 0.002)
+        far_aspect = std::max(far_aspect, aspect[cell->active_cell_index()]);
+    const double estimate =
+      p.mesh.estimate_size(p).cells /
+      (p.geometry.domain == Parameters::Domain::left_half ? 0.5 : 1.0);
+    const double ratio = tria.n_active_cells() / estimate;
+    std::cout << label << " (graded, refinements " << p.mesh.global_refinements
+              << ")\n  every bite end a vertex of both flanks: "
+              << yes(ends_are_vertices)
+              << "\n  flank faces at the bite ends <= 1.5 x their size: "
+              << yes(ends_graded)
+              << "\n  aspect ratio <= 4 farther than 2 mm from the flanks: "
+              << yes(far_aspect <= 4) << "\n  angles within 20 .. 170 deg: "
+              << yes(stats.min_angle >= 20 && stats.max_angle <= 170)
+              << "\n  cells within a factor 2 of the estimate: "
+              << yes(ratio > 0.5 && ratio < 2) << std::endl;
+  }
+
   std::string
   with_mesh(const std::string &base,
             const std::string &generator,
@@ -184,6 +278,24 @@ main()
       std::cout << "gmsh and builtin agree on every boundary length: "
                 << yes(d < 1e-12 && b.size() == g.size()) << std::endl;
     }
+
+  // the graded mesh, with 0.5 mm bites: the symmetric V mirrored, the
+  // non-symmetric one meshed whole
+  const std::string bites =
+    "subsection Stitches\n  set Bite width = 0.0005\nend\n";
+  for (unsigned int r = 0; r < 2; ++r)
+    for (const auto &[label, scene] :
+         {std::pair<std::string, std::string>{"canonical V", canonical},
+          {"non-symmetric V", nonsymmetric}})
+      {
+        const auto p = parameters_from(with_mesh(scene + bites, "graded", r));
+        check<2>(label, p);
+        check_graded(label, p);
+      }
+  std::cout << "graded canonical V is mirror-symmetric: "
+            << yes(mirror_symmetry_defect(parameters_from(
+                     with_mesh(canonical + bites, "graded", 0))) == "")
+            << std::endl;
 
   // 3D: the section extruded along z
   check<3>("canonical V",

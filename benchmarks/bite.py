@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+"""Speed at equal error on the bite scenes (issue #19): what a user must run
+for a trustworthy stitch force.  Release build, one invocation.
+
+  benchmarks/bite.py [--builtin-levels 1,2,3] [--graded-levels 0,1,2]
+                     [--cycles 10] [--reference 1481.2]
+                     [--exe build/release/suture] [--work output/benchmarks/bite]
+
+Scenes (parameters/v_wound_bite.prm: neo-Hookean, 0.5 mm bites, the lower
+7 stitches fully closed, all together in 8 increments, Q2):
+  half, uniform    'Geometry/Domain = left_half', 'Global refinements' =
+                   each level, on the built-in mesh (the mapped blocks of
+                   the refinement study) and on the graded mesh;
+  full, adaptive   the whole section from the coarse built-in and the
+                   coarse graded mesh, 'final_state' stitch-weighted Kelly
+                   (fraction 0.6), --cycles cycles, the final state
+                   reported (a run that fails is reported with its reason).
+Every run solves directly (CHOLMOD; 'Direct solver limit' raised past the
+largest level: at 204,194 DoFs CHOLMOD took 51 s where the default's AMG-CG
+took 177 s at 154 CG iterations per solve).
+Per run: DoFs, wall time (of the whole program), linear solves, CG
+iterations per solve, the stitch-force sum and its error against
+--reference (the refinement study's Richardson value, 1481.2 +- 5.1 N/m,
+itself uncertain by 0.35%; doc/studies.md).  Then the time at equal error:
+for each error of --errors, the wall time interpolated log-log between the
+two uniform levels around it.  Results: <work>/results.md.
+"""
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import time
+
+top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ap = argparse.ArgumentParser()
+ap.add_argument("--builtin-levels", default="1,2,3")
+ap.add_argument("--graded-levels", default="0,1,2")
+ap.add_argument("--cycles", type=int, default=10)
+ap.add_argument("--reference", type=float, default=1481.2)
+ap.add_argument("--errors", default="0.006,0.003,0.0016")
+ap.add_argument("--exe", default=os.path.join(top, "build/release/suture"))
+ap.add_argument("--work", default=os.path.join(top, "output/benchmarks/bite"))
+a = ap.parse_args()
+
+shutil.rmtree(a.work, ignore_errors=True)
+os.makedirs(a.work)
+base = os.path.join(top, "parameters/v_wound_bite.prm")
+
+
+def run(name, sections):
+    prm = os.path.join(a.work, name + ".prm")
+    with open(prm, "w") as f:
+        f.write(f"include {base}\n")
+        for section, entries in sections.items():
+            f.write(f"subsection {section}\n")
+            for k, v in entries.items():
+                f.write(f"  set {k} = {v}\n")
+            f.write("end\n")
+        f.write("subsection Output\n"
+                f"  set Directory = {a.work}\n  set Run name = {name}\n"
+                "  set Write VTU = false\nend\n")
+    t0 = time.time()
+    p = subprocess.run([a.exe, prm], capture_output=True, text=True)
+    wall = time.time() - t0
+    out = p.stdout + p.stderr
+    with open(os.path.join(a.work, name + ".log"), "w") as f:
+        f.write(out)
+    if p.returncode != 0:
+        why = re.search(r"(Solve failed: .{0,200}?)(\. [A-Z]|$)", out, re.M)
+        return dict(name=name, failed=f"exit {p.returncode}" +
+                    (f": {why.group(1)}" if why else ""), wall=wall)
+    tensions = [float(x) for x in
+                re.findall(r"stitch\s+\d+\s+tension\s+(\S+) N/m", out)]
+    dofs = [int(x) for x in re.findall(r"\], (\d+) DoFs,", out)]
+    m = re.search(r"Newton: (\d+) linear solves", out)
+    cg = re.search(r"; ([0-9.]+) CG iterations per solve", out)
+    total = sum(tensions)
+    return dict(name=name, dofs=dofs[-1], wall=wall, solves=int(m.group(1)),
+                cg=float(cg.group(1)) if cg else 0.0, sum=total,
+                error=abs(total - a.reference) / a.reference)
+
+
+closed = {"Insertion mode": "simultaneous", "Increments per stitch": 8}
+direct = {"Direct solver limit": 10 ** 7}
+builtin = {"Generator": "builtin", "Elements along flank": 10,
+           "Elements below apex": 4, "Elements along half-length": 12,
+           "Grading toward wound": 4}
+series = {}
+for mesh, levels in (("builtin", a.builtin_levels), ("graded", a.graded_levels)):
+    series[mesh] = []
+    for level in [int(x) for x in levels.split(",") if x]:
+        entries = dict(builtin) if mesh == "builtin" else {}
+        entries["Global refinements"] = level
+        series[mesh].append(run(f"half_{mesh}_{level}",
+                                {"Geometry": {"Domain": "left_half"},
+                                 "Mesh": entries, "Stitches": closed,
+                                 "Linear solver": direct}))
+        print(series[mesh][-1], flush=True)
+        if "failed" in series[mesh][-1]:
+            series[mesh].pop()
+adaptive = []
+for mesh in ("builtin", "graded"):
+    entries = dict(builtin) if mesh == "builtin" else {}
+    entries["Global refinements"] = 0
+    adaptive.append(run(f"full_{mesh}_adaptive",
+                        {"Mesh": entries, "Stitches": closed,
+                         "Linear solver": direct,
+                         "Adaptivity": {"Refinement": "final_state",
+                                        "Indicator": "stitch_weighted",
+                                        "Refine fraction": 0.6,
+                                        "Max level": 10,
+                                        "Cycles": a.cycles}}))
+    print(adaptive[-1], flush=True)
+
+lines = ["# Bite scenes: speed at equal error (benchmarks/bite.py)", "",
+         f"Reference stitch-force sum {a.reference} N/m.", "",
+         "| run | DoFs | wall time [s] | linear solves | CG its/solve | "
+         "sum [N/m] | error |", "|---|---|---|---|---|---|---|"]
+for r in series["builtin"] + series["graded"] + adaptive:
+    if "failed" in r:
+        lines.append(f"| {r['name']} | - | {r['wall']:.1f} | - | - | - | "
+                     f"failed ({r['failed']}) |")
+        continue
+    lines.append(f"| {r['name']} | {r['dofs']} | {r['wall']:.1f} | "
+                 f"{r['solves']} | {r['cg']:.0f} | {r['sum']:.1f} | "
+                 f"{100 * r['error']:.2f}% |")
+# each mesh's own Richardson value from its three finest levels
+for mesh, rows in series.items():
+    if len(rows) >= 3:
+        q0, q1, q2 = (r["sum"] for r in rows[-3:])
+        if (q0 - q1) * (q1 - q2) > 0:
+            order = math.log((q0 - q1) / (q1 - q2)) / math.log(2)
+            limit = q2 - (q1 - q2) / (2 ** order - 1)
+            lines += ["", f"{mesh} mesh, Richardson from its last three "
+                      f"levels: {limit:.1f} N/m (order {order:.2f} in h)"]
+
+
+def time_at(rows, e):
+    """Wall time at error e, log-log between the two levels around it."""
+    for lo, hi in zip(rows, rows[1:]):
+        if lo["error"] >= e >= hi["error"] > 0:
+            w = math.log(e / lo["error"]) / math.log(hi["error"] / lo["error"])
+            return math.exp(math.log(lo["wall"]) +
+                            w * (math.log(hi["wall"]) - math.log(lo["wall"])))
+    return None
+
+
+lines += ["", "Half scene, uniform levels: wall time at equal error "
+          "(interpolated log-log between levels).", "",
+          "| error | built-in mesh [s] | graded mesh [s] | ratio |",
+          "|---|---|---|---|"]
+for e in [float(x) for x in a.errors.split(",")]:
+    tb, tg = time_at(series["builtin"], e), time_at(series["graded"], e)
+    cell = lambda t: f"{t:.1f}" if t else "outside the levels run"
+    lines.append(f"| {100 * e:.2f}% | {cell(tb)} | {cell(tg)} | " +
+                 (f"{tb / tg:.1f}" if tb and tg else "-") + " |")
+with open(os.path.join(a.work, "results.md"), "w") as f:
+    f.write("\n".join(lines) + "\n")
+print("\n".join(lines))
