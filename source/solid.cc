@@ -136,6 +136,26 @@ namespace Suture
     const MeshStatistics statistics = compute_mesh_statistics(triangulation);
     if (pcout.is_active())
       statistics.print(pcout.get_stream());
+    if (dim == 3 &&
+        parameters.mesh.generator == Parameters::MeshGenerator::graded &&
+        statistics.max_aspect_ratio > 10)
+      {
+        // the graded section's small cells through the few extrusion
+        // layers: long thin hexahedra along the wound
+        const double layer = parameters.geometry.wound_length /
+                             parameters.mesh.elements_along_wound_length;
+        wout << "Warning: the graded section ('Mesh/Graded size at bite "
+                "ends' = "
+             << parameters.mesh.graded_size_at_bite_ends
+             << " m) is extruded through 'Mesh/Elements along wound length' "
+                "= "
+             << parameters.mesh.elements_along_wound_length << " layers of "
+             << layer << " m: hexahedra of aspect ratio up to "
+             << statistics.max_aspect_ratio
+             << ", which stiffen and slow the solvers; more layers along the "
+                "wound bring it down."
+             << std::endl;
+      }
     // test mode: the same output on any number of ranks
     const bool ranks_shown =
       Utilities::MPI::n_mpi_processes(comm) > 1 && !test_mode;

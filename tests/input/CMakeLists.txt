@@ -163,6 +163,11 @@ add_test(NAME input/size_estimate
   COMMAND bash ${_dir}/expect_warning.sh $<TARGET_FILE:suture>
     ${CMAKE_SOURCE_DIR}/parameters/v_wound.prm
     "Size estimate: about 336 cells, 2.69e+03 DoFs")
+add_test(NAME input/graded_3d_layers
+  COMMAND bash ${_dir}/expect_warning.sh $<TARGET_FILE:suture>
+    ${_dir}/graded_3d_layers.prm
+    "Warning: the graded section" "'Mesh/Elements along wound length' = 4"
+    "hexahedra of aspect ratio up to 79.8")
 # An opening the mesh cannot resolve: bad input naming the entry, not an
 # internal error.
 suture_input_test(opening_tiny ${_dir}/opening_tiny.prm
