@@ -8,6 +8,7 @@
 #include <deal.II/grid/grid_in.h>
 
 #include <suture/geometry.h>
+#include <suture/gmsh_error.h>
 
 #include <gmsh.h>
 #include <unistd.h>
@@ -135,6 +136,20 @@ namespace Suture
     }
   } // namespace
 
+  std::string
+  finalize_gmsh_after_error()
+  {
+    std::string why;
+    try
+      {
+        gmsh::logger::getLastError(why);
+      }
+    catch (...)
+      {}
+    gmsh::finalize();
+    return why;
+  }
+
   // ------------------------------------------------------------ gmsh mesh
   void
   make_gmsh_mesh(const VWound           &g,
@@ -186,14 +201,7 @@ namespace Suture
       }
     catch (...)
       {
-        std::string why;
-        try
-          {
-            gmsh::logger::getLastError(why);
-          }
-        catch (...)
-          {}
-        gmsh::finalize();
+        const std::string why = finalize_gmsh_after_error();
         std::filesystem::remove(msh);
         throw InputError("parameter 'Mesh/Gmsh geometry file' = " + geo_file +
                          " is not allowed: gmsh cannot mesh it" +

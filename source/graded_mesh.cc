@@ -7,6 +7,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <suture/geometry.h>
+#include <suture/gmsh_error.h>
 
 #include <gmsh.h>
 
@@ -32,25 +33,37 @@ namespace Suture
     }
 
     /**
-     * Heights of the vertices on the flanks above the apex, apex and top
-     * excluded: the stitch sites and, for a bite width > 0, both ends of
-     * every bite (the heights make_tie_lines() ties to, on both flanks).
+     * Heights at which the ties load the flanks (the same on both, those
+     * make_tie_lines() ties to): both ends of every bite, or the stitch
+     * sites for node-pair ties; below the top surface.
      */
+    std::vector<double>
+    bite_end_heights(const VWound &g, const double bite_width)
+    {
+      const double        reach = g.half_bite_height(bite_width);
+      std::vector<double> y;
+      for (unsigned int k = 1; k <= g.n_sites; ++k)
+        {
+          const double y_k = g.stitch_site(Flank::left, k)[1];
+          for (const double e :
+               bite_width > 0 ? std::vector<double>{y_k - reach, y_k + reach} :
+                                std::vector<double>{y_k})
+            if (e < g.height)
+              y.push_back(e);
+        }
+      return y;
+    }
+
+    /** Heights of the vertices on the flanks strictly between the apex
+     * and the top: the stitch sites and the bite ends, sorted. */
     std::vector<double>
     flank_vertex_heights(const VWound &g, const double bite_width)
     {
       const double        y_apex = g.height - g.depth;
-      const double        reach  = g.half_bite_height(bite_width);
       const double        tol    = 1e-9 * g.length;
-      std::vector<double> y;
+      std::vector<double> y      = bite_end_heights(g, bite_width);
       for (unsigned int k = 1; k <= g.n_sites; ++k)
-        {
-          const double y_k = y_apex + k * g.depth / g.n_sites;
-          y.push_back(y_k);
-          if (bite_width > 0)
-            for (const double e : {y_k - reach, y_k + reach})
-              y.push_back(e);
-        }
+        y.push_back(g.stitch_site(Flank::left, k)[1]);
       std::sort(y.begin(), y.end());
       std::vector<double> kept;
       for (const double v : y)
@@ -58,27 +71,6 @@ namespace Suture
             (kept.empty() || v - kept.back() > tol))
           kept.push_back(v);
       return kept;
-    }
-
-    /** The ends of every bite on both flanks (the stitch sites for
-     * node-pair ties), where the tied segments load the flank. */
-    std::vector<Point<2>>
-    bite_ends(const VWound &g, const double bite_width)
-    {
-      std::vector<Point<2>> points;
-      const double          reach = g.half_bite_height(bite_width);
-      for (const Flank f : {Flank::left, Flank::right})
-        for (unsigned int k = 1; k <= g.n_sites; ++k)
-          {
-            const double y_k = g.stitch_site(f, k)[1];
-            for (const double y :
-                 bite_width > 0 ?
-                   std::vector<double>{y_k - reach, y_k + reach} :
-                   std::vector<double>{y_k})
-              if (y < g.height)
-                points.emplace_back(g.flank_x(f, y), y);
-          }
-      return points;
     }
   } // namespace
 
@@ -93,7 +85,14 @@ namespace Suture
     return [apex,
             top_left,
             top_right,
-            ends    = bite_ends(g, bite_width),
+            ends =
+              [&] {
+                std::vector<Point<2>> points;
+                for (const double y : bite_end_heights(g, bite_width))
+                  for (const Flank f : {Flank::left, Flank::right})
+                    points.emplace_back(g.flank_x(f, y), y);
+                return points;
+              }(),
             far     = mesh.graded_size_far,
             flank   = mesh.graded_size_at_flank,
             at_end  = mesh.graded_size_at_bite_ends,
@@ -252,14 +251,7 @@ namespace Suture
       }
     catch (...)
       {
-        std::string why;
-        try
-          {
-            gmsh::logger::getLastError(why);
-          }
-        catch (...)
-          {}
-        gmsh::finalize();
+        const std::string why = finalize_gmsh_after_error();
         throw InputError("the graded mesh ('Mesh/Generator' = graded) "
                          "cannot be made" +
                          (why.empty() ? std::string() : ": " + why) +
