@@ -139,13 +139,14 @@ namespace Suture
     settings = parameters;
     use_amg  = parameters.type == Parameters::LinearSolverType::amg_cg ||
               (parameters.type == Parameters::LinearSolverType::automatic &&
-               dof_handler.n_dofs() > parameters.direct_limit);
+               dof_handler.n_dofs() > parameters.direct_limit_in(dim));
     amg.reset();
     modes.clear();
     owned            = dof_handler.locally_owned_dofs();
     distributed_mesh = trilinos;
     // a new space: a new symbolic analysis
     cholesky.reset();
+    factor_shift = 0;
     if (!use_amg && !trilinos &&
         parameters.direct == Parameters::DirectSolver::cholmod)
       cholesky = std::make_unique<SparseCholesky>(
@@ -215,6 +216,7 @@ namespace Suture
       {
         const unsigned int analyses = cholesky->analyses;
         bool               definite = cholesky->factorize(K);
+        factor_shift                = 0;
         stats.analyses += cholesky->analyses - analyses;
         stats.last_indefinite = !definite;
         if (!definite)
@@ -222,9 +224,14 @@ namespace Suture
             ++stats.indefinite;
             stats.indefinite_dof = cholesky->pivot();
             for (double mu = 1e-6; descent && !definite && mu < 2e3; mu *= 10)
-              definite = cholesky->factorize(K, mu);
+              {
+                definite     = cholesky->factorize(K, mu);
+                factor_shift = mu;
+              }
             if (definite)
               ++stats.shifted;
+            else
+              factor_shift = 0;
           }
         if (definite)
           {
@@ -235,6 +242,49 @@ namespace Suture
     // LU pivots where Cholesky cannot
     direct.initialize(K);
     direct.vmult(x, b);
+  }
+
+  double
+  LinearSolver::negative_curvature(const SparseMatrix<double>      &K,
+                                   Vector<double>                  &x,
+                                   const AffineConstraints<double> &c,
+                                   const unsigned int iterations) const
+  {
+    if (use_amg || cholesky == nullptr || factor_shift == 0 ||
+        !stats.last_indefinite)
+      return 0;
+    Vector<double> d(K.m()), y(K.m()), Kx(K.m());
+    for (unsigned int i = 0; i < K.m(); ++i)
+      d(i) = std::abs(K.diag_element(i));
+    const auto rayleigh = [&]() {
+      K.vmult(Kx, x);
+      double xDx = 0;
+      for (unsigned int i = 0; i < x.size(); ++i)
+        xDx += x(i) * d(i) * x(i);
+      return xDx > 0 ? (x * Kx) / xDx : 0.0;
+    };
+    c.set_zero(x);
+    if (x.linfty_norm() == 0)
+      {
+        x = 1;
+        c.set_zero(x);
+      }
+    double theta = rayleigh();
+    for (unsigned int k = 0; k < iterations; ++k)
+      {
+        y = x;
+        y.scale(d);
+        cholesky->solve(x, y);
+        c.set_zero(x);
+        x /= x.linfty_norm();
+        const double previous = theta;
+        theta                 = rayleigh();
+        if (std::abs(theta - previous) <= 1e-3 * std::abs(theta))
+          break;
+      }
+    c.distribute(x);
+    x /= x.linfty_norm();
+    return theta;
   }
 
   void

@@ -359,7 +359,7 @@ namespace Suture
         else if (report.residuals.size() > 3 &&
                  r > 1e3 * report.residuals.front() && r > floor)
           m << "Newton diverges (residual grew by 1e3)";
-        else if (stagnates(r, floor))
+        else if (stagnates(r, floor) && !escape_saddle())
           m << "Newton stagnates (the residual did not halve in " << window
             << " iterations)";
         else
@@ -393,6 +393,11 @@ namespace Suture
       /** Newton converges quadratically near a solution; a residual that
        * has not halved in this many iterations is not approaching one. */
       static constexpr unsigned int window = 8;
+      /** After a step off a saddle Newton starts far from the stable
+       * equilibrium, and its first (shifted) steps travel before they
+       * converge: e.g. 10 iterations for the buckling column of
+       * unit/saddle_escape, whose residual rises meanwhile. */
+      static constexpr unsigned int window_after_escape = 4 * window;
 
       /**
        * u = u_before + the last update with its free part scaled by
@@ -439,8 +444,75 @@ namespace Suture
       stagnates(const double r, const double floor) const
       {
         const std::size_t n = report.residuals.size();
-        return n > window && r > floor &&
-               r > 0.5 * report.residuals[n - 1 - window];
+        return n > escaped_at + (escapes > 0 ? window_after_escape : window) &&
+               r > floor && r > 0.5 * report.residuals[n - 1 - window];
+      }
+
+      /**
+       * A Newton iteration that stagnates on a tangent that is not
+       * positive definite sits near a saddle of the energy: an equilibrium
+       * that has lost stability (a bifurcation), which the descent steps
+       * of the shifted tangent leave only slowly, their updates growing
+       * along the unstable mode.  Step off it along the direction of most
+       * negative curvature (LinearSolver::negative_curvature(), from the
+       * last update), downhill, as far as the energy keeps falling: the
+       * step lengths 1e-9 m, 2e-9 m, ... are tried until the energy rises
+       * (or an element inverts) and the lowest is kept; Newton goes on
+       * from there toward the stable branch, with a fresh stagnation
+       * window of 'window_after_escape' iterations.  At most 'max_escapes' per
+       * step; false if none is possible (the last tangent was positive
+       * definite, or no shifted Cholesky factor exists: AMG, UMFPACK, KLU,
+       * 'Indefinite tangent = exact').
+       */
+      bool
+      escape_saddle()
+      {
+        if (escapes >= max_escapes || !parameters.shift_indefinite)
+          return false;
+        VectorType   v = du;
+        const double theta =
+          linear_solver.negative_curvature(system.tangent,
+                                           v,
+                                           correction_constraints);
+        if (!(theta < 0))
+          return false;
+        // rhs = -dW/du: the energy falls along v if rhs . v > 0
+        if (system.rhs * v < 0)
+          v *= -1.0;
+        const VectorType start = u;
+        const double     w0 = merit(), noise = 1e-12 * std::abs(w0);
+        double           best_w = w0, best_alpha = 0;
+        for (double alpha = 1e-9; alpha < 1; alpha *= 2)
+          {
+            u = start;
+            u.add(alpha, v);
+            assemble(correction_constraints, false, true);
+            const double w = merit();
+            if (report.state.inverted() || !std::isfinite(w) ||
+                w > best_w + noise)
+              break;
+            if (w < best_w)
+              best_w = w, best_alpha = alpha;
+          }
+        u = start;
+        u.add(best_alpha, v);
+        assemble(correction_constraints, true, true);
+        if (best_alpha == 0 || report.state.inverted())
+          {
+            u = start;
+            assemble(correction_constraints, true, true);
+            return false;
+          }
+        ++escapes;
+        report.updates.push_back(best_alpha * v.l2_norm());
+        report.residuals.push_back(system.rhs.l2_norm());
+        escaped_at = report.residuals.size() - 1;
+        if (log != nullptr)
+          *log << "    saddle: negative curvature " << std::setprecision(3)
+               << theta << " of the diagonal; stepped " << best_alpha
+               << " m along it, the energy fell by " << w0 - best_w
+               << std::endl;
+        return true;
       }
 
       EquilibriumSystem<dim, LA>      &system;
@@ -455,6 +527,10 @@ namespace Suture
       double                           energy_before = 0, slope = 0;
       /** why the last linear solve failed, or empty */
       std::string linear_failure;
+      /** saddle escapes made, and the residual count at the last one */
+      static constexpr unsigned int max_escapes = 3;
+      unsigned int                  escapes     = 0;
+      std::size_t                   escaped_at  = 0;
       /** the pseudo load the step holds (nullptr: none) and r0 . u */
       const VectorType *held_residual = nullptr;
       double            merit_offset  = 0;

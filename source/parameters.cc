@@ -1923,12 +1923,15 @@ namespace Suture
           Patterns::Selection("nested_dissection|minimum_degree"),
           "The fill-reducing ordering of 'Direct solver = cholmod': METIS' "
           "nested dissection or approximate minimum degree (AMD).");
-        prm.declare_entry("Direct solver limit",
-                          "150000",
-                          Patterns::Integer(0),
-                          "Largest number of DoFs 'Type = auto' solves "
-                          "directly (see the README for the measured "
-                          "crossover).");
+        prm.declare_entry(
+          "Direct solver limit",
+          "auto",
+          Patterns::Anything(),
+          "Largest number of DoFs 'Type = auto' solves directly: a positive "
+          "integer, or 'auto': 1000000 in 2D, 150000 in 3D. Measured on a "
+          "2-core machine (doc/solvers.md): in 2D CHOLMOD took 5.1 s per "
+          "solve at 691k DoFs against AMG-CG's 12.3 s; in 3D at 242k DoFs "
+          "18.5 s (3 GB) against AMG-CG's 5.1 s.");
         prm.declare_entry(
           "Near null space",
           "rigid_body",
@@ -1974,15 +1977,37 @@ namespace Suture
     {
       prm.enter_subsection("Linear solver");
       {
-        const std::string b = prm.get("Back end");
-        back_end            = b == "deal.II"  ? BackEnd::dealii :
-                              b == "trilinos" ? BackEnd::trilinos :
-                                                BackEnd::automatic;
-        const std::string t = prm.get("Type");
-        type                = t == "auto"   ? LinearSolverType::automatic :
-                              t == "direct" ? LinearSolverType::direct :
-                                              LinearSolverType::amg_cg;
-        direct_limit        = prm.get_integer("Direct solver limit");
+        const std::string b     = prm.get("Back end");
+        back_end                = b == "deal.II"  ? BackEnd::dealii :
+                                  b == "trilinos" ? BackEnd::trilinos :
+                                                    BackEnd::automatic;
+        const std::string t     = prm.get("Type");
+        type                    = t == "auto"   ? LinearSolverType::automatic :
+                                  t == "direct" ? LinearSolverType::direct :
+                                                  LinearSolverType::amg_cg;
+        const std::string limit = prm.get("Direct solver limit");
+        if (limit == "auto")
+          direct_limit = 0;
+        else
+          {
+            std::size_t end = 0;
+            long long   n   = 0;
+            try
+              {
+                n = std::stoll(limit, &end);
+              }
+            catch (const std::exception &)
+              {
+                end = 0;
+              }
+            if (end == 0 || end != limit.size() || n < 1 || n > 2000000000)
+              reject("Linear solver",
+                     "Direct solver limit",
+                     limit,
+                     "must be 'auto' or a whole number of DoFs from 1 to "
+                     "2000000000");
+            direct_limit = static_cast<unsigned int>(n);
+          }
         direct = prm.get("Direct solver") == "cholmod" ? DirectSolver::cholmod :
                                                          DirectSolver::umfpack;
         nested_dissection = prm.get("Cholesky ordering") == "nested_dissection";

@@ -4,6 +4,7 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -139,6 +140,34 @@ namespace Suture
           const double                                  relative_tolerance = 0,
           const bool                                    descent = false);
 
+    /**
+     * The direction of most negative curvature of @p K, the mode along
+     * which a state that has lost stability falls: inverse iteration
+     * x <- (K + mu D)^-1 D x, D = |diag K|, on the factor of the last solve,
+     * when CHOLMOD found that tangent not positive definite and factorised
+     * it shifted by mu (the eigenvector of K v = theta D v with the
+     * smallest theta dominates), from @p x, at most @p iterations times or
+     * until theta changes by less than 1e-3.  The entries @p c constrains
+     * are kept zero and distributed at the end.  Returns theta = x.Kx / x.Dx
+     * with x scaled to max |x_i| = 1, or 0 if there is no shifted factor
+     * (the last tangent was positive definite, or AMG, UMFPACK or KLU
+     * solved it).
+     */
+    double
+    negative_curvature(const dealii::SparseMatrix<double>      &K,
+                       dealii::Vector<double>                  &x,
+                       const dealii::AffineConstraints<double> &c,
+                       const unsigned int iterations = 30) const;
+    /** No shifted factor on the Trilinos back end: returns 0. */
+    double
+    negative_curvature(const dealii::TrilinosWrappers::SparseMatrix &,
+                       dealii::TrilinosWrappers::MPI::Vector &,
+                       const dealii::AffineConstraints<double> &,
+                       const unsigned int = 30) const
+    {
+      return 0;
+    }
+
     /** 'direct (CHOLMOD Cholesky)', 'direct (UMFPACK)', 'direct (Amesos
      * KLU)' on a distributed mesh, or 'AMG-CG (ML, rigid-body modes)' */
     std::string
@@ -213,6 +242,8 @@ namespace Suture
     bool                            distributed_mesh = false;
     dealii::SparseDirectUMFPACK     direct;
     std::unique_ptr<SparseCholesky> cholesky;
+    /** the shift mu of the factor cholesky holds (0: K itself) */
+    double factor_shift = 0;
     /** the ML hierarchy and the matrix it was built on (Trilinos types) */
     struct Amg;
     std::unique_ptr<Amg> amg;

@@ -437,10 +437,19 @@ namespace Suture
 
     struct LinearSolver
     {
-      BackEnd          back_end     = BackEnd::automatic;
-      LinearSolverType type         = LinearSolverType::automatic;
-      unsigned int     direct_limit = 150000;
-      DirectSolver     direct       = DirectSolver::cholmod;
+      BackEnd          back_end = BackEnd::automatic;
+      LinearSolverType type     = LinearSolverType::automatic;
+      /** 'Direct solver limit', 0 for 'auto' (see direct_limit_in()) */
+      unsigned int direct_limit = 0;
+      /** the DoFs up to which 'Type = auto' solves directly in @p dim
+       * dimensions: the given limit, or by measurement 1000000 in 2D and
+       * 150000 in 3D */
+      unsigned int
+      direct_limit_in(const unsigned int dim) const
+      {
+        return direct_limit > 0 ? direct_limit : dim == 2 ? 1000000 : 150000;
+      }
+      DirectSolver direct = DirectSolver::cholmod;
       /** nested dissection (METIS) for CHOLMOD, else minimum degree */
       bool nested_dissection = true;
       /** hand ML the rotations too, not only the translations */

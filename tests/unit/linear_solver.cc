@@ -14,6 +14,15 @@
 //    factorisations); a tangent made indefinite (one diagonal entry
 //    negated) is refused by Cholesky, counted, and solved by UMFPACK to a
 //    residual <= 1e-10 |b|.
+//  - The direction of most negative curvature: a clamped plate's tangent
+//    K lowered to K - s D (D = |diag K|, s = 1.5 theta_1, theta_1 the
+//    smallest eigenvalue of K v = theta D v, found independently by 400
+//    inverse iterations on UMFPACK) has one known negative eigenvalue,
+//    (theta_1 - s) / (1 - s) of its own diagonal, with theta_1's
+//    eigenvector.  After a descent solve (shifted Cholesky),
+//    negative_curvature() returns that eigenvalue to 1% and its vector
+//    (|cos| >= 0.99), from a start that is not it (sin(1 + i)); after a
+//    solve of the positive definite K it returns 0 (no shifted factor).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -24,6 +33,7 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
+#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <suture/equilibrium.h>
@@ -241,6 +251,73 @@ namespace
               << ", solved by UMFPACK to 1e-10: "
               << yes(r.l2_norm() <= 1e-10 * s->rhs.l2_norm()) << std::endl;
   }
+
+  void
+  check_negative_curvature()
+  {
+    Plate<2>                  plate(1, {16, 8});
+    AffineConstraints<double> c;
+    VectorTools::interpolate_boundary_values(
+      MappingQ1<2>(), plate.dof_handler, 0, Functions::ZeroFunction<2>(2), c);
+    c.close();
+    const auto     s = plate.system(c);
+    const auto    &K = s->tangent;
+    const unsigned n = K.m();
+    Vector<double> d(n), v(n), y(n), Kv(n);
+    for (unsigned int i = 0; i < n; ++i)
+      d(i) = std::abs(K.diag_element(i));
+    // the reference: inverse iteration v <- K^-1 D v with UMFPACK
+    SparseDirectUMFPACK lu;
+    lu.initialize(K);
+    v = 1;
+    c.set_zero(v);
+    double theta = 0;
+    for (unsigned int k = 0; k < 400; ++k)
+      {
+        y = v;
+        y.scale(d);
+        lu.vmult(v, y);
+        c.set_zero(v);
+        v /= v.l2_norm();
+        K.vmult(Kv, v);
+        double vDv = 0;
+        for (unsigned int i = 0; i < n; ++i)
+          vDv += v(i) * d(i) * v(i);
+        theta = (v * Kv) / vDv;
+      }
+    const double         shift = 1.5 * theta;
+    SparseMatrix<double> lowered(K.get_sparsity_pattern());
+    lowered.copy_from(K);
+    for (unsigned int i = 0; i < n; ++i)
+      if (!c.is_constrained(i))
+        lowered.add(i, i, -shift * d(i));
+    const double expected = (theta - shift) / (1 - shift);
+
+    Parameters::LinearSolver p;
+    p.type   = Parameters::LinearSolverType::direct;
+    p.direct = Parameters::DirectSolver::cholmod;
+    LinearSolver cholesky;
+    cholesky.configure(p, MappingQ1<2>(), plate.dof_handler);
+    Vector<double> x(n);
+    cholesky.solve(K, x, s->rhs, 0, true);
+    Vector<double> start(n);
+    start              = 1;
+    const bool none_pd = cholesky.negative_curvature(K, start, c) == 0;
+    cholesky.solve(lowered, x, s->rhs, 0, true);
+    // start from a field that is not the mode
+    for (unsigned int i = 0; i < n; ++i)
+      start(i) = std::sin(1.0 + i);
+    const double found  = cholesky.negative_curvature(lowered, start, c);
+    const double cosine = std::abs(start * v) / (start.l2_norm() * v.l2_norm());
+    std::cout << "Negative curvature: shifted factor "
+              << yes(cholesky.statistics().shifted == 1) << ", eigenvalue "
+              << (found < 0 ? "negative" : "not negative")
+              << ", within 1% of the reference: "
+              << yes(std::abs(found - expected) <= 0.01 * std::abs(expected))
+              << ", its mode (|cos| >= 0.99): " << yes(cosine >= 0.99)
+              << "; none after a positive definite tangent: " << yes(none_pd)
+              << std::endl;
+  }
 } // namespace
 
 int
@@ -257,4 +334,5 @@ main(int argc, char **argv)
       check_amg(degree, rotations);
   check_cholesky(true);
   check_cholesky(false);
+  check_negative_curvature();
 }
