@@ -395,8 +395,8 @@ namespace Suture
       static constexpr unsigned int window = 8;
       /** After a step off a saddle Newton starts far from the stable
        * equilibrium, and its first (shifted) steps travel before they
-       * converge: e.g. 10 iterations for the buckling column of
-       * unit/saddle_escape, whose residual rises meanwhile. */
+       * converge: 15 iterations for the buckling column of
+       * unit/saddle_escape, whose residual rises over the first 7. */
       static constexpr unsigned int window_after_escape = 4 * window;
 
       /**
@@ -492,7 +492,10 @@ namespace Suture
                 w > best_w + noise)
               break;
             if (w < best_w)
-              best_w = w, best_alpha = alpha;
+              {
+                best_w     = w;
+                best_alpha = alpha;
+              }
           }
         u = start;
         u.add(best_alpha, v);
