@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """A peer for the bite benchmark: the half bite scene solved by a generic
 finite-strain P2 solver written in legacy FEniCS (dolfin 2019.2, Debian's
-python3-dolfin; MUMPS LU inside PETSc's Newton, SNES-free: dolfin's own
-NewtonSolver).  Issue #19 compares the program with such a solver; this
-script re-measures it on the same machine, at the same time.
+python3-dolfin: dolfin's own Newton solver, MUMPS LU through PETSc).
+Issue #19 compares the program with such a solver; this script
+re-measures it on the same machine, at the same time.
 
 The scene is the one benchmarks/bite.py runs (parameters/v_wound_bite.prm
 with Geometry/Domain = left_half, all 7 stitches together):
@@ -139,7 +139,6 @@ def solve(mesh, increments):
 
     bites = [bite(sites[k - 1]) for k in range(1, TIED + 1)]
 
-    t = df.Constant(0.0)
     pull = df.Expression("t * (0.05 - x[0])", t=0.0, degree=1)
     bcs = [df.DirichletBC(V, df.Constant((0, 0)), lambda x, on: on and x[1] <= tol),
            df.DirichletBC(V.sub(0), df.Constant(0), lambda x, on: on and x[0] <= tol),

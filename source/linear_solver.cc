@@ -146,7 +146,7 @@ namespace Suture
     distributed_mesh = trilinos;
     // a new space: a new symbolic analysis
     cholesky.reset();
-    factor_shift = 0;
+    factor_shifted = false;
     if (!use_amg && !trilinos &&
         parameters.direct == Parameters::DirectSolver::cholmod)
       cholesky = std::make_unique<SparseCholesky>(
@@ -216,7 +216,7 @@ namespace Suture
       {
         const unsigned int analyses = cholesky->analyses;
         bool               definite = cholesky->factorize(K);
-        factor_shift                = 0;
+        factor_shifted              = false;
         stats.analyses += cholesky->analyses - analyses;
         stats.last_indefinite = !definite;
         if (!definite)
@@ -224,14 +224,10 @@ namespace Suture
             ++stats.indefinite;
             stats.indefinite_dof = cholesky->pivot();
             for (double mu = 1e-6; descent && !definite && mu < 2e3; mu *= 10)
-              {
-                definite     = cholesky->factorize(K, mu);
-                factor_shift = mu;
-              }
+              definite = cholesky->factorize(K, mu);
+            factor_shifted = definite;
             if (definite)
               ++stats.shifted;
-            else
-              factor_shift = 0;
           }
         if (definite)
           {
@@ -250,8 +246,7 @@ namespace Suture
                                    const AffineConstraints<double> &c,
                                    const unsigned int iterations) const
   {
-    if (use_amg || cholesky == nullptr || factor_shift == 0 ||
-        !stats.last_indefinite)
+    if (!factor_shifted)
       return 0;
     Vector<double> d(K.m()), y(K.m()), Kx(K.m());
     for (unsigned int i = 0; i < K.m(); ++i)

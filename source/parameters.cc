@@ -1990,23 +1990,15 @@ namespace Suture
           direct_limit = 0;
         else
           {
-            std::size_t end = 0;
-            long long   n   = 0;
-            try
-              {
-                n = std::stoll(limit, &end);
-              }
-            catch (const std::exception &)
-              {
-                end = 0;
-              }
-            if (end == 0 || end != limit.size() || n < 1 || n > 2000000000)
+            // at most 10 digits, so that the bound check cannot overflow
+            if (!std::regex_match(limit, std::regex("[1-9][0-9]{0,9}")) ||
+                std::stoll(limit) > 2000000000)
               reject("Linear solver",
                      "Direct solver limit",
                      limit,
                      "must be 'auto' or a whole number of DoFs from 1 to "
                      "2000000000");
-            direct_limit = static_cast<unsigned int>(n);
+            direct_limit = static_cast<unsigned int>(std::stoll(limit));
           }
         direct = prm.get("Direct solver") == "cholmod" ? DirectSolver::cholmod :
                                                          DirectSolver::umfpack;

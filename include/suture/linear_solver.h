@@ -242,8 +242,9 @@ namespace Suture
     bool                            distributed_mesh = false;
     dealii::SparseDirectUMFPACK     direct;
     std::unique_ptr<SparseCholesky> cholesky;
-    /** the shift mu of the factor cholesky holds (0: K itself) */
-    double factor_shift = 0;
+    /** cholesky holds the factor of a shifted tangent (the last solve's
+     * K was not positive definite) */
+    bool factor_shifted = false;
     /** the ML hierarchy and the matrix it was built on (Trilinos types) */
     struct Amg;
     std::unique_ptr<Amg> amg;

@@ -54,7 +54,8 @@ namespace
     FESystem<2>                  fe{FE_Q<2>(2), 2};
     DoFHandler<2>                dof_handler;
     QGauss<2>                    quadrature{3};
-    std::unique_ptr<Material<2>> material;
+    std::unique_ptr<Material<2>> material =
+      suture_tests::plane_strain_law(false);
 
     Column()
     {
@@ -71,12 +72,6 @@ namespace
         tria);
       dof_handler.reinit(tria);
       dof_handler.distribute_dofs(fe);
-      Parameters::Material p;
-      p.law            = Parameters::ConstitutiveLaw::neo_hookean;
-      p.youngs_modulus = 1e6;
-      p.poissons_ratio = 0.4;
-      p.plane_model    = Parameters::PlaneModel::plane_strain;
-      material         = create_material<2>(p);
     }
 
     /** bottom (id 2) clamped, top (id 3) moved by @p top; with
