@@ -411,6 +411,35 @@ namespace Suture
     const bool                       with_tangent,
     const bool                       with_residual)
   {
+    return assemble(
+      u_owned, constraints, with_tangent, with_residual, nullptr, nullptr);
+  }
+
+  template <int dim, class LA>
+  StateSummary
+  EquilibriumSystem<dim, LA>::assemble_with_lifts(
+    const VectorType                &u_owned,
+    const AffineConstraints<double> &constraints,
+    const std::vector<VectorType>   &lifts,
+    std::vector<VectorType>         &loads)
+  {
+    loads.resize(lifts.size());
+    for (VectorType &load : loads)
+      load.reinit(rhs);
+    return assemble(u_owned, constraints, true, true, &lifts, &loads);
+  }
+
+  template <int dim, class LA>
+  StateSummary
+  EquilibriumSystem<dim, LA>::assemble(
+    const VectorType                &u_owned,
+    const AffineConstraints<double> &constraints,
+    const bool                       with_tangent,
+    const bool                       with_residual,
+    const std::vector<VectorType>   *lifts,
+    std::vector<VectorType>         *loads)
+  {
+    Assert(lifts == nullptr || with_tangent, ExcInternalError());
     // distributed: the cells read their neighbours' (and stitch partners')
     // values as ghosts
     if constexpr (LA::distributed)
@@ -443,7 +472,7 @@ namespace Suture
     // the copier runs in cell order, one at a time: the sums are the same
     // on every run, whatever the number of threads
     StateSummary   summary;
-    Vector<double> cell_rhs(n_dofs);
+    Vector<double> cell_rhs(n_dofs), cell_lift(n_dofs);
     const auto     copier = [&](const AssemblyCopy &c) {
       summary.energy += c.summary.energy;
       summary.min_det_F = std::min(summary.min_det_F, c.summary.min_det_F);
@@ -460,6 +489,16 @@ namespace Suture
           c.cell_matrix, cell_rhs, c.dof_indices, tangent, rhs);
       else
         constraints.distribute_local_to_global(cell_rhs, c.dof_indices, rhs);
+      for (unsigned int k = 0; lifts != nullptr && k < lifts->size(); ++k)
+        {
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            cell_lift(i) = (*lifts)[k](c.dof_indices[i]);
+          c.cell_matrix.vmult(cell_rhs, cell_lift);
+          cell_rhs *= -1;
+          constraints.distribute_local_to_global(cell_rhs,
+                                                 c.dof_indices,
+                                                 (*loads)[k]);
+        }
     };
 
     const UpdateFlags flags =
@@ -503,6 +542,9 @@ namespace Suture
       tangent.compress(VectorOperation::add);
     rhs.compress(VectorOperation::add);
     internal_force.compress(VectorOperation::add);
+    if (loads != nullptr)
+      for (VectorType &load : *loads)
+        load.compress(VectorOperation::add);
     if constexpr (LA::distributed)
       {
         const MPI_Comm comm = get_communicator();

@@ -323,6 +323,63 @@ namespace Suture
       solve_directly(K, x, b);
   }
 
+  void
+  LinearSolver::solve_many(const SparseMatrix<double>        &K,
+                           std::vector<Vector<double>>       &x,
+                           const std::vector<Vector<double>> &b)
+  {
+    AssertDimension(x.size(), b.size());
+    if (use_amg)
+      {
+        amg.reset();
+        for (unsigned int k = 0; k < b.size(); ++k)
+          solve(K, x[k], b[k]);
+        return;
+      }
+    stats.solves += b.size();
+    stats.direct_solves += b.size();
+    if (cholesky != nullptr)
+      {
+        const unsigned int analyses = cholesky->analyses;
+        const bool         definite = cholesky->factorize(K);
+        factor_shifted              = false;
+        stats.analyses += cholesky->analyses - analyses;
+        if (definite)
+          {
+            for (unsigned int k = 0; k < b.size(); ++k)
+              cholesky->solve(x[k], b[k]);
+            return;
+          }
+      }
+    direct.initialize(K);
+    for (unsigned int k = 0; k < b.size(); ++k)
+      direct.vmult(x[k], b[k]);
+  }
+
+  void
+  LinearSolver::solve_many(const TrilinosWrappers::SparseMatrix             &K,
+                           std::vector<TrilinosWrappers::MPI::Vector>       &x,
+                           const std::vector<TrilinosWrappers::MPI::Vector> &b)
+  {
+    AssertDimension(x.size(), b.size());
+    if (use_amg)
+      {
+        amg.reset();
+        for (unsigned int k = 0; k < b.size(); ++k)
+          solve(K, x[k], b[k]);
+        return;
+      }
+    SolverControl                  control(1, 0);
+    TrilinosWrappers::SolverDirect solver(
+      control,
+      TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+    solver.initialize(K);
+    for (unsigned int k = 0; k < b.size(); ++k)
+      solver.solve(x[k], b[k]);
+    stats.solves += b.size();
+    stats.direct_solves += b.size();
+  }
+
   template <class MatrixType, class VectorType>
   void
   LinearSolver::solve_iteratively(const MatrixType &K,

@@ -120,19 +120,16 @@ namespace Suture
     return u.body_force(material, p, s);
   }
 
-  ManufacturedResult
-  solve_manufactured(const Triangulation<2> &tria,
-                     const unsigned int      degree,
-                     const unsigned int      quadrature_points,
-                     const Material<2>      &material,
-                     const unsigned int      n_steps,
-                     const double            length)
+  unsigned int
+  solve_manufactured_field(const DoFHandler<2> &dof_handler,
+                           const unsigned int   quadrature_points,
+                           const Material<2>   &material,
+                           const unsigned int   n_steps,
+                           const double         length,
+                           Vector<double>      &u)
   {
-    const FESystem<2>  fe(FE_Q<2>(degree), 2);
-    DoFHandler<2>      dof_handler(tria);
     const QGauss<2>    quadrature(quadrature_points);
     const MappingQ1<2> mapping;
-    dof_handler.distribute_dofs(fe);
 
     Parameters::Solver p;
     p.mode                        = Parameters::SolutionMode::newton;
@@ -145,7 +142,8 @@ namespace Suture
 
     // every boundary id the mesh carries gets the exact displacement
     std::set<types::boundary_id> ids;
-    for (const auto &face : tria.active_face_iterators())
+    for (const auto &face :
+         dof_handler.get_triangulation().active_face_iterators())
       if (face->at_boundary())
         ids.insert(face->boundary_id());
     const auto dirichlet = [&](const Function<2> &g) {
@@ -161,9 +159,9 @@ namespace Suture
     const AffineConstraints<double> correction =
       dirichlet(Functions::ZeroFunction<2>(2));
     system.reinit(correction);
-    LinearSolver       solver;
-    Vector<double>     u(dof_handler.n_dofs());
-    ManufacturedResult r{};
+    LinearSolver solver;
+    u.reinit(dof_handler.n_dofs());
+    unsigned int iterations = 0;
     for (unsigned int i = 1; i <= n_steps; ++i)
       {
         const double s_a = double(i - 1) / n_steps, s_b = double(i) / n_steps;
@@ -178,8 +176,27 @@ namespace Suture
         if (!report.converged)
           throw SolveFailure("manufactured solution, load step " +
                              std::to_string(i) + ": " + report.failure);
-        r.newton_iterations += report.iterations;
+        iterations += report.iterations;
       }
+    return iterations;
+  }
+
+  ManufacturedResult
+  solve_manufactured(const Triangulation<2> &tria,
+                     const unsigned int      degree,
+                     const unsigned int      quadrature_points,
+                     const Material<2>      &material,
+                     const unsigned int      n_steps,
+                     const double            length)
+  {
+    const FESystem<2>  fe(FE_Q<2>(degree), 2);
+    DoFHandler<2>      dof_handler(tria);
+    const MappingQ1<2> mapping;
+    dof_handler.distribute_dofs(fe);
+    Vector<double>     u;
+    ManufacturedResult r{};
+    r.newton_iterations = solve_manufactured_field(
+      dof_handler, quadrature_points, material, n_steps, length, u);
 
     Vector<float>              cellwise(tria.n_active_cells());
     const QGauss<2>            error_quadrature(degree + 3);

@@ -946,11 +946,19 @@ namespace Suture
                           "each.");
         prm.declare_entry("Indicator",
                           "kelly",
-                          Patterns::Selection("kelly|stitch_weighted"),
+                          Patterns::Selection(
+                            "kelly|stitch_weighted|goal_oriented"),
                           "'kelly': the jump of the displacement gradient "
                           "across faces; 'stitch_weighted': Kelly times "
                           "1 + 9 exp(-(r / s)^2), r the distance to the "
-                          "nearest tied site, s the site spacing along y.");
+                          "nearest tied site, s the site spacing along y; "
+                          "'goal_oriented': the dual-weighted residual of "
+                          "the stitch-force sum, localised to the vertices "
+                          "by the Q1 partition of unity (Richter & Wick, J. "
+                          "Comput. Appl. Math. 279, 2015): the cells that "
+                          "matter to the stitch forces (the bite ends, the "
+                          "apex), whatever their stress jumps. It has the "
+                          "conditions of 'Error estimate/Stitch forces'.");
         prm.declare_entry("Refine fraction",
                           "0.3",
                           Patterns::Double(0, 1),
@@ -998,9 +1006,11 @@ namespace Suture
                               m == "between_increments" ?
                                             AdaptiveRefinement::between_increments :
                                             AdaptiveRefinement::final_state;
-        indicator           = prm.get("Indicator") == "kelly" ?
-                                RefinementIndicator::kelly :
-                                RefinementIndicator::stitch_weighted;
+        const std::string i = prm.get("Indicator");
+        indicator           = i == "kelly" ? RefinementIndicator::kelly :
+                              i == "stitch_weighted" ?
+                                             RefinementIndicator::stitch_weighted :
+                                             RefinementIndicator::goal_oriented;
         refine_fraction     = prm.get_double("Refine fraction");
         coarsen_fraction    = prm.get_double("Coarsen fraction");
         max_level           = prm.get_integer("Max level");
@@ -2092,6 +2102,77 @@ namespace Suture
         }
     }
 
+    // ------------------------------------------------------ ErrorEstimate
+    void
+    ErrorEstimate::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Error estimate");
+      {
+        prm.declare_entry(
+          "Stitch forces",
+          "false",
+          Patterns::Bool(),
+          "Estimate the discretisation error of every stitch tension and of "
+          "their sum at the final state (and at every sample of a study): a "
+          "dual-weighted residual with the influence function of each "
+          "stitch's reaction in the space one degree higher on the same "
+          "mesh, one factorisation for all stitches. Printed beside each "
+          "tension with the corrected value. Reliable (effectivity 0.9 .. "
+          "1.1 measured) where the mesh resolves the bite ends; on a mesh "
+          "that does not, it captures about half of the error.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    ErrorEstimate::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Error estimate");
+      stitch_forces = prm.get_bool("Stitch forces");
+      prm.leave_subsection();
+    }
+
+    bool
+    ErrorEstimate::needed(const AllParameters &all) const
+    {
+      return stitch_forces ||
+             (all.adaptivity.mode != AdaptiveRefinement::none &&
+              all.adaptivity.indicator == RefinementIndicator::goal_oriented);
+    }
+
+    void
+    ErrorEstimate::validate(const AllParameters &all) const
+    {
+      if (!needed(all))
+        return;
+      // the entry that asked for the estimate
+      const std::string section =
+                          stitch_forces ? "Error estimate" : "Adaptivity",
+                        entry = stitch_forces ? "Stitch forces" : "Indicator",
+                        value = stitch_forces ? "true" : "goal_oriented";
+      if (all.material.formulation == Formulation::mixed)
+        reject(section,
+               entry,
+               value,
+               "is available with 'Material/Formulation = displacement' "
+               "only (the mixed formulation's pressure space depends on the "
+               "degree, so its residual in the enriched space is not the "
+               "primal one)");
+      if (all.contact.mode != ContactMode::off)
+        reject(section,
+               entry,
+               value,
+               "is available with 'Contact/Mode = off' only (the dual "
+               "problem of the contact terms is not implemented)");
+      if (all.solver.mode != SolutionMode::newton)
+        reject(section,
+               entry,
+               value,
+               "needs 'Solver/Solution mode = newton': the estimate assumes "
+               "an equilibrium state, which the incremental scheme does not "
+               "reach");
+    }
+
     // ------------------------------------------------------- AllParameters
     void
     AllParameters::declare_parameters(ParameterHandler &prm)
@@ -2111,6 +2192,7 @@ namespace Suture
       Adaptivity::declare_parameters(prm);
       RefinementStudy::declare_parameters(prm);
       ModelReductions::declare_parameters(prm);
+      ErrorEstimate::declare_parameters(prm);
     }
 
     void
@@ -2131,6 +2213,7 @@ namespace Suture
       adaptivity.parse_parameters(prm);
       refinement_study.parse_parameters(prm);
       model_reductions.parse_parameters(prm);
+      error_estimate.parse_parameters(prm);
       {
         // 'Solver/Indefinite tangent = auto' depends on the material
         prm.enter_subsection("Solver");
@@ -2165,6 +2248,7 @@ namespace Suture
       refinement_study.validate(*this);
       model_reductions.validate(*this);
       sequence_study.validate(*this);
+      error_estimate.validate(*this);
     }
 
     void

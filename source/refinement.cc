@@ -23,16 +23,23 @@ namespace Suture
                             const VWound                 &geometry,
                             const LoadSequence           &load,
                             const double                  t,
-                            Triangulation<dim>           &triangulation)
+                            Triangulation<dim>           &triangulation,
+                            const Vector<float>          *goal)
   {
     Vector<float> indicator(triangulation.n_active_cells());
-    KellyErrorEstimator<dim>::estimate(mapping,
-                                       dof_handler,
-                                       QGauss<dim - 1>(
-                                         dof_handler.get_fe().degree + 1),
-                                       {},
-                                       u,
-                                       indicator);
+    if (a.indicator == Parameters::RefinementIndicator::goal_oriented)
+      {
+        Assert(goal != nullptr, ExcInternalError());
+        indicator = *goal;
+      }
+    else
+      KellyErrorEstimator<dim>::estimate(mapping,
+                                         dof_handler,
+                                         QGauss<dim - 1>(
+                                           dof_handler.get_fe().degree + 1),
+                                         {},
+                                         u,
+                                         indicator);
     if (a.indicator == Parameters::RefinementIndicator::stitch_weighted)
       {
         std::vector<Point<dim>> tied;
@@ -115,7 +122,8 @@ namespace Suture
                                           const VWound &,                 \
                                           const LoadSequence &,           \
                                           const double,                   \
-                                          Triangulation<dim> &);
+                                          Triangulation<dim> &,           \
+                                          const Vector<float> *);
   SUTURE_INSTANTIATE(2, Vector<double>)
   SUTURE_INSTANTIATE(3, Vector<double>)
   SUTURE_INSTANTIATE(2, TrilinosWrappers::MPI::Vector)

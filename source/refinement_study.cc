@@ -261,9 +261,21 @@ namespace Suture
       out << "Runs (error: relative, of the stitch-force sum";
       if (!test_mode)
         out << "; times: wall clock so far, s";
-      out << "):" << std::endl
+      // the program's own estimate of the sum's error, if it made one:
+      // relative and signed (Q - Q_h) / Q*, and its effectivity against the
+      // reference
+      const bool estimated = !rows.empty() &&
+                             !rows.front().sample.estimated_errors.empty() &&
+                             sum_index < long(names.size());
+      out << (estimated ? "; estimated: the program's own estimate of the "
+                          "sum's error, relative and signed, and its "
+                          "effectivity against the reference" :
+                          "")
+          << "):" << std::endl
           << "  discretisation  level cycle   cells     DoFs  newton  "
              "tension_sum      error";
+      if (estimated)
+        out << "  estimated  effectivity";
       if (!test_mode)
         out << "     wall  assembly     solve    output";
       out << std::endl;
@@ -277,6 +289,16 @@ namespace Suture
               << std::setprecision(7) << r.sample.quantity("tension_sum")
               << std::setw(11) << std::setprecision(3)
               << (sum_index < long(names.size()) ? r.error[sum_index] : 0.0);
+          if (estimated)
+            {
+              const double q_ref = ref.reference[sum_index].value,
+                           q     = s.quantity("tension_sum"),
+                           eta   = s.estimated_error("tension_sum");
+              out << std::setw(11) << std::setprecision(3)
+                  << (q_ref != 0 ? eta / std::abs(q_ref) : eta) << std::setw(13)
+                  << std::setprecision(3)
+                  << (q_ref != q ? eta / (q_ref - q) : 0.0);
+            }
           if (!test_mode)
             out << std::fixed << std::setprecision(2) << std::setw(9)
                 << s.wall_time << std::setw(10) << s.assembly_time
@@ -412,6 +434,11 @@ namespace Suture
           f << ',' << n;
         for (const std::string &n : names)
           f << ",error_" << n;
+        const bool estimated =
+          !rows.empty() && !rows.front().sample.estimated_errors.empty();
+        if (estimated)
+          for (const auto &[n, v] : rows.front().sample.estimated_errors)
+            f << ",estimated_error_" << n;
         f << std::endl << std::setprecision(12);
         for (const StudyRow &r : rows)
           {
@@ -429,6 +456,9 @@ namespace Suture
               f << ',' << v;
             for (const double e : r.error)
               f << ',' << e;
+            if (estimated)
+              for (const auto &[n, v] : s.estimated_errors)
+                f << ',' << v;
             f << std::endl;
           }
         AssertThrow(f, ExcIO());

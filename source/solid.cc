@@ -227,28 +227,7 @@ namespace Suture
 
     supports.clear();
     supports.reinit(relevant);
-    const auto support = [&](const types::boundary_id      id,
-                             const Parameters::SideSupport s,
-                             const unsigned int            normal) {
-      if (s == Parameters::SideSupport::free)
-        return;
-      ComponentMask mask(dim, s == Parameters::SideSupport::clamped);
-      mask.set(normal, true);
-      VectorTools::interpolate_boundary_values(mapping,
-                                               dof_handler,
-                                               id,
-                                               Functions::ZeroFunction<dim>(
-                                                 dim),
-                                               supports,
-                                               mask);
-    };
-    const auto &bc = parameters.boundary_conditions;
-    support(BoundaryIds::bottom, bc.bottom, 1);
-    support(BoundaryIds::left_side, bc.sides, 0);
-    support(BoundaryIds::right_side, bc.sides, 0);
-    // the half domain's symmetry line
-    if (half_domain)
-      support(BoundaryIds::centre_line, Parameters::SideSupport::roller, 0);
+    add_supports(dof_handler, supports);
     // the supports are homogeneous: merging them keeps base open (the
     // stitches are added to copies of it)
     for (const auto &line : supports.get_lines())
@@ -258,6 +237,35 @@ namespace Suture
     closed_base.clear();
     closed_base.copy_from(base);
     closed_base.close();
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::add_supports(const DoFHandler<dim>     &dofs,
+                               AffineConstraints<double> &constraints) const
+  {
+    const auto support = [&](const types::boundary_id      id,
+                             const Parameters::SideSupport s,
+                             const unsigned int            normal) {
+      if (s == Parameters::SideSupport::free)
+        return;
+      ComponentMask mask(dim, s == Parameters::SideSupport::clamped);
+      mask.set(normal, true);
+      VectorTools::interpolate_boundary_values(mapping,
+                                               dofs,
+                                               id,
+                                               Functions::ZeroFunction<dim>(
+                                                 dim),
+                                               constraints,
+                                               mask);
+    };
+    const auto &bc = parameters.boundary_conditions;
+    support(BoundaryIds::bottom, bc.bottom, 1);
+    support(BoundaryIds::left_side, bc.sides, 0);
+    support(BoundaryIds::right_side, bc.sides, 0);
+    // the half domain's symmetry line
+    if (half_domain)
+      support(BoundaryIds::centre_line, Parameters::SideSupport::roller, 0);
   }
 
   template <int dim, class LA>
@@ -327,6 +335,12 @@ namespace Suture
     else
       solution.reinit(dof_handler.n_dofs());
     nodes = std::make_unique<NodalGeometry<dim>>(mapping, dof_handler);
+    if (parameters.error_estimate.needed(parameters) && estimator == nullptr)
+      estimator = std::make_unique<ReactionErrorEstimator<dim, LA>>(
+        dof_handler,
+        *material,
+        parameters.material.small_strain,
+        parameters.linear_solver);
     linear_solver.configure(parameters.linear_solver,
                             mapping,
                             dof_handler,
@@ -632,6 +646,18 @@ namespace Suture
   Solid<dim, LA>::refine_mesh(const unsigned int increment)
   {
     const double t = stitches.load().time(increment);
+    // goal-oriented: the indicators of the stitch-force sum's estimate at
+    // this state
+    Vector<float> goal;
+    if (parameters.adaptivity.indicator ==
+        Parameters::RefinementIndicator::goal_oriented)
+      {
+        const VectorType &u = ghosted_solution();
+        stitch_errors(stitch_forces<dim>(
+          stitches.ties(), tied_sites(), condensed_force(), u));
+        TimerOutput::Scope timer_scope(timer, "error estimate");
+        goal = estimator->cell_indicators(u);
+      }
     {
       TimerOutput::Scope timer_scope(timer, "refinement");
       mark_cells_for_refinement(mapping,
@@ -641,7 +667,8 @@ namespace Suture
                                 geometry,
                                 stitches.load(),
                                 t,
-                                triangulation);
+                                triangulation,
+                                &goal);
 
       // the displacement and every stitch's insertion state move along
       std::vector<unsigned int>       carried_sites;

@@ -310,13 +310,88 @@ namespace Suture
       stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u);
     const char *unit = dim == 2 ? " N/m" : " N";
     pcout << "Final state (load " << t_end << "):" << std::endl;
-    std::vector<unsigned int> pushing;
-    for (const auto &s : forces)
+    const std::vector<GoalEstimate> *errors =
+      estimator != nullptr ? &stitch_errors(forces) : nullptr;
+    std::vector<unsigned int> pushing, outside;
+    GoalEstimate              sum;
+    for (unsigned int j = 0; j < forces.size(); ++j)
       {
+        const auto &s = forces[j];
         pcout << "  stitch " << std::setw(2) << s.site << "  tension "
-              << std::setprecision(6) << s.tension << unit << std::endl;
+              << std::setprecision(6) << s.tension << unit;
+        if (errors != nullptr)
+          {
+            pcout << ", estimated error " << std::showpos
+                  << std::setprecision(3) << (*errors)[j].error
+                  << std::noshowpos << unit;
+            if (!(*errors)[j].asymptotic())
+              {
+                pcout << " (first order " << std::showpos
+                      << (*errors)[j].first_order_error << std::noshowpos
+                      << unit << ": not in the asymptotic range)";
+                outside.push_back(s.site);
+              }
+            sum.value += (*errors)[j].value;
+            sum.error += (*errors)[j].error;
+            sum.first_order_error += (*errors)[j].first_order_error;
+          }
+        pcout << std::endl;
         if (s.tension < 0)
           pushing.push_back(s.site);
+      }
+    if (errors != nullptr)
+      {
+        const EstimateCost &c = estimator->cost();
+        pcout << "  sum of the tensions " << std::setprecision(6) << sum.value
+              << unit << ", estimated error " << std::showpos
+              << std::setprecision(3) << sum.error << std::noshowpos << unit
+              << " (corrected " << std::setprecision(6) << sum.corrected()
+              << unit << ")"
+              << (sum.asymptotic() ? "" : ", not in the asymptotic range")
+              << std::endl
+              << "  error estimate: dual-weighted residual, influence "
+                 "functions in Q"
+              << fe.degree + 1 << " (" << c.dofs << " DoFs)"
+              << (c.first_order ? "; first order (the enriched Newton step "
+                                  "inverted an element)" :
+                                  "")
+              << "; about half the error where the mesh does not resolve "
+                 "the bite ends (measured), reliable where it does"
+              << std::endl;
+        if (writing_rank())
+          {
+            std::ofstream out(
+              (std::filesystem::path(run_directory) / "stitch_errors.csv")
+                .string());
+            out << "site,tension,estimated_error,corrected,first_order_error"
+                << std::endl
+                << std::setprecision(12);
+            for (unsigned int j = 0; j < forces.size(); ++j)
+              out << forces[j].site << ',' << (*errors)[j].value << ','
+                  << (*errors)[j].error << ',' << (*errors)[j].corrected()
+                  << ',' << (*errors)[j].first_order_error << std::endl;
+            out << "sum," << sum.value << ',' << sum.error << ','
+                << sum.corrected() << ',' << sum.first_order_error << std::endl;
+          }
+        if (!outside.empty())
+          {
+            wout << "Warning: the error estimate of stitch";
+            for (const unsigned int k : outside)
+              wout << ' ' << k;
+            wout << " is not in its asymptotic range: its second-order and "
+                    "first-order values differ by more than half, because "
+                    "the enriched step changes the state strongly near the "
+                    "bite ends or the apex. Refine the mesh there; the "
+                    "estimate is then reliable."
+                 << std::endl;
+          }
+        if (!test_mode)
+          pcout << "  error estimate cost: set-up " << std::setprecision(3)
+                << c.setup_time << " s, assembly " << c.assembly_time << " s, "
+                << forces.size() + 1 << " solves on one factorisation "
+                << c.solve_time << " s (the run: assembly " << assembly_time
+                << " s, linear solves " << solve_time << " s)"
+                << std::setprecision(6) << std::endl;
       }
     const Vector<double> &all = localized_solution();
     const Tensor<1, dim>  corner =
@@ -494,6 +569,15 @@ namespace Suture
     return std::numeric_limits<double>::quiet_NaN();
   }
 
+  double
+  StudySample::estimated_error(const std::string &name) const
+  {
+    for (const auto &[n, v] : estimated_errors)
+      if (n == name)
+        return v;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
   template <int dim, class LA>
   void
   Solid<dim, LA>::sample_final_states(const std::vector<double> &surface_x,
@@ -544,6 +628,21 @@ namespace Suture
         tension_sum += f.tension;
       }
     s.quantities.emplace_back("tension_sum", tension_sum);
+    if (estimator != nullptr)
+      {
+        const auto forces =
+          stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u);
+        const std::vector<GoalEstimate> &errors = stitch_errors(forces);
+        double                           sum    = 0;
+        for (unsigned int j = 0; j < forces.size(); ++j)
+          {
+            s.estimated_errors.emplace_back("tension_" +
+                                              std::to_string(forces[j].site),
+                                            errors[j].error);
+            sum += errors[j].error;
+          }
+        s.estimated_errors.emplace_back("tension_sum", sum);
+      }
     s.quantities.emplace_back("energy", section_energy());
     for (const double x : sample_surface_x)
       {

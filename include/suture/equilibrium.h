@@ -143,6 +143,21 @@ namespace Suture
              const bool                               with_tangent,
              const bool                               with_residual = true);
 
+    /**
+     * assemble() with the tangent, and for every lift l_k (a field with
+     * its hanging nodes resolved; distributed: ghosted) the condensed load
+     * -C^T K l_k of the unconstrained tangent K into @p loads[k] (resized
+     * and zeroed here): the right-hand side of a problem K z = -K l_k
+     * with the homogeneous @p constraints, whose l_k + z is the discrete
+     * influence function of the reaction that l_k extracts (the dual
+     * problems of error_estimate.h).
+     */
+    StateSummary
+    assemble_with_lifts(const VectorType                        &u,
+                        const dealii::AffineConstraints<double> &constraints,
+                        const std::vector<VectorType>           &lifts,
+                        std::vector<VectorType>                 &loads);
+
     /** The ranks of the mesh (MPI_COMM_SELF on a serial one). */
     MPI_Comm
     get_communicator() const;
@@ -152,6 +167,14 @@ namespace Suture
     VectorType internal_force;
 
   private:
+    StateSummary
+    assemble(const VectorType                        &u,
+             const dealii::AffineConstraints<double> &constraints,
+             const bool                               with_tangent,
+             const bool                               with_residual,
+             const std::vector<VectorType>           *lifts,
+             std::vector<VectorType>                 *loads);
+
     const dealii::DoFHandler<dim>        &dof_handler;
     const dealii::Quadrature<dim>        &quadrature;
     const Material<dim>                  &material;

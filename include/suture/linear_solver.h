@@ -141,6 +141,22 @@ namespace Suture
           const bool                                    descent = false);
 
     /**
+     * Solve K x_k = b_k for every k on one factorisation (or one AMG
+     * hierarchy, built afresh on K): the dual problems of the error
+     * estimate, which share their matrix.  An indefinite K is solved by
+     * UMFPACK (LU) directly; with AMG, each CG solve goes to the configured
+     * Krylov tolerance and, if it fails, to a direct solve of that system.
+     */
+    void
+    solve_many(const dealii::SparseMatrix<double>        &K,
+               std::vector<dealii::Vector<double>>       &x,
+               const std::vector<dealii::Vector<double>> &b);
+    void
+    solve_many(const dealii::TrilinosWrappers::SparseMatrix             &K,
+               std::vector<dealii::TrilinosWrappers::MPI::Vector>       &x,
+               const std::vector<dealii::TrilinosWrappers::MPI::Vector> &b);
+
+    /**
      * The direction of most negative curvature of @p K, the mode along
      * which a state that has lost stability falls: inverse iteration
      * x <- (K + mu D)^-1 D x, D = |diag K|, on the factor of the last solve,

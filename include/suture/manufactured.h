@@ -5,6 +5,8 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/tensor_function.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/vector.h>
 
 #include <suture/material.h>
 
@@ -100,6 +102,19 @@ namespace Suture
     /** |u|_L2 and |Grad u|_L2 of the exact field, for relative errors */
     double l2_norm, h1_norm;
   };
+
+  /**
+   * The solve of solve_manufactured() on the space of @p dof_handler (a
+   * FESystem of 2 FE_Q): the displacement into @p u; returns the Newton
+   * iterations.  Throws SolveFailure if a step fails.
+   */
+  unsigned int
+  solve_manufactured_field(const dealii::DoFHandler<2> &dof_handler,
+                           const unsigned int           quadrature_points,
+                           const Material<2>           &material,
+                           const unsigned int           n_steps,
+                           const double                 length,
+                           dealii::Vector<double>      &u);
 
   /**
    * Solve for the manufactured field at length scale @p length on

@@ -491,7 +491,10 @@ namespace Suture
       /** Kelly's jump of the displacement gradient across faces */
       kelly,
       /** Kelly weighted toward the tied stitch sites */
-      stitch_weighted
+      stitch_weighted,
+      /** the dual-weighted residual of the stitch-force sum (error_estimate.h)
+       */
+      goal_oriented
     };
 
     /** Adaptive mesh refinement. */
@@ -640,6 +643,29 @@ namespace Suture
       validate(const AllParameters &all) const;
     };
 
+    /** Goal-oriented error estimates of the stitch forces (error_estimate.h).
+     */
+    struct ErrorEstimate
+    {
+      /** estimate the discretisation error of every stitch tension */
+      bool stitch_forces = false;
+
+      /** whether the run needs the estimator: the estimate asked for, or
+       * the goal-oriented refinement indicator */
+      bool
+      needed(const AllParameters &all) const;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
+    };
+
     /** Where and what the program writes. */
     struct Output
     {
@@ -686,6 +712,7 @@ namespace Suture
       Adaptivity         adaptivity;
       RefinementStudy    refinement_study;
       ModelReductions    model_reductions;
+      ErrorEstimate      error_estimate;
 
       /** Folder of the parameter file; relative file entries refer to it. */
       std::string input_directory;

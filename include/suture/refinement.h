@@ -29,7 +29,9 @@ namespace Suture
    * the cell centre to the nearest site tied at load @p t, s the site
    * spacing), a fixed fraction of it refined (on a distributed mesh the
    * fraction of the global error, p4est's marking); no cell beyond 'Max
-   * level', none at all once the mesh has 'Max cells'.
+   * level', none at all once the mesh has 'Max cells'.  For
+   * 'goal_oriented' the indicator is @p goal (per active cell: the
+   * error estimate's, ReactionErrorEstimator::cell_indicators()).
    */
   template <int dim, class VectorType>
   void
@@ -40,7 +42,8 @@ namespace Suture
                             const VWound                  &geometry,
                             const LoadSequence            &load,
                             const double                   t,
-                            dealii::Triangulation<dim>    &triangulation);
+                            dealii::Triangulation<dim>    &triangulation,
+                            const dealii::Vector<float>   *goal = nullptr);
 
   /**
    * Where the tie lines of a state @p u transferred to a new mesh are

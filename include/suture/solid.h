@@ -16,6 +16,7 @@
 #include <suture/contact.h>
 #include <suture/diagnostics.h>
 #include <suture/equilibrium.h>
+#include <suture/error_estimate.h>
 #include <suture/geometry.h>
 #include <suture/linear_algebra.h>
 #include <suture/material.h>
@@ -67,10 +68,16 @@ namespace Suture
     /** name, value: tension_k, tension_sum, energy, ux/uy at surface
      * points, max_principal_stress */
     std::vector<std::pair<std::string, double>> quantities;
+    /** with 'Error estimate/Stitch forces': name (tension_k, tension_sum),
+     * estimated error eta ~ Q - Q_h; else empty */
+    std::vector<std::pair<std::string, double>> estimated_errors;
 
     /** The value of quantity @p name, NaN if there is none. */
     double
     quantity(const std::string &name) const;
+    /** The estimated error of quantity @p name, NaN if there is none. */
+    double
+    estimated_error(const std::string &name) const;
   };
 
   /**
@@ -167,6 +174,18 @@ namespace Suture
     std::map<dealii::types::global_dof_index,
              std::vector<std::pair<dealii::types::global_dof_index, double>>>
     make_relevant_dofs();
+    /** The supports of the boundary conditions on @p dofs (this mesh's
+     * space or the error estimate's) into @p constraints. */
+    void
+    add_supports(const dealii::DoFHandler<dim>     &dofs,
+                 dealii::AffineConstraints<double> &constraints) const;
+    /**
+     * The estimated discretisation error of the tension of each stitch of
+     * @p forces at the current state (ReactionErrorEstimator; the same
+     * state is estimated once).
+     */
+    const std::vector<GoalEstimate> &
+    stitch_errors(const std::vector<StitchForce<dim>> &forces);
     /** hanging nodes (with @p remote lines) and supports */
     void
     make_constraints(
@@ -381,6 +400,11 @@ namespace Suture
     std::unique_ptr<EquilibriumSystem<dim, LA>> system;
     LinearSolver                                linear_solver;
     std::unique_ptr<NodalGeometry<dim>>         nodes;
+    /** 'Error estimate/Stitch forces': the estimator, its last estimates
+     * and the state they belong to (linear solves so far, DoFs) */
+    std::unique_ptr<ReactionErrorEstimator<dim, LA>> estimator;
+    std::vector<GoalEstimate>                        estimates;
+    std::pair<unsigned int, unsigned int>            estimated_state{0, 0};
 
     /** of the increment being solved: its sub-steps and their reports */
     unsigned int increment_iterations = 0;

@@ -78,22 +78,31 @@ namespace Suture
     make_ties(const dealii::Mapping<dim>    &mapping,
               const dealii::DoFHandler<dim> &dof_handler)
     {
-      std::vector<unsigned int> all_sites;
-      for (unsigned int k = 1; k <= geometry.n_sites; ++k)
-        all_sites.push_back(k);
-      lines = make_tie_lines(mapping,
-                             dof_handler,
-                             geometry,
-                             all_sites,
-                             bite_width,
-                             half_domain,
-                             suture_z);
+      lines = ties_on(mapping, dof_handler);
     }
 
     const std::vector<TieLine> &
     ties() const
     {
       return lines;
+    }
+
+    /** The tie lines of every site on another space of the same mesh
+     * (the error estimate's enriched one); offsets are not kept. */
+    std::vector<TieLine>
+    ties_on(const dealii::Mapping<dim>    &mapping,
+            const dealii::DoFHandler<dim> &dof_handler) const
+    {
+      std::vector<unsigned int> all_sites;
+      for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+        all_sites.push_back(k);
+      return make_tie_lines(mapping,
+                            dof_handler,
+                            geometry,
+                            all_sites,
+                            bite_width,
+                            half_domain,
+                            suture_z);
     }
 
     /** The sites the sequence ties, ascending. */

@@ -178,3 +178,5 @@ suture_input_test(xml_file ${_dir}/malformed.xml
   "malformed.xml" "read in deal.II's text format" "not as xml")
 suture_input_test(direct_limit ${_dir}/direct_limit.prm
   "Linear solver/Direct solver limit" "1.5e5" "'auto' or a whole number of DoFs")
+suture_input_test(error_estimate_contact ${_dir}/error_estimate_contact.prm
+  "Error estimate/Stitch forces" "true" "'Contact/Mode = off' only")

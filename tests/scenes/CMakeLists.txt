@@ -146,6 +146,43 @@ set_tests_properties(scenes/refinement_study_checks PROPERTIES
 # the centre line and det F > 0; and its table agrees with the full run's
 # to solver tolerance (1e-8): the stitch forces, the energy (of the whole
 # section), the flank-corner displacement and the flank crossing.
+# The stitch forces' error estimate: the whole section's equals the mirrored
+# half's, and the sum's effectivity against the scene's converged reference
+# (the derivation is in the .prm) is the measured one of a mesh that does
+# not resolve the bite ends.
+set_tests_properties(scenes/error_estimate_bite.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_error_estimate_bite)
+suture_scene_run_dir(_estimate error_estimate_bite)
+add_test(NAME scenes/error_estimate_bite_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
+    ${_estimate}/full --same-as ${_estimate}/half_domain
+    --reference 78.693 --effectivity 0.4 0.6)
+set_tests_properties(scenes/error_estimate_bite_checks PROPERTIES
+  FIXTURES_REQUIRED scene_error_estimate_bite)
+# on 2 ranks (the enriched space distributed, the dual problems by KLU): the
+# whole section's estimates equal the 1-rank half's
+set_tests_properties(scenes/error_estimate_bite.mpirun=2.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_error_estimate_bite_mpi)
+add_test(NAME scenes/error_estimate_bite_mpi_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
+    ${_scene_dir}/error_estimate_bite.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/error_estimate_bite/full
+    --same-as ${_estimate}/half_domain --reference 78.693 --effectivity 0.4 0.6)
+# Goal-oriented refinement of the same scene's half from the coarse mesh,
+# 6 final-state cycles: the sum within 0.15 N/m (0.19%) of the limit (the
+# uniform level 2, 51,410 DoFs, is 0.49 N/m off), the effectivity risen
+# from the coarse mesh's 0.43 into [0.5, 0.8] as the bite ends are resolved
+# (measured 0.116 N/m at 10,166 DoFs, effectivity 0.61).
+set_tests_properties(scenes/error_estimate_goal_oriented.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_error_estimate_goal_oriented)
+suture_scene_run_dir(_goal error_estimate_goal_oriented)
+add_test(NAME scenes/error_estimate_goal_oriented_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py ${_goal}
+    --reference 78.693 --effectivity 0.5 0.8 --max-error 0.15)
+set_tests_properties(scenes/error_estimate_goal_oriented_checks PROPERTIES
+  FIXTURES_REQUIRED scene_error_estimate_goal_oriented)
+set_tests_properties(scenes/error_estimate_bite_mpi_checks PROPERTIES
+  FIXTURES_REQUIRED "scene_error_estimate_bite;scene_error_estimate_bite_mpi")
+
 set_tests_properties(scenes/half_domain_bite.${SUTURE_BUILD_SUFFIX} PROPERTIES
   FIXTURES_SETUP scene_half_domain_bite)
 suture_scene_run_dir(_half half_domain_bite)

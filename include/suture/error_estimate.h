@@ -1,0 +1,191 @@
+#ifndef suture_error_estimate_h
+#define suture_error_estimate_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/tensor_function.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/affine_constraints.h>
+
+#include <suture/linear_algebra.h>
+#include <suture/linear_solver.h>
+#include <suture/material.h>
+#include <suture/parameters.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+/**
+ * Goal-oriented (dual-weighted residual) estimates of the discretisation
+ * error in reactions: the force a stitch exerts is the internal force at
+ * its tied DoFs, a reaction.  Written as a residual functional
+ * (Babuska & Miller, Int. J. Numer. Meth. Engng 20, 1984),
+ *   Q(u) = R(u)(l),   R(u)(v) = int P(u) : Grad v - b0 . v dV,
+ * with a lift l that is 1 at the reaction's DoFs (in its direction) and 0
+ * at every other constrained one, Q does not depend on how l is extended
+ * into the body, for the exact u as for u_h (R(u_h)(v_h) = 0 for every
+ * admissible v_h).  The influence function w = l + z, z admissible
+ * (homogeneous constraints), with R'(u_h)(v, w) = 0 for every admissible
+ * v, gives the dual-weighted-residual estimate of Becker & Rannacher
+ * (Acta Numerica 10, 2001)
+ *   Q(u) - Q_h(u_h) ~ R(u_h)(w) - Q_h(u_h).
+ * R(u_h)(w_h) = Q_h for the w_h of the primal space itself (Galerkin
+ * orthogonality), so w is approximated one degree higher on the same mesh,
+ * Q_{p+1}.  For a reaction the first-order estimate is not enough in a
+ * non-linear problem: its remainder R''(e, e, w)/2 is as small as the
+ * error itself (both O(h^2p)), because w is of order one where the
+ * reaction acts (measured: effectivity 0.45 on the manufactured solution
+ * of the tests).  So the residual is taken at the enriched state
+ * u_h + du instead, du one Newton step of the Q_{p+1} problem from u_h on
+ * the same tangent: the corrected value Q_h + eta = R(u_h + du)(w) then
+ * differs from the enriched solution's reaction only by third-order
+ * terms.  In a linear problem it is the enriched solution's reaction.
+ *
+ * All goals share the enriched tangent at u_h: one assembly, one
+ * factorisation (or one AMG hierarchy), a back substitution for du and
+ * one per goal, and one more residual assembly.
+ */
+namespace Suture
+{
+  /** A reaction's discrete value and its estimated error. */
+  struct GoalEstimate
+  {
+    /** Q_h(u_h) */
+    double value = 0;
+    /** eta ~ Q(u) - Q_h(u_h) */
+    double error = 0;
+    /** the first-order estimate R(u_h)(w) - Q_h, for comparison: where it
+     * differs much from eta, the state is not in the estimate's
+     * asymptotic range */
+    double first_order_error = 0;
+
+    /** whether eta and the first-order estimate agree to half of eta: if
+     * not, the non-linear terms of the enriched step are not small and
+     * the state is outside the estimate's asymptotic range */
+    bool
+    asymptotic() const
+    {
+      return std::abs(error - first_order_error) <= 0.5 * std::abs(error);
+    }
+
+    /** Q_h + eta */
+    double
+    corrected() const
+    {
+      return value + error;
+    }
+  };
+
+  /** What the estimate cost. */
+  struct EstimateCost
+  {
+    /** DoFs of the enriched space */
+    unsigned int dofs = 0;
+    /** wall times [s]: space and constraints set up, assembly (tangent and
+     * lift loads), the dual solves */
+    double setup_time = 0, assembly_time = 0, solve_time = 0;
+    /** the enriched Newton step inverted an element: the estimate fell
+     * back to first order (the residual at u_h) */
+    bool first_order = false;
+  };
+
+  /**
+   * The enriched space Q_{p+1} on the primal mesh, its equilibrium system
+   * and linear solver; estimate() evaluates the goals.  With
+   * DistributedAlgebra every rank holds its cells' part.
+   */
+  template <int dim, class LA = SerialAlgebra>
+  class ReactionErrorEstimator
+  {
+  public:
+    using VectorType = typename LA::Vector;
+
+    /**
+     * For the primal space @p primal (FESystem of dim FE_Q(p)), the law
+     * @p material (small-strain with @p small_strain), the body force
+     * @p body_force (nullptr: none) and the solver settings of the run.
+     */
+    ReactionErrorEstimator(
+      const dealii::DoFHandler<dim>        &primal,
+      const Material<dim>                  &material,
+      const bool                            small_strain,
+      const Parameters::LinearSolver       &solver,
+      const dealii::TensorFunction<1, dim> *body_force = nullptr);
+    ~ReactionErrorEstimator();
+
+    /** Distribute the enriched DoFs on the current mesh (after every mesh
+     * change, before the constraints are made on enriched()). */
+    void
+    reinit();
+
+    /** The enriched space, on which the caller states the constraints and
+     * the lifts. */
+    const dealii::DoFHandler<dim> &
+    enriched() const;
+
+    /** Its hanging-node constraints (closed). */
+    const dealii::AffineConstraints<double> &
+    hanging_nodes() const;
+
+    /**
+     * The estimates of the goals whose lifts on enriched() are @p lifts
+     * (owned entries; 1 at the reaction's DoFs, 0 at every other
+     * constrained DoF), whose discrete values are @p values, at the
+     * converged primal state @p u_h (distributed: ghosted).
+     * @p constraints: the homogeneous constraints of the enriched space
+     * (hanging nodes, supports, ties), closed; @p relevant: the DoFs this
+     * rank reads (locally relevant and every DoF of the constraints;
+     * unused on one rank).  @p boundary_data (owned; nullptr: none) is
+     * how much the enriched space's prescribed values differ from those of
+     * u_h, at the constrained DoFs (Dirichlet data that Q_p interpolates
+     * only approximately; the ties and supports of the scenes are met
+     * exactly in both spaces).
+     */
+    std::vector<GoalEstimate>
+    estimate(const VectorType                        &u_h,
+             const dealii::AffineConstraints<double> &constraints,
+             const dealii::IndexSet                  &relevant,
+             const std::vector<VectorType>           &lifts,
+             const std::vector<double>               &values,
+             const VectorType                        *boundary_data = nullptr);
+
+    /**
+     * After estimate(): the refinement indicators of the goals' sum, per
+     * active cell (this rank's cells; 0 elsewhere), at the primal state
+     * @p u_h (distributed: ghosted).  The first-order residual
+     * R(u_h)(phi_i (w - I_h w)) of the summed influence function w, I_h w
+     * its Q_p interpolant, is localised to every vertex i by the Q1
+     * partition of unity phi_i (Richter & Wick, J. Comput. Appl. Math.
+     * 279, 2015: no face terms, and the vertex values sum to the
+     * estimate), and a cell gets sum_i |eta_i| / n_i over its vertices,
+     * n_i the cells that share vertex i.
+     */
+    dealii::Vector<float>
+    cell_indicators(const VectorType &u_h) const;
+
+    /** The cost of the last estimate(). */
+    const EstimateCost &
+    cost() const;
+
+  private:
+    const dealii::DoFHandler<dim>        &primal;
+    const Material<dim>                  &material;
+    const bool                            small_strain;
+    const Parameters::LinearSolver        solver_parameters;
+    const dealii::TensorFunction<1, dim> *body_force;
+    const dealii::MappingQ1<dim>          mapping;
+    const dealii::FESystem<dim>           fe;
+    dealii::DoFHandler<dim>               dof_handler;
+    dealii::AffineConstraints<double>     hanging;
+    /** the Q1 space whose vertex functions localise the indicators */
+    dealii::DoFHandler<dim> vertex_dofs;
+    /** the summed influence function of the last estimate (ghosted) */
+    VectorType   influence;
+    LinearSolver linear_solver;
+    EstimateCost last_cost;
+  };
+} // namespace Suture
+
+#endif

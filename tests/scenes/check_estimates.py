@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""Check the stitch forces' error estimate of a run (stitch_errors.csv).
+
+  check_estimates.py <run dir> --reference Q --effectivity LO HI
+                     [--max-error E] [--same-as <run dir>]
+
+The effectivity of the sum's estimate, estimated error / (Q - sum), must
+lie in [LO, HI]; with --max-error the sum must lie within E of Q; with
+--same-as the tensions and estimated errors must equal those of the other
+run to 1e-6 of the largest (the mirrored half against the whole section).
+Prints what it compares; exits 1 if a check fails.
+"""
+import argparse
+import csv
+import os
+import sys
+
+
+def read(run):
+    with open(os.path.join(run, "stitch_errors.csv")) as f:
+        return {row["site"]: row for row in csv.DictReader(f)}
+
+
+ap = argparse.ArgumentParser()
+ap.add_argument("run")
+ap.add_argument("--reference", type=float, required=True)
+ap.add_argument("--effectivity", type=float, nargs=2, required=True)
+ap.add_argument("--max-error", type=float)
+ap.add_argument("--same-as")
+a = ap.parse_args()
+
+run = read(a.run)
+ok = True
+if a.same_as:
+    other = read(a.same_as)
+    for column in ("tension", "estimated_error"):
+        largest = max(abs(float(r[column])) for r in run.values())
+        worst = max(abs(float(run[s][column]) - float(other.get(s, run[s])[column]))
+                    for s in run)
+        good = sorted(run) == sorted(other) and worst <= 1e-6 * largest
+        print("%s: against %s %.3g of the largest %.6g: %s"
+              % (column, a.same_as, worst / largest, largest,
+                 "yes" if good else "NO"))
+        ok = ok and good
+total = run["sum"]
+error = a.reference - float(total["tension"])
+effectivity = float(total["estimated_error"]) / error
+lo, hi = a.effectivity
+good = lo <= effectivity <= hi
+print("sum %s, estimated error %s against %.6g: effectivity %.3f in "
+      "[%g, %g]: %s" % (total["tension"], total["estimated_error"], error,
+                        effectivity, lo, hi, "yes" if good else "NO"))
+ok = ok and good
+if a.max_error is not None:
+    good = abs(error) <= a.max_error
+    print("sum within %g of %g: %s" % (a.max_error, a.reference,
+                                       "yes" if good else "NO"))
+    ok = ok and good
+sys.exit(0 if ok else 1)
