@@ -64,13 +64,6 @@ namespace Suture
   }
 
   template <int dim, class LA>
-  const AffineConstraints<double> &
-  ReactionErrorEstimator<dim, LA>::hanging_nodes() const
-  {
-    return hanging;
-  }
-
-  template <int dim, class LA>
   const EstimateCost &
   ReactionErrorEstimator<dim, LA>::cost() const
   {

@@ -620,8 +620,9 @@ namespace Suture
     const std::vector<unsigned int> by_site     = tied_sites();
     const VectorType               &u           = ghosted_solution();
     double                          tension_sum = 0;
-    for (const auto &f :
-         stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u))
+    const auto                      forces =
+      stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u);
+    for (const auto &f : forces)
       {
         s.quantities.emplace_back("tension_" + std::to_string(f.site),
                                   f.tension);
@@ -630,8 +631,6 @@ namespace Suture
     s.quantities.emplace_back("tension_sum", tension_sum);
     if (estimator != nullptr)
       {
-        const auto forces =
-          stitch_forces<dim>(stitches.ties(), by_site, condensed_force(), u);
         const std::vector<GoalEstimate> &errors = stitch_errors(forces);
         double                           sum    = 0;
         for (unsigned int j = 0; j < forces.size(); ++j)

@@ -125,10 +125,6 @@ namespace Suture
     const dealii::DoFHandler<dim> &
     enriched() const;
 
-    /** Its hanging-node constraints (closed). */
-    const dealii::AffineConstraints<double> &
-    hanging_nodes() const;
-
     /**
      * The estimates of the goals whose lifts on enriched() are @p lifts
      * (owned entries; 1 at the reaction's DoFs, 0 at every other
