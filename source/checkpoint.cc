@@ -201,11 +201,9 @@ namespace Suture
     for (const auto &cell : coarse.active_cell_iterators())
       for (const unsigned int v : cell->vertex_indices())
         numbers.push_back(cell->vertex_index(v));
-    const bool gmsh =
-      parameters.mesh.generator == Parameters::MeshGenerator::gmsh;
-    mesh_source = {
-      crc_of(numbers.data(), numbers.size() * sizeof(double)),
-      gmsh ? file_crc(parameters.resolve_path(parameters.mesh.gmsh_file)) : 0};
+    const std::string file = mesh_input_file();
+    mesh_source = {crc_of(numbers.data(), numbers.size() * sizeof(double)),
+                   file.empty() ? 0 : file_crc(file)};
   }
 
   template <int dim, class LA>
@@ -335,13 +333,12 @@ namespace Suture
         // the coarse mesh, then p4est's refinement and partition from the
         // checkpoint (on any number of ranks)
         Triangulation<dim> coarse;
-        make_coarse_mesh(parameters, coarse);
+        make_coarse_mesh(parameters, coarse, &boundary_names);
         stitches.locate(coarse);
         fingerprint_mesh(coarse);
         if (source.second != mesh_source.second)
           refuse("was taken on another version of the gmsh file '" +
-                 parameters.resolve_path(parameters.mesh.gmsh_file) +
-                 "' (its contents changed since)");
+                 mesh_input_file() + "' (its contents changed since)");
         if (source.first != mesh_source.first)
           refuse("was taken on another coarse mesh than the parameters "
                  "build now (the mesh input changed)");

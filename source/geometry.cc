@@ -61,6 +61,19 @@ namespace Suture
     return Point<2>(flank_x(flank, y), y);
   }
 
+  WoundFaces
+  VWound::faces() const
+  {
+    std::vector<double> fractions;
+    for (unsigned int k = 1; k <= n_sites; ++k)
+      fractions.push_back(double(k) / n_sites);
+    return WoundFaces({apex(), Point<2>(centre - left_half_width, height)},
+                      {apex(), Point<2>(centre + right_half_width, height)},
+                      fractions,
+                      depth / n_sites,
+                      1e-9 * length);
+  }
+
   double
   VWound::area() const
   {
@@ -299,12 +312,24 @@ namespace Suture
           case Parameters::MeshGenerator::gmsh:
             make_gmsh_mesh(g, p.mesh, p.resolve_path(p.mesh.gmsh_file), tria);
             break;
+          case Parameters::MeshGenerator::file:
+            Assert(false, ExcInternalError()); // make_file_mesh()
+            break;
         }
     }
 
     void
-    make_coarse(const Parameters::AllParameters &p, Triangulation<2> &tria)
+    make_coarse(const Parameters::AllParameters &p,
+                Triangulation<2>                &tria,
+                BoundaryNames                   &names)
     {
+      if (p.mesh.generator == Parameters::MeshGenerator::file)
+        {
+          make_file_mesh(p, tria, names);
+          return;
+        }
+      for (types::boundary_id id = 1; id < BoundaryIds::n_ids; ++id)
+        names[BoundaryIds::name(id)] = id;
       if (p.geometry.domain == Parameters::Domain::full)
         {
           make_full_coarse(p, tria);
@@ -337,17 +362,21 @@ namespace Suture
     }
 
     void
-    make_coarse(const Parameters::AllParameters &p, Triangulation<3> &tria)
+    make_coarse(const Parameters::AllParameters &p,
+                Triangulation<3>                &tria,
+                BoundaryNames                   &names)
     {
       Triangulation<2> section;
-      make_coarse(p, section);
+      make_coarse(p, section, names);
       GridGenerator::extrude_triangulation(section,
                                            p.mesh.elements_along_wound_length +
                                              1,
                                            p.geometry.wound_length,
                                            tria);
       // The side walls keep the section's ids; name the end caps.
-      const double tol = 1e-9 * p.geometry.length;
+      names[BoundaryIds::name(BoundaryIds::front)] = BoundaryIds::front;
+      names[BoundaryIds::name(BoundaryIds::back)]  = BoundaryIds::back;
+      const double tol = 1e-9 * p.geometry.wound_length;
       for (const auto &cell : tria.active_cell_iterators())
         for (const auto &face : cell->face_iterators())
           if (face->at_boundary())
@@ -365,6 +394,9 @@ namespace Suture
   std::string
   mirror_symmetry_defect(const Parameters::AllParameters &p)
   {
+    if (p.mesh.generator == Parameters::MeshGenerator::file)
+      return "the scene is read from 'Mesh/Mesh file' (only the built-in "
+             "V-wound is checked for its mirror symmetry)";
     const VWound       g(p.geometry, p.stitches.n_sites);
     const double       tol = 1e-9 * g.length;
     std::ostringstream why;
@@ -432,16 +464,20 @@ namespace Suture
 
   template <int dim>
   void
-  make_coarse_mesh(const Parameters::AllParameters &p, Triangulation<dim> &tria)
+  make_coarse_mesh(const Parameters::AllParameters &p,
+                   Triangulation<dim>              &tria,
+                   BoundaryNames                   *names)
   {
-    make_coarse(p, tria);
+    BoundaryNames ignored;
+    make_coarse(p, tria, names != nullptr ? *names : ignored);
   }
 
   template <int dim>
   void
   make_mesh(const Parameters::AllParameters &p, Triangulation<dim> &tria)
   {
-    make_coarse(p, tria);
+    BoundaryNames names;
+    make_coarse(p, tria, names);
     tria.refine_global(p.mesh.global_refinements);
   }
 
@@ -513,9 +549,13 @@ namespace Suture
   }
 
   template void
-  make_coarse_mesh(const Parameters::AllParameters &, Triangulation<2> &);
+  make_coarse_mesh(const Parameters::AllParameters &,
+                   Triangulation<2> &,
+                   BoundaryNames *);
   template void
-  make_coarse_mesh(const Parameters::AllParameters &, Triangulation<3> &);
+  make_coarse_mesh(const Parameters::AllParameters &,
+                   Triangulation<3> &,
+                   BoundaryNames *);
   template void
   make_mesh(const Parameters::AllParameters &, Triangulation<2> &);
   template void

@@ -15,6 +15,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -150,6 +152,105 @@ namespace Suture
     return why;
   }
 
+  namespace
+  {
+    /**
+     * Open @p file in gmsh (after @p prepare, e.g. the onelab values of a
+     * script), mesh it in 2D unless it is a .msh, and read the mesh into
+     * @p tria (boundary ids = physical curve tags).  Returns the names of
+     * the physical curves by tag (an unnamed one: "curve <tag>").  Throws
+     * InputError naming @p entry if gmsh cannot open or mesh it, or if the
+     * mesh is not all quadrilaterals.
+     */
+    std::map<int, std::string>
+    read_with_gmsh(const std::string           &file,
+                   const std::string           &entry,
+                   const std::function<void()> &prepare,
+                   const std::string           &expected,
+                   Triangulation<2>            &tria)
+    {
+      const bool is_mesh = std::filesystem::path(file).extension() == ".msh";
+      if (!is_mesh)
+        check_gmsh_script(file, entry);
+      const std::filesystem::path msh =
+        std::filesystem::temp_directory_path() /
+        ("suture-" + std::to_string(::getpid()) + ".msh");
+
+      std::string                shape;
+      std::map<int, std::string> curves;
+      gmsh::initialize();
+      try
+        {
+          gmsh::option::setNumber("General.Terminal", 0);
+          gmsh::option::setNumber("General.Verbosity", 1);
+          prepare();
+          gmsh::open(file);
+          if (!is_mesh)
+            gmsh::model::mesh::generate(2);
+          // quadrilaterals only (gmsh element type 3)
+          std::vector<int> types;
+          gmsh::model::mesh::getElementTypes(types, 2);
+          if (types.empty())
+            shape = is_mesh ? "it holds no surface elements" :
+                              "it defines no surface to mesh";
+          for (const int type : types)
+            if (type != 3)
+              shape = "gmsh meshes it with " +
+                      std::string(type == 2 ? "triangles" : "other elements") +
+                      ", and this program needs quadrilaterals: recombine "
+                      "them ('Recombine Surface{...};' or "
+                      "'Mesh.RecombineAll = 1;' in the file)";
+          gmsh::vectorpair groups;
+          gmsh::model::getPhysicalGroups(groups, 1);
+          for (const auto &[d, tag] : groups)
+            {
+              std::string name;
+              gmsh::model::getPhysicalName(d, tag, name);
+              curves[tag] =
+                name.empty() ? "curve " + std::to_string(tag) : name;
+            }
+          gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
+          gmsh::option::setNumber("Mesh.SaveAll", 0);
+          gmsh::write(msh.string());
+        }
+      catch (...)
+        {
+          const std::string why = finalize_gmsh_after_error();
+          std::filesystem::remove(msh);
+          throw InputError("parameter '" + entry + "' = " + file +
+                           " is not allowed: gmsh cannot " +
+                           (is_mesh ? "read" : "mesh") + " it" +
+                           (why.empty() ? std::string() : " (" + why + ")") +
+                           "; it must be " + expected);
+        }
+      gmsh::finalize();
+      if (!shape.empty())
+        {
+          std::filesystem::remove(msh);
+          throw InputError("parameter '" + entry + "' = " + file +
+                           " is not allowed: " + shape);
+        }
+
+      tria.clear();
+      GridIn<2> grid_in;
+      grid_in.attach_triangulation(tria);
+      try
+        {
+          std::ifstream in(msh);
+          grid_in.read_msh(in);
+        }
+      catch (const std::exception &e)
+        {
+          std::filesystem::remove(msh);
+          throw InputError("parameter '" + entry + "' = " + file +
+                           " is not allowed: its mesh cannot be read (" +
+                           std::string(e.what()).substr(0, 200) + ")");
+        }
+      std::filesystem::remove(msh);
+      return curves;
+    }
+  } // namespace
+
   // ------------------------------------------------------------ gmsh mesh
   void
   make_gmsh_mesh(const VWound           &g,
@@ -158,17 +259,10 @@ namespace Suture
                  Triangulation<2>       &tria)
   {
     const std::string entry = "Mesh/Gmsh geometry file";
-    check_gmsh_script(geo_file, entry);
-    const std::filesystem::path msh =
-      std::filesystem::temp_directory_path() /
-      ("suture-" + std::to_string(::getpid()) + ".msh");
-
-    std::string shape;
-    gmsh::initialize();
-    try
-      {
-        gmsh::option::setNumber("General.Terminal", 0);
-        gmsh::option::setNumber("General.Verbosity", 1);
+    read_with_gmsh(
+      geo_file,
+      entry,
+      [&]() {
         const std::vector<std::pair<std::string, double>> values = {
           {"L", g.length},
           {"H", g.height},
@@ -181,50 +275,10 @@ namespace Suture
           {"lc_far", mesh.gmsh_size_far}};
         for (const auto &[name, value] : values)
           gmsh::onelab::setNumber("Suture/" + name, {value});
-        gmsh::open(geo_file);
-        gmsh::model::mesh::generate(2);
-        // quadrilaterals only (gmsh element type 3)
-        std::vector<int> types;
-        gmsh::model::mesh::getElementTypes(types, 2);
-        if (types.empty())
-          shape = "it defines no surface to mesh";
-        for (const int type : types)
-          if (type != 3)
-            shape = "gmsh meshes it with " +
-                    std::string(type == 2 ? "triangles" : "other elements") +
-                    ", and this program needs quadrilaterals: recombine "
-                    "them ('Recombine Surface{...};' or "
-                    "'Mesh.RecombineAll = 1;' in the file)";
-        gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
-        gmsh::option::setNumber("Mesh.SaveAll", 0);
-        gmsh::write(msh.string());
-      }
-    catch (...)
-      {
-        const std::string why = finalize_gmsh_after_error();
-        std::filesystem::remove(msh);
-        throw InputError("parameter 'Mesh/Gmsh geometry file' = " + geo_file +
-                         " is not allowed: gmsh cannot mesh it" +
-                         (why.empty() ? std::string() : " (" + why + ")") +
-                         "; it must be a gmsh .geo script with the physical "
-                         "curves of parameters/v_wound.geo");
-      }
-    gmsh::finalize();
-    if (!shape.empty())
-      {
-        std::filesystem::remove(msh);
-        throw InputError("parameter '" + entry + "' = " + geo_file +
-                         " is not allowed: " + shape);
-      }
-
-    tria.clear();
-    GridIn<2> grid_in;
-    grid_in.attach_triangulation(tria);
-    {
-      std::ifstream in(msh);
-      grid_in.read_msh(in);
-    }
-    std::filesystem::remove(msh);
+      },
+      "a gmsh .geo script with the physical curves of "
+      "parameters/v_wound.geo",
+      tria);
 
     // Every boundary face must carry one of the file's physical curve ids,
     // and that id must be the one its position says.
@@ -245,5 +299,56 @@ namespace Suture
             std::to_string(g.classify(face->center())) +
             "); the file must name its curves as parameters/v_wound.geo "
             "does");
+  }
+
+  // ------------------------------------------------------------ file mesh
+  void
+  make_file_mesh(const Parameters::AllParameters &p,
+                 Triangulation<2>                &tria,
+                 BoundaryNames                   &names)
+  {
+    const std::string                entry  = "Mesh/Mesh file";
+    const std::string                file   = p.resolve_path(p.mesh.mesh_file);
+    const std::map<int, std::string> curves = read_with_gmsh(
+      file, entry, []() {}, "a gmsh .msh or .geo file of quadrilaterals", tria);
+
+    // the file's tags to this program's ids
+    names.clear();
+    std::map<types::boundary_id, types::boundary_id> id_of;
+    types::boundary_id                               next = BoundaryIds::n_ids;
+    for (const auto &[tag, name] : curves)
+      {
+        const types::boundary_id id =
+          name == p.scene.left_face  ? BoundaryIds::left_flank :
+          name == p.scene.right_face ? BoundaryIds::right_flank :
+                                       next++;
+        if (names.count(name) > 0)
+          throw InputError("parameter '" + entry + "' = " + p.mesh.mesh_file +
+                           " is not allowed: two physical curves are named '" +
+                           name + "'");
+        names[name] = id;
+        id_of[tag]  = id;
+      }
+    std::string known;
+    for (const auto &[tag, name] : curves)
+      known += (known.empty() ? "'" : ", '") + name + "'";
+    const auto need = [&](const std::string &name, const std::string &where) {
+      if (names.count(name) == 0)
+        throw InputError("parameter '" + where + "' = '" + name +
+                         "' is not allowed: the mesh file " + p.mesh.mesh_file +
+                         " has no physical curve of that " + "name (it has " +
+                         (known.empty() ? std::string("none") : known) + ")");
+    };
+    need(p.scene.left_face, "Scene/Left wound face");
+    need(p.scene.right_face, "Scene/Right wound face");
+    for (const auto &s : p.scene.supports)
+      need(s.group, "Scene/Supports");
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const auto it = id_of.find(face->boundary_id());
+            face->set_boundary_id(it == id_of.end() ? 0 : it->second);
+          }
   }
 } // namespace Suture

@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <suture/boundary_ids.h>
+#include <suture/parameter_checks.h>
 #include <suture/parameters.h>
 
 #include <algorithm>
@@ -138,25 +139,6 @@ namespace Suture
       return first.size();
     }
 
-    template <typename Number>
-    std::string
-    to_string(const Number x)
-    {
-      std::ostringstream s;
-      s << x;
-      return s.str();
-    }
-
-    /** Throws InputError for entry @p entry of @p section. */
-    [[noreturn]] void
-    reject(const std::string &section,
-           const std::string &entry,
-           const std::string &value,
-           const std::string &allowed)
-    {
-      throw InputError("parameter '" + section + "/" + entry + "' = " + value +
-                       " is not allowed: " + allowed);
-    }
   } // namespace
 
   namespace Parameters
@@ -338,7 +320,7 @@ namespace Suture
       {
         prm.declare_entry("Generator",
                           "builtin",
-                          Patterns::Selection("builtin|graded|gmsh"),
+                          Patterns::Selection("builtin|graded|gmsh|file"),
                           "'builtin': structured mapped quadrilateral blocks "
                           "(no external tool); its rows through the bite "
                           "ends cross the whole section. 'graded': "
@@ -348,7 +330,11 @@ namespace Suture
                           "stitch site and bite end and near-square cells "
                           "away from the wound; mirror-symmetric for a "
                           "symmetric V. 'gmsh': mesh the .geo file given by "
-                          "'Gmsh geometry file' with gmsh's API.");
+                          "'Gmsh geometry file' with gmsh's API. 'file': a "
+                          "scene of one's own, read from 'Mesh file' (a gmsh "
+                          ".msh, or a .geo meshed by gmsh's API), whose "
+                          "named groups the Scene section refers to; the "
+                          "Geometry section's V entries then do not apply.");
         prm.declare_entry("Elements along flank",
                           "10",
                           Patterns::Integer(1),
@@ -383,6 +369,16 @@ namespace Suture
                           "parameter file. Its physical curves carry the "
                           "boundary ids, its DefineConstant[] values are "
                           "overridden by the Geometry section.");
+        prm.declare_entry("Mesh file",
+                          "",
+                          Patterns::FileName(),
+                          "Generator = file: the mesh of the scene, a gmsh "
+                          ".msh file or a .geo script (meshed by gmsh's API; "
+                          "a script that runs programs or writes files is "
+                          "refused). Quadrilaterals only (recombined); its "
+                          "physical curves name the boundaries the Scene "
+                          "section refers to. A relative path refers to the "
+                          "folder of this parameter file.");
         prm.declare_entry("Gmsh size at wound",
                           "0.0015",
                           Patterns::Double(0.0, 10.0),
@@ -462,7 +458,9 @@ namespace Suture
         const std::string g  = prm.get("Generator");
         generator            = g == "builtin" ? MeshGenerator::builtin :
                                g == "graded"  ? MeshGenerator::graded :
-                                                MeshGenerator::gmsh;
+                               g == "gmsh"    ? MeshGenerator::gmsh :
+                                                MeshGenerator::file;
+        mesh_file            = prm.get("Mesh file");
         elements_along_flank = prm.get_integer("Elements along flank");
         elements_below_apex  = prm.get_integer("Elements below apex");
         elements_along_half_length =
@@ -485,7 +483,8 @@ namespace Suture
     }
 
     Mesh::SizeEstimate
-    Mesh::estimate_size(const AllParameters &all) const
+    Mesh::estimate_size(const AllParameters &all,
+                        const double         coarse_cells) const
     {
       const unsigned int dim = all.geometry.dimension;
       const double       p   = all.finite_element.polynomial_degree;
@@ -523,6 +522,9 @@ namespace Suture
                   n_ends * point_cells(graded_size_at_bite_ends) +
                   point_cells(graded_size_at_apex);
         }
+      else if (generator == MeshGenerator::file)
+        // known once the file is read
+        cells = coarse_cells;
       else
         {
           // gmsh: the section's area over the square of the size at the
@@ -532,7 +534,7 @@ namespace Suture
             std::max(1.0,
                      all.geometry.length * all.geometry.height / (size * size));
         }
-      if (dim == 3)
+      if (dim == 3 && generator != MeshGenerator::file)
         cells *= elements_along_wound_length;
       if (all.geometry.domain == Domain::left_half)
         cells /= 2;
@@ -554,6 +556,8 @@ namespace Suture
     Mesh::SizeEstimate::describe() const
     {
       std::ostringstream s;
+      if (cells == 0)
+        return "known once the mesh file is read";
       s << std::setprecision(3) << "about " << cells << " cells, " << dofs
         << " DoFs and " << bytes / 1e9 << " GB";
       if (available > 0)
@@ -562,9 +566,9 @@ namespace Suture
     }
 
     void
-    Mesh::validate(const AllParameters &all) const
+    Mesh::check_size(const AllParameters &all, const double coarse_cells) const
     {
-      const SizeEstimate size = estimate_size(all);
+      const SizeEstimate size = estimate_size(all, coarse_cells);
       // the entries that set the size, with their values
       std::string entries =
         generator == MeshGenerator::builtin ?
@@ -579,8 +583,11 @@ namespace Suture
             ", 'Graded size at apex' = " + to_string(graded_size_at_apex) +
             ", 'Graded size far' = " + to_string(graded_size_far) +
             ", 'Graded growth' = " + to_string(graded_growth) :
+        generator == MeshGenerator::gmsh ?
           "'Mesh/Gmsh size at wound' = " + to_string(gmsh_size_at_wound) +
-            ", 'Gmsh size far' = " + to_string(gmsh_size_far);
+            ", 'Gmsh size far' = " + to_string(gmsh_size_far) :
+          "'Mesh/Mesh file' = " + mesh_file + " (" + to_string(coarse_cells) +
+            " cells)";
       entries += ", 'Global refinements' = " + to_string(global_refinements) +
                  ", 'Finite element/Polynomial degree' = " +
                  to_string(all.finite_element.polynomial_degree);
@@ -595,6 +602,13 @@ namespace Suture
                          size.describe() +
                          ": more memory than this machine has available; "
                          "use fewer refinements or elements");
+    }
+
+    void
+    Mesh::validate(const AllParameters &all) const
+    {
+      if (generator != MeshGenerator::file)
+        check_size(all, 0);
       if (generator == MeshGenerator::builtin &&
           elements_along_flank % all.stitches.n_sites != 0)
         reject("Mesh",
@@ -662,6 +676,36 @@ namespace Suture
                    to_string(gmsh_size_far),
                    "must be >= 'Gmsh size at wound' = " +
                      to_string(gmsh_size_at_wound));
+        }
+      if (generator == MeshGenerator::file)
+        {
+          const std::string file = all.resolve_path(mesh_file);
+          const std::string ext  = std::filesystem::path(file).extension();
+          if (mesh_file.empty())
+            reject("Mesh",
+                   "Mesh file",
+                   "''",
+                   "must name the scene's .msh or .geo file (Generator = "
+                   "file)");
+          if (ext != ".msh" && ext != ".geo")
+            reject("Mesh",
+                   "Mesh file",
+                   mesh_file,
+                   "must be a gmsh mesh (.msh) or script (.geo)");
+          if (!std::filesystem::is_regular_file(file) || !std::ifstream(file))
+            reject("Mesh",
+                   "Mesh file",
+                   mesh_file,
+                   "cannot read '" + file +
+                     "' (a relative path refers to "
+                     "the folder of the parameter file)");
+          if (all.geometry.domain == Domain::left_half)
+            reject("Geometry",
+                   "Domain",
+                   "left_half",
+                   "needs the built-in V-wound's mirror symmetry; a scene "
+                   "read from 'Mesh/Mesh file' is modelled whole (Domain = "
+                   "full)");
         }
     }
 
@@ -1215,6 +1259,18 @@ namespace Suture
                           "the same reference height on the other flank. 0 "
                           "ties single node pairs (the seed paper; "
                           "mesh-dependent in 2D). Units: m.");
+        prm.declare_entry("Site fractions",
+                          "",
+                          Patterns::List(Patterns::Double(0.0, 1.0), 0),
+                          "Where the sites lie along the wound faces, as "
+                          "fractions of each face's arc length from the end "
+                          "where the two faces meet (the apex of a V), "
+                          "increasing, one per site (their count is then "
+                          "'Number of sites'); a left-face point is tied to "
+                          "the point at the same fraction of the right face. "
+                          "Empty: k / n, k = 1..n (for the V: the heights "
+                          "y_k above). Generator = file only; the V's sites "
+                          "are fixed by the Geometry section.");
         prm.declare_entry("Suture spacing along z",
                           "0",
                           Patterns::Double(0.0, 10.0),
@@ -1253,6 +1309,10 @@ namespace Suture
         closure_fraction      = prm.get_double("Closure fraction");
         bite_width            = prm.get_double("Bite width");
         suture_spacing        = prm.get_double("Suture spacing along z");
+        site_fractions.clear();
+        for (const auto &item :
+             Utilities::split_string_list(prm.get("Site fractions")))
+          site_fractions.push_back(Utilities::string_to_double(item));
       }
       prm.leave_subsection();
     }
@@ -1308,23 +1368,61 @@ namespace Suture
               seen[k] = true;
             }
         }
-      {
-        // the shorter flank's site spacing, measured along the flank
-        const double w       = std::min(wl, wr);
-        const double spacing = std::hypot(g.notch_depth, w) / s.n_sites;
-        if (!(s.bite_width >= 0 && s.bite_width < spacing))
-          reject("Stitches",
-                 "Bite width",
-                 to_string(s.bite_width),
-                 "must lie in [0, flank length / Number of sites = " +
-                   to_string(spacing) +
-                   " m) so that neighbouring bites do not overlap");
-      }
+      if (!s.site_fractions.empty())
+        {
+          std::ostringstream given;
+          for (const double f : s.site_fractions)
+            given << (given.str().empty() ? "" : ", ") << f;
+          if (all.mesh.generator != MeshGenerator::file)
+            reject("Stitches",
+                   "Site fractions",
+                   given.str(),
+                   "applies to a scene read from a file ('Mesh/Generator = "
+                   "file'); the V's sites are fixed by its geometry (leave "
+                   "it empty)");
+          if (s.site_fractions.size() != s.n_sites)
+            reject("Stitches",
+                   "Site fractions",
+                   given.str(),
+                   "must give one fraction per site: 'Number of sites' = " +
+                     to_string(s.n_sites));
+          for (std::size_t k = 0; k < s.site_fractions.size(); ++k)
+            if (!(s.site_fractions[k] > 0) ||
+                (k > 0 && !(s.site_fractions[k] > s.site_fractions[k - 1])))
+              reject("Stitches",
+                     "Site fractions",
+                     given.str(),
+                     "must increase strictly within (0, 1]");
+        }
+      if (all.mesh.generator != MeshGenerator::file)
+        {
+          // the shorter flank's site spacing, measured along the flank
+          const double w       = std::min(wl, wr);
+          const double spacing = std::hypot(g.notch_depth, w) / s.n_sites;
+          if (!(s.bite_width >= 0 && s.bite_width < spacing))
+            reject("Stitches",
+                   "Bite width",
+                   to_string(s.bite_width),
+                   "must lie in [0, flank length / Number of sites = " +
+                     to_string(spacing) +
+                     " m) so that neighbouring bites do not overlap");
+        }
       if (!(s.closure_fraction > 0))
         reject("Stitches",
                "Closure fraction",
                to_string(s.closure_fraction),
                "must lie in (0, 1]");
+    }
+
+    std::vector<double>
+    Stitches::fractions() const
+    {
+      if (!site_fractions.empty())
+        return site_fractions;
+      std::vector<double> f;
+      for (unsigned int k = 1; k <= n_sites; ++k)
+        f.push_back(double(k) / n_sites);
+      return f;
     }
 
     std::vector<double>
@@ -1779,7 +1877,9 @@ namespace Suture
                           "0.025, 0.04",
                           Patterns::List(Patterns::Double(), 0, 20),
                           "x of the points on the top surface whose "
-                          "displacement is a quantity of interest [m].");
+                          "displacement is a quantity of interest [m]. The "
+                          "built-in V's top surface y = H: not sampled on a "
+                          "scene read from 'Mesh/Mesh file'.");
         prm.declare_entry("Stress exclusion radius",
                           "0.002",
                           Patterns::Double(0.0, 10.0),
@@ -1876,8 +1976,9 @@ namespace Suture
                      to_string(rs.richardson_levels) + " levels");
         }
       // both kinds of study sample the surface points
-      if (!rs.discretisations.empty() ||
-          !all.model_reductions.reductions.empty())
+      if ((!rs.discretisations.empty() ||
+           !all.model_reductions.reductions.empty()) &&
+          all.mesh.generator != MeshGenerator::file)
         for (const double x : rs.surface_points)
           if (!(x >= 0 && x <= g.length) ||
               (x > g.wound_centre - wl && x < g.wound_centre + wr))
@@ -2183,6 +2284,7 @@ namespace Suture
       Material::declare_parameters(prm);
       Stitches::declare_parameters(prm);
       BoundaryConditions::declare_parameters(prm);
+      Scene::declare_parameters(prm);
       Solver::declare_parameters(prm);
       LinearSolver::declare_parameters(prm);
       Output::declare_parameters(prm);
@@ -2204,6 +2306,7 @@ namespace Suture
       material.parse_parameters(prm);
       stitches.parse_parameters(prm);
       boundary_conditions.parse_parameters(prm);
+      scene.parse_parameters(prm);
       solver.parse_parameters(prm);
       linear_solver.parse_parameters(prm);
       output.parse_parameters(prm);
@@ -2241,6 +2344,7 @@ namespace Suture
       mesh.validate(*this);
       material.validate(*this);
       stitches.validate(*this);
+      scene.validate(*this);
       output.validate(*this);
       verification.validate(*this);
       adaptivity.validate(*this);

@@ -20,7 +20,7 @@ namespace Suture
                             const DoFHandler<dim>        &dof_handler,
                             const VectorType             &u,
                             const Parameters::Adaptivity &a,
-                            const VWound                 &geometry,
+                            const WoundFaces             &faces,
                             const LoadSequence           &load,
                             const double                  t,
                             Triangulation<dim>           &triangulation,
@@ -43,17 +43,17 @@ namespace Suture
     if (a.indicator == Parameters::RefinementIndicator::stitch_weighted)
       {
         std::vector<Point<dim>> tied;
-        for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+        for (unsigned int k = 1; k <= faces.n_sites(); ++k)
           if (load.progress(k, t) > 0)
             for (const Flank flank : {Flank::left, Flank::right})
               {
-                const Point<2> p = geometry.stitch_site(flank, k);
+                const Point<2> p = faces.site(flank, k);
                 Point<dim>     q;
                 q[0] = p[0];
                 q[1] = p[1];
                 tied.push_back(q);
               }
-        const double spacing = geometry.depth / geometry.n_sites;
+        const double spacing = faces.site_spacing();
         if (!tied.empty())
           for (const auto &cell : triangulation.active_cell_iterators())
             if (cell->is_locally_owned())
@@ -119,7 +119,7 @@ namespace Suture
                                           const DoFHandler<dim> &,        \
                                           const VectorType &,             \
                                           const Parameters::Adaptivity &, \
-                                          const VWound &,                 \
+                                          const WoundFaces &,             \
                                           const LoadSequence &,           \
                                           const double,                   \
                                           Triangulation<dim> &,           \

@@ -97,10 +97,16 @@ namespace Suture
     for (const unsigned int k : runs.front().history.sites)
       out << ' ' << k;
     out << std::endl;
-    double       worst_tension = 0, worst_gap = 0, tension_scale = 0;
-    const auto  &reference = runs.front();
+    double      worst_tension = 0, worst_gap = 0, tension_scale = 0;
+    const auto &reference = runs.front();
+    // the scale of the gaps: the V's opening, or a scene's widest initial
+    // gap
     const VWound wound(parameters.geometry, parameters.stitches.n_sites);
-    const double gap_scale = wound.left_half_width + wound.right_half_width;
+    double       gap_scale = wound.left_half_width + wound.right_half_width;
+    if (parameters.mesh.generator == Parameters::MeshGenerator::file &&
+        !reference.history.gap.empty())
+      gap_scale = *std::max_element(reference.history.gap.front().begin(),
+                                    reference.history.gap.front().end());
     for (const OrderRun &run : runs)
       {
         out << "order " << run.label << ":";

@@ -110,7 +110,7 @@ namespace Suture
               TimerOutput::summary,
             TimerOutput::wall_times)
     , geometry(parameters.geometry, parameters.stitches.n_sites)
-    , stitches(parameters, geometry)
+    , stitches(parameters)
     , material(create_material<dim>(parameters.material))
     , triangulation(comm)
     , fe(FE_Q<dim>(parameters.finite_element.polynomial_degree), dim)
@@ -127,7 +127,9 @@ namespace Suture
     // the coarse mesh on every rank (its stitch sites checked on it: the
     // refinements keep them vertices), refined by p4est on each
     Triangulation<dim> coarse;
-    make_coarse_mesh(parameters, coarse);
+    make_coarse_mesh(parameters, coarse, &boundary_names);
+    if (!v_scene())
+      parameters.mesh.check_size(parameters, coarse.n_active_cells());
     stitches.locate(coarse);
     fingerprint_mesh(coarse);
     triangulation.copy_triangulation(coarse);
@@ -175,8 +177,8 @@ namespace Suture
       if (const double m =
             Utilities::MPI::sum(measure.count(id) ? measure.at(id) : 0.0, comm);
           m > 0)
-        vout << "  boundary " << id << " (" << BoundaryIds::name(id)
-             << "): " << m << (dim == 2 ? " m" : " m^2") << std::endl;
+        vout << "  boundary " << id << " (" << boundary_name(id) << "): " << m
+             << (dim == 2 ? " m" : " m^2") << std::endl;
   }
 
   template <int dim, class LA>
@@ -259,6 +261,24 @@ namespace Suture
                                                constraints,
                                                mask);
     };
+    if (!v_scene())
+      {
+        // the named boundaries of the Scene section
+        for (const auto &s : parameters.scene.supports)
+          {
+            ComponentMask mask(dim, false);
+            for (unsigned int d = 0; d < dim; ++d)
+              mask.set(d, s.component[d]);
+            VectorTools::interpolate_boundary_values(
+              mapping,
+              dofs,
+              boundary_names.at(s.group),
+              Functions::ZeroFunction<dim>(dim),
+              constraints,
+              mask);
+          }
+        return;
+      }
     const auto &bc = parameters.boundary_conditions;
     support(BoundaryIds::bottom, bc.bottom, 1);
     support(BoundaryIds::left_side, bc.sides, 0);
@@ -391,7 +411,7 @@ namespace Suture
       pcout << "Linear solver: " << linear_solver.name() << std::endl;
     const double b = parameters.stitches.bite_width;
     pcout << "Stitches: " << stitches.load().sequence().size() << " of "
-          << geometry.n_sites << " sites, ";
+          << stitches.faces().n_sites() << " sites, ";
     if (b > 0)
       pcout << "bite " << b * 1e3 << " mm";
     else
@@ -664,7 +684,7 @@ namespace Suture
                                 dof_handler,
                                 ghosted_solution(),
                                 parameters.adaptivity,
-                                geometry,
+                                stitches.faces(),
                                 stitches.load(),
                                 t,
                                 triangulation,
@@ -831,10 +851,40 @@ namespace Suture
   Point<dim>
   Solid<dim, LA>::left_flank_corner() const
   {
-    Point<dim> corner;
-    corner[0] = geometry.centre - geometry.left_half_width;
-    corner[1] = geometry.height;
+    const Point<2> end = stitches.faces().end(Flank::left);
+    Point<dim>     corner;
+    corner[0] = end[0];
+    corner[1] = end[1];
     return corner;
+  }
+
+  template <int dim, class LA>
+  bool
+  Solid<dim, LA>::v_scene() const
+  {
+    return parameters.mesh.generator != Parameters::MeshGenerator::file;
+  }
+
+  template <int dim, class LA>
+  std::string
+  Solid<dim, LA>::boundary_name(const types::boundary_id id) const
+  {
+    for (const auto &[name, i] : boundary_names)
+      if (i == id)
+        return name;
+    return id == 0 ? "unnamed" : "id " + std::to_string(id);
+  }
+
+  template <int dim, class LA>
+  std::string
+  Solid<dim, LA>::mesh_input_file() const
+  {
+    const auto &m = parameters.mesh;
+    return m.generator == Parameters::MeshGenerator::gmsh ?
+             parameters.resolve_path(m.gmsh_file) :
+           m.generator == Parameters::MeshGenerator::file ?
+             parameters.resolve_path(m.mesh_file) :
+             std::string();
   }
 
   template <int dim, class LA>
@@ -857,12 +907,19 @@ namespace Suture
   Solid<dim, LA>::run()
   {
     wall_clock.start();
-    pcout << "Suture: " << dim << "D V-wound, L = " << geometry.length
-          << " m, H = " << geometry.height << " m, d = " << geometry.depth
-          << " m, opening " << geometry.left_half_width << " + "
-          << geometry.right_half_width << " m"
-          << (half_domain ? "; left half x <= x_c modelled, mirrored" : "")
-          << std::endl;
+    if (v_scene())
+      pcout << "Suture: " << dim << "D V-wound, L = " << geometry.length
+            << " m, H = " << geometry.height << " m, d = " << geometry.depth
+            << " m, opening " << geometry.left_half_width << " + "
+            << geometry.right_half_width << " m"
+            << (half_domain ? "; left half x <= x_c modelled, mirrored" : "")
+            << std::endl;
+    else
+      pcout
+        << "Suture: " << dim << "D scene of "
+        << std::filesystem::path(parameters.mesh.mesh_file).filename().string()
+        << ", wound faces '" << parameters.scene.left_face << "' and '"
+        << parameters.scene.right_face << "'" << std::endl;
 
     run_directory = parameters.output.run_directory();
     series        = std::make_unique<OutputSeries>(run_directory, "solution");

@@ -71,11 +71,49 @@ namespace Suture
   } // namespace
 
   template <int dim, class LA>
+  std::vector<Point<dim>>
+  Solid<dim, LA>::stitch_ends(const std::vector<StitchForce<dim>> &forces,
+                              const Vector<double>                &all) const
+  {
+    std::vector<Point<dim>> ends;
+    for (const StitchForce<dim> &f : forces)
+      {
+        const StitchSite &site = stitches.sites()[f.site - 1];
+        for (const Point<2> &X2 : {site.left_position, site.right_position})
+          {
+            Point<dim> X;
+            X[0] = X2[0];
+            X[1] = X2[1];
+            // a half domain has no right flank: its end is the mirror image
+            const bool mirrored = half_domain && X2 != site.left_position;
+            Point<dim> at       = X;
+            if (mirrored)
+              at[0] = 2 * geometry.centre - X[0];
+            Tensor<1, dim> u;
+            // (the same branch on every rank: the nodes are every rank's)
+            if (nodes->has_node(at))
+              u = nodes->nodal_displacement(all, at);
+            else
+              {
+                const Vector<double> v =
+                  point_displacement(mapping, dof_handler, all, at);
+                for (unsigned int d = 0; d < dim; ++d)
+                  u[d] = v[d];
+              }
+            if (mirrored)
+              u[0] = -u[0];
+            ends.push_back(X + u);
+          }
+      }
+    return ends;
+  }
+
+  template <int dim, class LA>
   void
   Solid<dim, LA>::write_stitch_forces(
     const unsigned int                   increment,
     const std::vector<StitchForce<dim>> &forces,
-    const Vector<double>                &all) const
+    const std::vector<Point<dim>>       &ends) const
   {
     const std::string file =
       (std::filesystem::path(run_directory) /
@@ -100,29 +138,13 @@ namespace Suture
     out << ",m\n" << std::setprecision(10);
     // one row per tied site: its two ends deformed (the z = 0 face in 3D),
     // its tension and its force on the left flank
-    for (const StitchForce<dim> &f : forces)
+    for (std::size_t j = 0; j < forces.size(); ++j)
       {
-        const StitchSite &site = stitches.sites()[f.site - 1];
+        const StitchForce<dim> &f = forces[j];
         out << f.site;
-        for (const Point<2> &X2 : {site.left_position, site.right_position})
-          {
-            Point<dim> X;
-            X[0] = X2[0];
-            X[1] = X2[1];
-            Tensor<1, dim> u;
-            // a half domain has no right flank: its end is the mirror image
-            if (!half_domain || X2 == site.left_position)
-              u = nodes->nodal_displacement(all, X);
-            else
-              {
-                Point<dim> mirror = X;
-                mirror[0]         = 2 * geometry.centre - X[0];
-                u                 = nodes->nodal_displacement(all, mirror);
-                u[0]              = -u[0];
-              }
-            for (unsigned int d = 0; d < dim; ++d)
-              out << "," << X[d] + u[d];
-          }
+        for (const Point<dim> &x : {ends[2 * j], ends[2 * j + 1]})
+          for (unsigned int d = 0; d < dim; ++d)
+            out << "," << x[d];
         out << "," << f.tension;
         for (unsigned int d = 0; d < dim; ++d)
           out << "," << f.on_left[d];
@@ -157,8 +179,9 @@ namespace Suture
                       t_now,
                       parameters.finite_element.polynomial_degree,
                       &force);
+        const std::vector<Point<dim>> ends = stitch_ends(forces, all);
         if (writing_rank())
-          write_stitch_forces(increment, forces, all);
+          write_stitch_forces(increment, forces, ends);
       }
     double max_gap = 0, tie_balance = 0;
     for (const auto &s : forces)
@@ -217,9 +240,11 @@ namespace Suture
     table->add("support_balance", scale > 0 ? net.norm() / scale : 0.0, 4);
     table->add("tie_balance", tie_balance, 4);
     // imposed exactly on the half domain
-    table->add("symmetry_defect",
-               half_domain ? 0.0 : nodes->symmetry_defect(all, geometry.centre),
-               3);
+    if (v_scene())
+      table->add("symmetry_defect",
+                 half_domain ? 0.0 :
+                               nodes->symmetry_defect(all, geometry.centre),
+                 3);
     table->add("corner_ux", u_corner[0], 8, "m");
     table->add("corner_uy", u_corner[1], 8, "m");
     if (contact != nullptr)
@@ -242,7 +267,7 @@ namespace Suture
     for (const auto &s : forces)
       table->add("tension_" + std::to_string(s.site), s.tension, 8, force_unit);
     std::vector<unsigned int> all_sites;
-    for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+    for (unsigned int k = 1; k <= stitches.faces().n_sites(); ++k)
       all_sites.push_back(k);
     const auto gaps = stitch_forces<dim>(stitches.ties(), all_sites, force, u);
     for (const auto &s : gaps)
@@ -400,12 +425,17 @@ namespace Suture
           << (dim == 2 ? " J/m" : " J")
           << (half_domain ? " (of the whole section: twice the half's)" : "")
           << std::endl
-          << "  top corner of the left flank moved by (" << corner[0] << ", "
-          << corner[1] << ") m" << std::endl
+          << "  "
+          << (v_scene() ?
+                std::string("top corner of the left flank") :
+                "far end of the left face '" + parameters.scene.left_face + "'")
+          << " moved by (" << corner[0] << ", " << corner[1] << ") m"
+          << std::endl
           << "  min det F " << last_step.state.min_det_F
           << ", principal stretches " << last_step.state.min_stretch << " .. "
           << last_step.state.max_stretch << std::endl;
-    const double defect = nodes->symmetry_defect(all, geometry.centre);
+    const double defect =
+      v_scene() ? nodes->symmetry_defect(all, geometry.centre) : -1;
     if (half_domain)
       pcout << "  mirror symmetry about x = " << geometry.centre
             << ": imposed (left half modelled)" << std::endl;
@@ -440,7 +470,7 @@ namespace Suture
   void
   Solid<dim, LA>::print_model_warnings(const std::vector<unsigned int> &pushing)
   {
-    if (max_overlap > 1e-6 * geometry.length && !contact_active)
+    if (max_overlap > 1e3 * stitches.faces().tolerance() && !contact_active)
       wout << "Warning: the deformed flanks cross each other by up to "
            << std::setprecision(3) << max_overlap * 1e3
            << " mm: tissue passes through tissue. 'Contact/Mode = on' (or "
@@ -643,7 +673,7 @@ namespace Suture
         s.estimated_errors.emplace_back("tension_sum", sum);
       }
     s.quantities.emplace_back("energy", section_energy());
-    for (const double x : sample_surface_x)
+    for (const double x : v_scene() ? sample_surface_x : std::vector<double>())
       {
         // a point right of the centre line is the mirror image of one in
         // the half domain
@@ -663,8 +693,8 @@ namespace Suture
       }
     std::vector<Point<dim>> singular;
     Point<dim>              apex;
-    apex[0] = geometry.centre;
-    apex[1] = geometry.height - geometry.depth;
+    apex[0] = stitches.faces().start(Flank::left)[0];
+    apex[1] = stitches.faces().start(Flank::left)[1];
     singular.push_back(apex);
     for (const StitchSite &site : stitches.sites())
       if (stitches.load().progress(site.k, t) > 0)

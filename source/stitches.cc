@@ -19,18 +19,22 @@ namespace Suture
   template <int dim>
   std::vector<StitchSite>
   locate_stitch_sites(const Triangulation<dim> &tria,
-                      const VWound             &g,
-                      const bool                half_domain)
+                      const WoundFaces         &g,
+                      const bool                half_domain,
+                      const bool                vertices_needed)
   {
-    const double                        tol = 1e-9 * g.length;
-    std::vector<StitchSite>             sites(g.n_sites);
-    std::vector<std::set<unsigned int>> left(g.n_sites), right(g.n_sites);
-    for (unsigned int k = 1; k <= g.n_sites; ++k)
+    const double                        tol = g.tolerance();
+    const unsigned int                  n   = g.n_sites();
+    std::vector<StitchSite>             sites(n);
+    std::vector<std::set<unsigned int>> left(n), right(n);
+    for (unsigned int k = 1; k <= n; ++k)
       {
         sites[k - 1].k              = k;
-        sites[k - 1].left_position  = g.stitch_site(Flank::left, k);
-        sites[k - 1].right_position = g.stitch_site(Flank::right, k);
+        sites[k - 1].left_position  = g.site(Flank::left, k);
+        sites[k - 1].right_position = g.site(Flank::right, k);
       }
+    if (!vertices_needed)
+      return sites;
 
     const auto in_plane = [](const Point<dim> &p) {
       return Point<2>(p[0], p[1]);
@@ -45,7 +49,7 @@ namespace Suture
             for (const unsigned int v : face->vertex_indices())
               {
                 const Point<2> p = in_plane(face->vertex(v));
-                for (unsigned int k = 0; k < g.n_sites; ++k)
+                for (unsigned int k = 0; k < n; ++k)
                   {
                     const Point<2> &s = is_left ? sites[k].left_position :
                                                   sites[k].right_position;
@@ -64,15 +68,22 @@ namespace Suture
         });
       return out;
     };
-    for (unsigned int k = 0; k < g.n_sites; ++k)
+    for (unsigned int k = 0; k < n; ++k)
       {
         if (left[k].empty() || (!half_domain && right[k].empty()))
-          throw InputError(
-            "stitch site " + std::to_string(k + 1) +
-            " is not a vertex of both flanks of the mesh: the flanks "
-            "('Geometry/Opening width', 'Notch depth') are too small or "
-            "too close for the mesh to resolve them, or a gmsh file puts no "
-            "point at every site");
+          {
+            const Point<2> &x = left[k].empty() ? sites[k].left_position :
+                                                  sites[k].right_position;
+            throw InputError(
+              "stitch site " + std::to_string(k + 1) + " at (" +
+              Utilities::to_string(x[0]) + ", " + Utilities::to_string(x[1]) +
+              ") is not a vertex of both wound faces of the mesh: a tie of "
+              "single nodes ('Stitches/Bite width' = 0) needs a mesh point "
+              "at every site; the flanks ('Geometry/Opening width', 'Notch "
+              "depth') are too small or too close for the mesh to resolve "
+              "them, or a gmsh file puts no point there (or give the "
+              "stitches a bite)");
+          }
         if (!half_domain && left[k].size() != right[k].size())
           throw InputError("stitch site " + std::to_string(k + 1) +
                            " has different vertex counts on the two flanks "
@@ -279,13 +290,13 @@ namespace Suture
   std::vector<TieLine>
   make_tie_lines(const Mapping<dim>              &mapping,
                  const DoFHandler<dim>           &dof_handler,
-                 const VWound                    &g,
+                 const WoundFaces                &g,
                  const std::vector<unsigned int> &tied_sites,
                  const double                     bite_width,
                  const bool                       half_domain,
                  const std::vector<double>       &suture_z)
   {
-    const double tol = 1e-9 * g.length;
+    const double tol = g.tolerance();
     std::vector<typename DoFHandler<dim>::active_cell_iterator> right_cells;
     const FlankDofs<dim>                                        left =
       left_flank_dofs(mapping, dof_handler, right_cells);
@@ -312,20 +323,26 @@ namespace Suture
       }
 
     std::vector<TieLine> lines;
-    // reach in y of half the bite, measured along the flank
-    const double reach = g.half_bite_height(bite_width) + tol;
+    // the nodes within half the bite of the site, along the left face
+    const double                              reach = 0.5 * bite_width + tol;
+    std::map<types::global_dof_index, double> arc; // of each left node
+    for (const auto &[dof, cp] : left)
+      arc[dof] =
+        g.arc_length(Flank::left, Point<2>(cp.second[0], cp.second[1]));
     for (const unsigned int k : tied_sites)
       {
-        const double y_k = g.stitch_site(Flank::left, k)[1];
+        const double s_k = g.site_arc_length(Flank::left, k);
         unsigned int n   = 0;
         for (const auto &[dof, cp] : left)
           {
             const auto &[c, X] = cp;
-            if (std::abs(X[1] - y_k) > reach || (half_domain && c != 0) ||
+            if (std::abs(arc[dof] - s_k) > reach || (half_domain && c != 0) ||
                 !in_a_suture(X))
               continue;
-            Point<dim> partner = X;
-            partner[0]         = g.flank_x(Flank::right, X[1]);
+            Point<dim>     partner = X;
+            const Point<2> P       = g.partner(Point<2>(X[0], X[1]));
+            partner[0]             = P[0];
+            partner[1]             = P[1];
 
             TieLine line;
             line.site          = k;
@@ -338,9 +355,13 @@ namespace Suture
             lines.push_back(line);
             ++n;
           }
-        AssertThrow(n > 0,
-                    ExcMessage("stitch " + std::to_string(k) +
-                               ": no left-flank node within the bite"));
+        if (n == 0)
+          throw InputError(
+            "stitch " + std::to_string(k) +
+            ": no node of the left wound face lies within half the bite "
+            "('Stitches/Bite width' = " +
+            Utilities::to_string(bite_width) +
+            " m) of its site; widen the bite or refine the mesh there");
       }
     gather_partners(dof_handler.get_communicator(), lines);
     return lines;
@@ -406,13 +427,19 @@ namespace Suture
   }
 
   template std::vector<StitchSite>
-  locate_stitch_sites(const Triangulation<2> &, const VWound &, const bool);
+  locate_stitch_sites(const Triangulation<2> &,
+                      const WoundFaces &,
+                      const bool,
+                      const bool);
   template std::vector<StitchSite>
-  locate_stitch_sites(const Triangulation<3> &, const VWound &, const bool);
+  locate_stitch_sites(const Triangulation<3> &,
+                      const WoundFaces &,
+                      const bool,
+                      const bool);
   template std::vector<TieLine>
   make_tie_lines(const Mapping<2> &,
                  const DoFHandler<2> &,
-                 const VWound &,
+                 const WoundFaces &,
                  const std::vector<unsigned int> &,
                  const double,
                  const bool,
@@ -420,7 +447,7 @@ namespace Suture
   template std::vector<TieLine>
   make_tie_lines(const Mapping<3> &,
                  const DoFHandler<3> &,
-                 const VWound &,
+                 const WoundFaces &,
                  const std::vector<unsigned int> &,
                  const double,
                  const bool,

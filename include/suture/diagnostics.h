@@ -91,6 +91,13 @@ namespace Suture
     symmetry_defect(const dealii::Vector<double> &u,
                     const double                  x_mirror) const;
 
+    /** Whether a node of the mesh sits at @p p. */
+    bool
+    has_node(const dealii::Point<dim> &p) const
+    {
+      return find(p) != nullptr;
+    }
+
     /** The displacement at a node at @p p (throws if there is none). */
     dealii::Tensor<1, dim>
     nodal_displacement(const dealii::Vector<double> &u,

@@ -7,8 +7,10 @@
 
 #include <suture/boundary_ids.h>
 #include <suture/parameters.h>
+#include <suture/wound.h>
 
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -19,13 +21,6 @@
  */
 namespace Suture
 {
-  /** The two faces of the wound. */
-  enum class Flank
-  {
-    left,
-    right
-  };
-
   /**
    * Reference geometry of the tissue section: the rectangle [0, L] x [0, H]
    * minus the triangle with apex (x_c, H - d) and top corners
@@ -66,6 +61,11 @@ namespace Suture
     /** Reference position of stitch site k = 1..n on a flank. */
     dealii::Point<2>
     stitch_site(const Flank flank, const unsigned int k) const;
+
+    /** The two flanks from the apex as wound faces, the sites at k / n
+     * (the ties' partner at the same height). */
+    WoundFaces
+    faces() const;
 
     /** L H - (w_l + w_r) d / 2 [m^2] */
     double
@@ -152,6 +152,26 @@ namespace Suture
                  const std::string           &geo_file,
                  dealii::Triangulation<2, 2> &triangulation);
 
+  /** The boundary ids of a run's mesh by the names the parameters use
+   * (for the V-wound BoundaryIds::name(); for a mesh file its physical
+   * curves). */
+  using BoundaryNames = std::map<std::string, dealii::types::boundary_id>;
+
+  /**
+   * The coarse mesh of a scene of one's own ('Mesh/Generator = file'): the
+   * gmsh .msh of 'Mesh/Mesh file', or its .geo meshed by gmsh's API (a
+   * script that reaches outside the mesh is refused first).  Its physical
+   * curves become boundary ids: the two wound faces of the Scene section
+   * BoundaryIds::left_flank and right_flank, the others ids from
+   * BoundaryIds::n_ids up, listed in @p names; a face in no physical curve
+   * keeps id 0 (traction free).  Throws InputError for a mesh that is not
+   * all quadrilaterals, or that lacks a group the parameters name.
+   */
+  void
+  make_file_mesh(const Parameters::AllParameters &parameters,
+                 dealii::Triangulation<2, 2>     &triangulation,
+                 BoundaryNames                   &names);
+
   /**
    * Why the scene of @p parameters is not mirror-symmetric about x = x_c,
    * empty when it is: the wound must be centred (x_c = L / 2) with equal
@@ -183,7 +203,8 @@ namespace Suture
   template <int dim>
   void
   make_coarse_mesh(const Parameters::AllParameters &parameters,
-                   dealii::Triangulation<dim>      &triangulation);
+                   dealii::Triangulation<dim>      &triangulation,
+                   BoundaryNames                   *names = nullptr);
 
   /** Mesh quality summary. */
   struct MeshStatistics

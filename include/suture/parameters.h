@@ -90,7 +90,9 @@ namespace Suture
     {
       builtin,
       graded,
-      gmsh
+      gmsh,
+      /** a mesh of one's own scene: a gmsh .msh or .geo with named groups */
+      file
     };
 
     /** Mesh of the V-wound: structured mapped blocks, a graded unstructured
@@ -103,8 +105,10 @@ namespace Suture
       unsigned int  elements_along_half_length;
       double        grading;
       std::string   gmsh_file;
-      double        gmsh_size_at_wound;
-      double        gmsh_size_far;
+      /** Generator = file: the .msh or .geo */
+      std::string mesh_file;
+      double      gmsh_size_at_wound;
+      double      gmsh_size_far;
       /** graded: edge lengths [m] and their growth with distance */
       double       graded_size_at_flank;
       double       graded_size_at_bite_ends;
@@ -128,8 +132,16 @@ namespace Suture
         std::string
         describe() const;
       };
+      /** @p coarse_cells: the cells of a mesh file (Generator = file), 0
+       * before it is read. */
       SizeEstimate
-      estimate_size(const AllParameters &all) const;
+      estimate_size(const AllParameters &all,
+                    const double         coarse_cells = 0) const;
+      /** Throws InputError when the mesh would exceed 'Max DoFs' or the
+       * memory available (for Generator = file once its @p coarse_cells
+       * are known). */
+      void
+      check_size(const AllParameters &all, const double coarse_cells) const;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -256,6 +268,14 @@ namespace Suture
       /** 3D: distance between interrupted sutures along z (0: one
        * continuous tie along the whole wound length) */
       double suture_spacing;
+      /** arc-length fractions of the sites along the wound faces (empty:
+       * k / n) */
+      std::vector<double> site_fractions;
+
+      /** The sites' arc-length fractions: the given ones, or k / n for
+       * k = 1..n. */
+      std::vector<double>
+      fractions() const;
 
       /**
        * 3D: the z of the interrupted sutures, n = floor(W / spacing) of
@@ -362,6 +382,39 @@ namespace Suture
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /**
+     * A scene read from a mesh file ('Mesh/Generator = file'): which of its
+     * named groups (gmsh physical groups) are the wound's faces, which are
+     * held and how, and where the stitches enter.
+     */
+    struct Scene
+    {
+      /** the physical curves of the wound's two faces */
+      std::string left_face, right_face;
+      /** a support: the named boundary and the components held at 0 */
+      struct Support
+      {
+        std::string group;
+        bool        component[3] = {false, false, false};
+        /** 'fixed': every component of the dimension */
+        bool fixed = false;
+      };
+      std::vector<Support> supports;
+      /** the stitches' entry points on the left face (x, y) [m]; empty:
+       * at 'Stitches/Site fractions' */
+      std::vector<std::pair<double, double>> stitch_points;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+      /** Check this section's entries, and those of other sections they
+       * depend on; throws InputError naming the entry, the value and what
+       * is allowed. */
+      void
+      validate(const AllParameters &all) const;
     };
 
     /** Equilibrium iterations per increment. */
@@ -703,6 +756,7 @@ namespace Suture
       Material           material;
       Stitches           stitches;
       BoundaryConditions boundary_conditions;
+      Scene              scene;
       Solver             solver;
       LinearSolver       linear_solver;
       Output             output;

@@ -7,9 +7,9 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
-#include <suture/geometry.h>
 #include <suture/parameters.h>
 #include <suture/stitches.h>
+#include <suture/wound.h>
 
 #include <vector>
 
@@ -39,7 +39,7 @@ namespace Suture
                             const dealii::DoFHandler<dim> &dof_handler,
                             const VectorType              &u,
                             const Parameters::Adaptivity  &adaptivity,
-                            const VWound                  &geometry,
+                            const WoundFaces              &faces,
                             const LoadSequence            &load,
                             const double                   t,
                             dealii::Triangulation<dim>    &triangulation,

@@ -293,9 +293,20 @@ namespace Suture
     /** The strain energy of the whole section (twice the half domain's). */
     double
     section_energy() const;
-    /** Reference position of the top corner of the left flank. */
+    /** Reference position of the far end of the left wound face (the top
+     * corner of the V's left flank). */
     dealii::Point<dim>
     left_flank_corner() const;
+    /** The built-in V-wound (any route but 'Mesh/Generator = file'): its
+     * mirror symmetry and top-surface points apply. */
+    bool
+    v_scene() const;
+    /** The name of a boundary id of the mesh. */
+    std::string
+    boundary_name(const dealii::types::boundary_id id) const;
+    /** The gmsh file the coarse mesh is made of (empty: none). */
+    std::string
+    mesh_input_file() const;
     /** The sites the sequence ties, ascending. */
     std::vector<unsigned int>
     tied_sites() const;
@@ -303,12 +314,20 @@ namespace Suture
     record_sample(const double t, const unsigned int cycle);
     void
     output_results(const unsigned int increment);
+    /** The deformed positions of the two ends (left, right; the z = 0
+     * face in 3D) of each stitch of @p forces: at a node its nodal
+     * displacement, elsewhere (a bite's site between nodes) the field's
+     * value there (collective). */
+    std::vector<dealii::Point<dim>>
+    stitch_ends(const std::vector<StitchForce<dim>> &forces,
+                const dealii::Vector<double>        &all) const;
     /** <run folder>/stitch_forces-NNNN.csv: each tied stitch's deformed
-     * ends, tension, force and gap, with a units row (rank 0). */
+     * ends (@p ends, from stitch_ends()), tension, force and gap, with a
+     * units row (rank 0). */
     void
-    write_stitch_forces(const unsigned int                   increment,
-                        const std::vector<StitchForce<dim>> &forces,
-                        const dealii::Vector<double>        &all) const;
+    write_stitch_forces(const unsigned int                     increment,
+                        const std::vector<StitchForce<dim>>   &forces,
+                        const std::vector<dealii::Point<dim>> &ends) const;
     /** <run folder>/checkpoint */
     std::string
     checkpoint_file() const;
@@ -363,7 +382,10 @@ namespace Suture
     dealii::TimerOutput        timer;
     dealii::Timer              wall_clock;
 
+    /** the V-wound's geometry (v_scene() only) */
     const VWound geometry;
+    /** the boundary ids of the mesh by name */
+    BoundaryNames boundary_names;
     /** the sites, the load sequence, the tie lines and their insertion
      * states */
     StitchSet<dim, VectorType>     stitches;

@@ -6,10 +6,10 @@
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 
-#include <suture/geometry.h>
 #include <suture/parameters.h>
 #include <suture/refinement.h>
 #include <suture/stitches.h>
+#include <suture/wound.h>
 
 #include <map>
 #include <vector>
@@ -31,9 +31,8 @@ namespace Suture
   class StitchSet
   {
   public:
-    StitchSet(const Parameters::AllParameters &parameters,
-              const VWound                    &geometry)
-      : geometry(geometry)
+    explicit StitchSet(const Parameters::AllParameters &parameters)
+      : parameters(parameters)
       , sequence(parameters.stitches)
       , closure_fraction(parameters.stitches.closure_fraction)
       , bite_width(parameters.stitches.bite_width)
@@ -55,12 +54,41 @@ namespace Suture
       return sequence;
     }
 
-    /** Find the sites on the coarse mesh (p4est's refinements keep them
-     * vertices); throws if one is not a vertex of its flank. */
+    /**
+     * The wound faces of the coarse mesh and the sites on them (p4est's
+     * refinements keep them vertices); throws InputError if a site of a
+     * node-pair tie is not a vertex of its flank, or a bite is wider than
+     * the sites' spacing.
+     */
     void
     locate(const dealii::Triangulation<dim> &coarse)
     {
-      site_list = locate_stitch_sites(coarse, geometry, half_domain);
+      wound = make_wound_faces(parameters, coarse);
+      // (the V's bite is checked against its flanks by the parameters)
+      if (parameters.mesh.generator == Parameters::MeshGenerator::file &&
+          !(bite_width < wound.site_spacing()))
+        throw InputError(
+          "parameter 'Stitches/Bite width' = " +
+          dealii::Utilities::to_string(bite_width) +
+          " is not allowed: it must be below the sites' spacing along the "
+          "wound, " +
+          dealii::Utilities::to_string(wound.site_spacing()) +
+          " m, so that neighbouring bites do not overlap");
+      // the V's meshers put a vertex at every site; a mesh file needs one
+      // only where a stitch ties single nodes
+      site_list = locate_stitch_sites(coarse,
+                                      wound,
+                                      half_domain,
+                                      bite_width == 0 ||
+                                        parameters.mesh.generator !=
+                                          Parameters::MeshGenerator::file);
+    }
+
+    /** The wound faces the stitches pull together. */
+    const WoundFaces &
+    faces() const
+    {
+      return wound;
     }
 
     const std::vector<StitchSite> &
@@ -94,11 +122,11 @@ namespace Suture
             const dealii::DoFHandler<dim> &dof_handler) const
     {
       std::vector<unsigned int> all_sites;
-      for (unsigned int k = 1; k <= geometry.n_sites; ++k)
+      for (unsigned int k = 1; k <= wound.n_sites(); ++k)
         all_sites.push_back(k);
       return make_tie_lines(mapping,
                             dof_handler,
-                            geometry,
+                            wound,
                             all_sites,
                             bite_width,
                             half_domain,
@@ -222,13 +250,14 @@ namespace Suture
     }
 
   private:
-    const VWound             &geometry;
-    const LoadSequence        sequence;
-    const double              closure_fraction;
-    const double              bite_width;
-    const bool                half_domain;
-    const std::vector<double> suture_z;
-    const bool                keep_states;
+    const Parameters::AllParameters &parameters;
+    WoundFaces                       wound;
+    const LoadSequence               sequence;
+    const double                     closure_fraction;
+    const double                     bite_width;
+    const bool                       half_domain;
+    const std::vector<double>        suture_z;
+    const bool                       keep_states;
 
     std::vector<StitchSite>            site_list;
     std::vector<TieLine>               lines;

@@ -9,8 +9,9 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
-#include <suture/geometry.h>
+#include <suture/boundary_ids.h>
 #include <suture/parameters.h>
+#include <suture/wound.h>
 
 #include <functional>
 #include <utility>
@@ -39,17 +40,19 @@ namespace Suture
   };
 
   /**
-   * Find, for every site k = 1..n, the vertices of boundary faces with id
-   * left_flank / right_flank that sit at the site's (x, y).  Throws if a
-   * site is not a vertex of its flank, or if the two flanks of a site carry
-   * different numbers of vertices.  On the half domain
-   * (@p half_domain) the right flank is the mirror image and carries none.
+   * The sites k = 1..n of @p faces and, with @p vertices_needed, the
+   * vertices of boundary faces with id left_flank / right_flank that sit
+   * at each site's (x, y): then throws InputError if a site is not a
+   * vertex of its flank, or if the two flanks of a site carry different
+   * numbers of vertices.  On the half domain (@p half_domain) the right
+   * flank is the mirror image and carries none.
    */
   template <int dim>
   std::vector<StitchSite>
   locate_stitch_sites(const dealii::Triangulation<dim> &triangulation,
-                      const VWound                     &geometry,
-                      const bool                        half_domain = false);
+                      const WoundFaces                 &faces,
+                      const bool                        half_domain     = false,
+                      const bool                        vertices_needed = true);
 
   /**
    * When each stitch is pulled: the load parameter t runs over the
@@ -137,14 +140,15 @@ namespace Suture
    * The tie lines of the stitches at @p tied_sites: every left-flank node
    * whose distance from the site, measured along the flank, is at most half
    * the bite width (the site's node alone for bite width 0), tied to the
-   * point at its reference height (and z) on the right flank.  The left
+   * point at the same fraction of the right flank's arc length (for the V:
+   * at its reference height), at its z.  Throws InputError if a site has
+   * no node within its bite.  The left
    * flank gets the constraints, so a line's DoF never appears as another
-   * line's partner.  Throws if a site has no node or a partner lies off the
-   * mesh.  On a distributed mesh every rank gets every line: the flank
-   * nodes and the partners each rank finds on its own cells are gathered.
-   * In 3D with @p suture_z (interrupted sutures) only the nodes
-   * within half the bite of one of these z take part (the node layer at
-   * each z for bite width 0); throws if a suture finds none.
+   * line's partner.  Throws if a partner lies off the mesh.  On a distributed
+   * mesh every rank gets every line: the flank nodes and the partners each rank
+   * finds on its own cells are gathered. In 3D with @p suture_z (interrupted
+   * sutures) only the nodes within half the bite of one of these z take part
+   * (the node layer at each z for bite width 0); throws if a suture finds none.
    * With @p half_domain the lines are mirrored ones of the x
    * component alone: by symmetry the other components of a tie hold by
    * themselves and carry no force.
@@ -153,7 +157,7 @@ namespace Suture
   std::vector<TieLine>
   make_tie_lines(const dealii::Mapping<dim>      &mapping,
                  const dealii::DoFHandler<dim>   &dof_handler,
-                 const VWound                    &geometry,
+                 const WoundFaces                &faces,
                  const std::vector<unsigned int> &tied_sites,
                  const double                     bite_width,
                  const bool                       half_domain = false,

@@ -180,3 +180,17 @@ suture_input_test(direct_limit ${_dir}/direct_limit.prm
   "Linear solver/Direct solver limit" "1.5e5" "'auto' or a whole number of DoFs")
 suture_input_test(error_estimate_contact ${_dir}/error_estimate_contact.prm
   "Error estimate/Stitch forces" "true" "'Contact/Mode = off' only")
+
+# A scene of one's own (Mesh/Generator = file, issue #20): a group the
+# parameters name that the file lacks, a triangle mesh, a stitch point off
+# its face.
+suture_input_test(file_missing_group ${_dir}/file_missing_group.prm
+  "Scene/Left wound face" "'left flank'" "has no physical curve of that name"
+  "'left face'")
+suture_input_test(file_support_unknown ${_dir}/file_support_unknown.prm
+  "Scene/Supports" "'base'" "has no physical curve of that name")
+suture_input_test(file_triangles ${_dir}/file_triangles.prm
+  "Mesh/Mesh file" "geo_triangles.geo" "triangles" "needs quadrilaterals")
+suture_input_test(file_stitch_off_face ${_dir}/file_stitch_off_face.prm
+  "Scene/Stitch points" "point 2 (0.044, 0.018)" "is not on the wound face 'left face'"
+  "0.001 m from it")

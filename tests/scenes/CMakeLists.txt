@@ -440,3 +440,38 @@ add_test(NAME scenes/reequilibration_cut
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/reequilibration_cut.py
     $<TARGET_FILE:suture> ${_src}/cut/reequilibration_cut.prm
     ${_scene_dir}/reequilibration_cut)
+
+# A scene of one's own (issue #20): the V's .geo read as an ordinary mesh
+# file, its faces and supports by name, runs as the V's gmsh route does,
+# increment by increment; both balance their supports and ties.
+foreach(_scene file_v_wound gmsh_v_wound)
+  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
+    FIXTURES_SETUP scene_${_scene})
+endforeach()
+set(_balance
+  "all(min_det_F > 0)"
+  "max(support_balance) <= 1e-10"
+  "max(tie_balance) <= 1e-10"
+  "max(max_closed_gap) <= 1e-11 * 0.1")
+suture_scene_run_dir(_file_v file_v_wound)
+suture_scene_run_dir(_gmsh_v gmsh_v_wound)
+add_test(NAME scenes/file_v_wound_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_file_v}
+    "rows == 7" ${_balance})
+add_test(NAME scenes/file_v_wound_same
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py --every-row
+    ${_file_v} ${_gmsh_v} 1e-10 tension_* energy corner_ux corner_uy
+    displacement_norm)
+set_tests_properties(scenes/file_v_wound_checks scenes/file_v_wound_same
+  PROPERTIES FIXTURES_REQUIRED "scene_file_v_wound;scene_gmsh_v_wound")
+
+# The U-wound from its .geo: curved faces, sites at given arc-length
+# fractions, bites (issue #20).
+set_tests_properties(scenes/u_wound.${SUTURE_BUILD_SUFFIX} PROPERTIES
+  FIXTURES_SETUP scene_u_wound)
+suture_scene_run_dir(_u u_wound)
+add_test(NAME scenes/u_wound_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_u}
+    "rows == 6" ${_balance} "all(final('tension_%d' % k) > 0 for k in range(1, 6))")
+set_tests_properties(scenes/u_wound_checks PROPERTIES
+  FIXTURES_REQUIRED scene_u_wound)

@@ -116,7 +116,7 @@ namespace
         max_len_error = std::max(max_len_error, std::abs(got - exact) / exact);
       }
 
-    const std::vector<StitchSite> sites = locate_stitch_sites(tria, g);
+    const std::vector<StitchSite> sites = locate_stitch_sites(tria, g.faces());
     const unsigned int            per_site =
       dim == 3 ? p.mesh.elements_along_wound_length + 1 : 1;
     bool sites_ok = sites.size() == g.n_sites;

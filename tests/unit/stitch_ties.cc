@@ -75,7 +75,7 @@ main()
 
   const std::vector<unsigned int> sites = {1, 4, 7, 10};
   const auto                      lines =
-    make_tie_lines(mapping, dof_handler, geometry, sites, 1e-3);
+    make_tie_lines(mapping, dof_handler, geometry.faces(), sites, 1e-3);
 
   std::map<unsigned int, unsigned int> per_site;
   unsigned int                         between_nodes = 0;
@@ -143,7 +143,8 @@ main()
             << "): tied DoFs equal the field at their partners (1e-12): "
             << yes(mismatch < 1e-12) << std::endl;
 
-  const auto pairs = make_tie_lines(mapping, dof_handler, geometry, sites, 0);
+  const auto pairs =
+    make_tie_lines(mapping, dof_handler, geometry.faces(), sites, 0);
   std::cout << "bite 0: " << pairs.size() << " tied DoFs for " << sites.size()
             << " stitches" << std::endl;
 

@@ -1,0 +1,41 @@
+#ifndef suture_parameter_checks_h
+#define suture_parameter_checks_h
+
+#include <suture/parameters.h>
+
+#include <sstream>
+#include <string>
+
+/**
+ * What the sections' validate() functions share: the message of a refused
+ * entry, and numbers written as the user wrote them.
+ */
+namespace Suture
+{
+  namespace Parameters
+  {
+    /** @p x as the shortest text that reads back to it (stream default). */
+    template <typename Number>
+    std::string
+    to_string(const Number x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
+    /** Throws InputError for entry @p entry of @p section: "parameter
+     * 'section/entry' = value is not allowed: allowed". */
+    [[noreturn]] inline void
+    reject(const std::string &section,
+           const std::string &entry,
+           const std::string &value,
+           const std::string &allowed)
+    {
+      throw InputError("parameter '" + section + "/" + entry + "' = " + value +
+                       " is not allowed: " + allowed);
+    }
+  } // namespace Parameters
+} // namespace Suture
+
+#endif

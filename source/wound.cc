@@ -1,0 +1,323 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <suture/geometry.h>
+#include <suture/wound.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  // ------------------------------------------------------------ WoundFaces
+  WoundFaces::WoundFaces(const std::vector<Point<2>> &left,
+                         const std::vector<Point<2>> &right,
+                         const std::vector<double>   &site_fractions,
+                         const double                 site_spacing,
+                         const double                 tolerance)
+    : faces{{left, right}}
+    , fractions(site_fractions)
+    , spacing(site_spacing)
+    , tol(tolerance)
+  {
+    for (unsigned int f = 0; f < 2; ++f)
+      {
+        AssertThrow(faces[f].size() >= 2,
+                    ExcMessage("a wound face needs two points"));
+        arc[f].assign(1, 0.0);
+        for (std::size_t i = 1; i < faces[f].size(); ++i)
+          arc[f].push_back(arc[f].back() +
+                           faces[f][i].distance(faces[f][i - 1]));
+      }
+  }
+
+  unsigned int
+  WoundFaces::n_sites() const
+  {
+    return fractions.size();
+  }
+
+  double
+  WoundFaces::length(const Flank flank) const
+  {
+    return arc[int(flank)].back();
+  }
+
+  Point<2>
+  WoundFaces::at(const Flank flank, const double s) const
+  {
+    const auto &p = faces[int(flank)];
+    const auto &a = arc[int(flank)];
+    if (s <= 0)
+      return p.front();
+    if (s >= a.back())
+      return p.back();
+    const std::size_t i =
+      std::upper_bound(a.begin(), a.end(), s) - a.begin(); // a[i-1] <= s
+    const double t = (s - a[i - 1]) / (a[i] - a[i - 1]);
+    return p[i - 1] + t * (p[i] - p[i - 1]);
+  }
+
+  double
+  WoundFaces::arc_length(const Flank     flank,
+                         const Point<2> &x,
+                         double         *distance) const
+  {
+    const auto &p    = faces[int(flank)];
+    const auto &a    = arc[int(flank)];
+    double      best = std::numeric_limits<double>::max(), s = 0;
+    for (std::size_t i = 1; i < p.size(); ++i)
+      {
+        const Tensor<1, 2> e  = p[i] - p[i - 1];
+        const double       ee = e * e;
+        const double       t =
+          ee > 0 ? std::clamp((x - p[i - 1]) * e / ee, 0.0, 1.0) : 0.0;
+        const double d = x.distance(p[i - 1] + t * e);
+        if (d < best)
+          {
+            best = d;
+            s    = a[i - 1] + t * (a[i] - a[i - 1]);
+          }
+      }
+    if (distance != nullptr)
+      *distance = best;
+    return s;
+  }
+
+  double
+  WoundFaces::site_arc_length(const Flank flank, const unsigned int k) const
+  {
+    Assert(k >= 1 && k <= n_sites(), ExcIndexRange(k, 1, n_sites() + 1));
+    return fractions[k - 1] * length(flank);
+  }
+
+  Point<2>
+  WoundFaces::site(const Flank flank, const unsigned int k) const
+  {
+    return at(flank, site_arc_length(flank, k));
+  }
+
+  Point<2>
+  WoundFaces::partner(const Point<2> &on_left) const
+  {
+    const double s = arc_length(Flank::left, on_left);
+    return at(Flank::right, s / length(Flank::left) * length(Flank::right));
+  }
+
+  Point<2>
+  WoundFaces::start(const Flank flank) const
+  {
+    return faces[int(flank)].front();
+  }
+
+  Point<2>
+  WoundFaces::end(const Flank flank) const
+  {
+    return faces[int(flank)].back();
+  }
+
+  double
+  WoundFaces::site_spacing() const
+  {
+    return spacing;
+  }
+
+  double
+  WoundFaces::tolerance() const
+  {
+    return tol;
+  }
+
+  // ------------------------------------------------------ boundary chains
+  template <int dim>
+  std::vector<Point<2>>
+  boundary_polyline(const Triangulation<dim> &tria,
+                    const types::boundary_id  id,
+                    const std::string        &name)
+  {
+    // the segments, as pairs of vertex indices
+    std::vector<std::pair<unsigned int, unsigned int>> segments;
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary() && face->boundary_id() == id)
+          {
+            if constexpr (dim == 2)
+              segments.emplace_back(face->vertex_index(0),
+                                    face->vertex_index(1));
+            else
+              for (unsigned int l = 0; l < face->n_lines(); ++l)
+                {
+                  const auto line = face->line(l);
+                  if (std::abs(line->vertex(0)[dim - 1]) < 1e-12 &&
+                      std::abs(line->vertex(1)[dim - 1]) < 1e-12)
+                    segments.emplace_back(line->vertex_index(0),
+                                          line->vertex_index(1));
+                }
+          }
+    const std::string group = "the boundary group '" + name + "'";
+    if (segments.empty())
+      throw InputError(group + " has no faces in the mesh");
+    std::map<unsigned int, std::vector<std::size_t>> at_vertex;
+    for (std::size_t s = 0; s < segments.size(); ++s)
+      {
+        at_vertex[segments[s].first].push_back(s);
+        at_vertex[segments[s].second].push_back(s);
+      }
+    const auto where = [&](const unsigned int v) {
+      const Point<dim> &x = tria.get_vertices()[v];
+      return "(" + Utilities::to_string(x[0]) + ", " +
+             Utilities::to_string(x[1]) + ")";
+    };
+    std::vector<unsigned int> ends;
+    for (const auto &[v, s] : at_vertex)
+      {
+        if (s.size() > 2)
+          throw InputError(group + " branches at " + where(v) +
+                           ": a wound face must be one curve");
+        if (s.size() == 1)
+          ends.push_back(v);
+      }
+    if (ends.empty())
+      throw InputError(group +
+                       " is a closed curve: a wound face must have two ends "
+                       "(split a closed wound into its two faces)");
+    if (ends.size() > 2)
+      throw InputError(group + " is in " + std::to_string(ends.size() / 2) +
+                       " pieces (ends at " + where(ends[0]) + ", " +
+                       where(ends[1]) + ", " + where(ends[2]) +
+                       "...): a wound face must be one curve");
+
+    std::vector<Point<2>> out;
+    std::vector<bool>     used(segments.size(), false);
+    unsigned int          v = ends[0];
+    for (;;)
+      {
+        const Point<dim> &x = tria.get_vertices()[v];
+        out.emplace_back(x[0], x[1]);
+        std::size_t next = segments.size();
+        for (const std::size_t s : at_vertex[v])
+          if (!used[s])
+            next = s;
+        if (next == segments.size())
+          break;
+        used[next] = true;
+        v          = segments[next].first == v ? segments[next].second :
+                                                 segments[next].first;
+      }
+    if (std::count(used.begin(), used.end(), false) > 0)
+      throw InputError(group +
+                       " is in more than one piece: a wound face must be one "
+                       "curve");
+    return out;
+  }
+
+  // ---------------------------------------------------------- the scene's
+  namespace
+  {
+    /** Orient @p left and @p right to start at their nearest ends (ties
+     * broken toward the smaller x, then y). */
+    void
+    orient(std::vector<Point<2>> &left, std::vector<Point<2>> &right)
+    {
+      double best = std::numeric_limits<double>::max();
+      int    pick = 0;
+      for (int c = 0; c < 4; ++c)
+        {
+          const Point<2> &a       = c & 1 ? left.back() : left.front();
+          const Point<2> &b       = c & 2 ? right.back() : right.front();
+          const double    d       = a.distance(b);
+          const Point<2> &p       = c & 1 ? left.back() : left.front();
+          const Point<2> &q       = pick & 1 ? left.back() : left.front();
+          const bool      smaller = p[0] < q[0] - 1e-12 ||
+                               (std::abs(p[0] - q[0]) <= 1e-12 && p[1] < q[1]);
+          if (d < best - 1e-12 * (1 + d) ||
+              (std::abs(d - best) <= 1e-12 * (1 + d) && smaller))
+            {
+              best = d;
+              pick = c;
+            }
+        }
+      if (pick & 1)
+        std::reverse(left.begin(), left.end());
+      if (pick & 2)
+        std::reverse(right.begin(), right.end());
+    }
+  } // namespace
+
+  template <int dim>
+  WoundFaces
+  make_wound_faces(const Parameters::AllParameters &p,
+                   const Triangulation<dim>        &coarse)
+  {
+    const auto &s = p.stitches;
+    if (p.mesh.generator != Parameters::MeshGenerator::file)
+      {
+        // the V: straight flanks from the apex, sites at k / n
+        return VWound(p.geometry, s.n_sites).faces();
+      }
+
+    std::vector<Point<2>> left =
+      boundary_polyline(coarse, BoundaryIds::left_flank, p.scene.left_face);
+    std::vector<Point<2>> right =
+      boundary_polyline(coarse, BoundaryIds::right_flank, p.scene.right_face);
+    orient(left, right);
+    double size = 0;
+    for (const auto &v : coarse.get_vertices())
+      for (const auto &w : {left.front(), left.back()})
+        size = std::max(size, Point<2>(v[0], v[1]).distance(w));
+    const double tol = 1e-9 * size;
+
+    const WoundFaces    shape(left, right, {}, 0, tol);
+    std::vector<double> fractions;
+    if (!p.scene.stitch_points.empty())
+      for (unsigned int k = 0; k < p.scene.stitch_points.size(); ++k)
+        {
+          const Point<2> x(p.scene.stitch_points[k].first,
+                           p.scene.stitch_points[k].second);
+          double         off;
+          const double   a = shape.arc_length(Flank::left, x, &off);
+          if (off > 1e-6 * shape.length(Flank::left))
+            {
+              std::ostringstream m;
+              m << "parameter 'Scene/Stitch points': point " << k + 1 << " ("
+                << x[0] << ", " << x[1] << ") is not on the wound face '"
+                << p.scene.left_face << "' (it lies " << off
+                << " m from it, beyond 1e-6 of the face's length "
+                << shape.length(Flank::left)
+                << " m); give each stitch's entry point on the left face";
+              throw InputError(m.str());
+            }
+          fractions.push_back(a / shape.length(Flank::left));
+        }
+    else
+      fractions = s.fractions();
+    // the smallest gap between neighbouring sites, or from the start to
+    // the first (as the V's row spacing d / n)
+    std::vector<double> sorted = fractions;
+    sorted.push_back(0);
+    std::sort(sorted.begin(), sorted.end());
+    double spacing = 1;
+    for (std::size_t k = 1; k < sorted.size(); ++k)
+      spacing = std::min(spacing, sorted[k] - sorted[k - 1]);
+    spacing *= shape.length(Flank::left);
+    return WoundFaces(left, right, fractions, spacing, tol);
+  }
+
+  template std::vector<Point<2>>
+  boundary_polyline(const Triangulation<2> &,
+                    const types::boundary_id,
+                    const std::string &);
+  template std::vector<Point<2>>
+  boundary_polyline(const Triangulation<3> &,
+                    const types::boundary_id,
+                    const std::string &);
+  template WoundFaces
+  make_wound_faces(const Parameters::AllParameters &, const Triangulation<2> &);
+  template WoundFaces
+  make_wound_faces(const Parameters::AllParameters &, const Triangulation<3> &);
+} // namespace Suture
