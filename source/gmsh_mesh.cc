@@ -336,7 +336,7 @@ namespace Suture
       if (names.count(name) == 0)
         throw InputError("parameter '" + where + "' = '" + name +
                          "' is not allowed: the mesh file " + p.mesh.mesh_file +
-                         " has no physical curve of that " + "name (it has " +
+                         " has no physical curve of that name (it has " +
                          (known.empty() ? std::string("none") : known) + ")");
     };
     need(p.scene.left_face, "Scene/Left wound face");

@@ -340,7 +340,7 @@ namespace Suture
                 !in_a_suture(X))
               continue;
             Point<dim>     partner = X;
-            const Point<2> P       = g.partner(Point<2>(X[0], X[1]));
+            const Point<2> P       = g.partner(arc[dof]);
             partner[0]             = P[0];
             partner[1]             = P[1];
 

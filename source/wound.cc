@@ -103,10 +103,10 @@ namespace Suture
   }
 
   Point<2>
-  WoundFaces::partner(const Point<2> &on_left) const
+  WoundFaces::partner(const double s_left) const
   {
-    const double s = arc_length(Flank::left, on_left);
-    return at(Flank::right, s / length(Flank::left) * length(Flank::right));
+    return at(Flank::right,
+              s_left / length(Flank::left) * length(Flank::right));
   }
 
   Point<2>
@@ -219,24 +219,25 @@ namespace Suture
   // ---------------------------------------------------------- the scene's
   namespace
   {
-    /** Orient @p left and @p right to start at their nearest ends (ties
-     * broken toward the smaller x, then y). */
+    /** Orient @p left and @p right to start at their nearest ends (within
+     * @p tol, the one whose left end has the smaller x, then y). */
     void
-    orient(std::vector<Point<2>> &left, std::vector<Point<2>> &right)
+    orient(std::vector<Point<2>> &left,
+           std::vector<Point<2>> &right,
+           const double           tol)
     {
+      const auto end = [](const std::vector<Point<2>> &face, const int last) {
+        return last ? face.back() : face.front();
+      };
       double best = std::numeric_limits<double>::max();
       int    pick = 0;
       for (int c = 0; c < 4; ++c)
         {
-          const Point<2> &a       = c & 1 ? left.back() : left.front();
-          const Point<2> &b       = c & 2 ? right.back() : right.front();
-          const double    d       = a.distance(b);
-          const Point<2> &p       = c & 1 ? left.back() : left.front();
-          const Point<2> &q       = pick & 1 ? left.back() : left.front();
-          const bool      smaller = p[0] < q[0] - 1e-12 ||
-                               (std::abs(p[0] - q[0]) <= 1e-12 && p[1] < q[1]);
-          if (d < best - 1e-12 * (1 + d) ||
-              (std::abs(d - best) <= 1e-12 * (1 + d) && smaller))
+          const Point<2> a = end(left, c & 1), q = end(left, pick & 1);
+          const double   d = a.distance(end(right, c & 2));
+          if (d < best - tol ||
+              (d <= best + tol &&
+               (a[0] < q[0] - tol || (a[0] <= q[0] + tol && a[1] < q[1]))))
             {
               best = d;
               pick = c;
@@ -265,12 +266,12 @@ namespace Suture
       boundary_polyline(coarse, BoundaryIds::left_flank, p.scene.left_face);
     std::vector<Point<2>> right =
       boundary_polyline(coarse, BoundaryIds::right_flank, p.scene.right_face);
-    orient(left, right);
     double size = 0;
     for (const auto &v : coarse.get_vertices())
       for (const auto &w : {left.front(), left.back()})
         size = std::max(size, Point<2>(v[0], v[1]).distance(w));
     const double tol = 1e-9 * size;
+    orient(left, right, tol);
 
     const WoundFaces    shape(left, right, {}, 0, tol);
     std::vector<double> fractions;

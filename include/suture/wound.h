@@ -77,9 +77,9 @@ namespace Suture
     site(const Flank flank, const unsigned int k) const;
 
     /** The point of the right face at the arc-length fraction of the left
-     * face's point @p on_left: where a tie moves it. */
+     * face's point at arc length @p s_left: where a tie moves it. */
     dealii::Point<2>
-    partner(const dealii::Point<2> &on_left) const;
+    partner(const double s_left) const;
 
     /** The end where the faces meet (the left face's; the apex of a V). */
     dealii::Point<2>
