@@ -34,6 +34,7 @@ namespace Suture
         for (const TieLine &line : lines)
           if (line.site == k)
             {
+              s.direction[line.component] += line.reference_gap;
               s.on_left[line.component] += f(line.dof);
               for (const auto &p : line.partners)
                 partners.emplace(line.component, p.first);
@@ -42,7 +43,12 @@ namespace Suture
             }
         for (const auto &[c, j] : partners)
           s.on_right[c] += f(j);
-        s.tension = s.on_left[0];
+        const double across = s.direction.norm();
+        if (across > 0)
+          s.direction /= across;
+        else
+          s.direction[0] = 1;
+        s.tension = s.on_left * s.direction;
         out.push_back(s);
       }
     return out;
@@ -50,7 +56,10 @@ namespace Suture
 
   template <int dim>
   NodalGeometry<dim>::NodalGeometry(const Mapping<dim>    &mapping,
-                                    const DoFHandler<dim> &dof_handler)
+                                    const DoFHandler<dim> &dof_handler,
+                                    const Tensor<1, 2>    &across)
+    : across(across)
+    , along({-across[1], across[0]})
   {
     // the nodes of this rank's cells, packed as dim coordinates, dim DoFs
     // and a flank flag (1 left, 2 right), then gathered from every rank
@@ -130,11 +139,13 @@ namespace Suture
     std::sort(nodes.begin(), nodes.end(), [](const Node &a, const Node &b) {
       return a.X[0] < b.X[0];
     });
+    // per layer, along the wound
     const double tol      = tolerance;
-    const auto   by_layer = [tol](const Node &a, const Node &b) {
+    const auto   by_layer = [&](const Node &a, const Node &b) {
       if (dim == 3 && std::abs(a.X[dim - 1] - b.X[dim - 1]) > tol)
         return a.X[dim - 1] < b.X[dim - 1];
-      return a.X[1] < b.X[1];
+      return a.X[0] * along[0] + a.X[1] * along[1] <
+             b.X[0] * along[0] + b.X[1] * along[1];
     };
     std::sort(left.begin(), left.end(), by_layer);
     std::sort(right.begin(), right.end(), by_layer);
@@ -198,11 +209,15 @@ namespace Suture
   double
   NodalGeometry<dim>::flank_overlap(const Vector<double> &u) const
   {
+    // the deformed point in the coordinates (across, along) of the wound
     const auto deformed = [&](const Node &n) {
       Point<dim> x = n.X;
       for (unsigned int c = 0; c < dim; ++c)
         x[c] += u[n.dofs[c]];
-      return x;
+      Point<2> w;
+      w[0] = x[0] * across[0] + x[1] * across[1];
+      w[1] = x[0] * along[0] + x[1] * along[1];
+      return w;
     };
     const double tol        = tolerance;
     const auto   same_layer = [tol](const Node &a, const Node &b) {
@@ -210,22 +225,22 @@ namespace Suture
     };
 
     // how far the nodes of `a` reach past the polyline of `b`, where
-    // `sign` = +1 when b's tissue lies at larger x
+    // `sign` = +1 when b's tissue lies further across
     const auto overlap = [&](const std::vector<Node> &a,
                              const std::vector<Node> &b,
                              const double             sign) {
       double worst = 0;
       for (const Node &na : a)
         {
-          const Point<dim> p    = deformed(na);
-          double           best = std::numeric_limits<double>::max();
+          const Point<2> p    = deformed(na);
+          double         best = std::numeric_limits<double>::max();
           for (unsigned int j = 0; j + 1 < b.size(); ++j)
             {
               if (!same_layer(na, b[j]) || !same_layer(b[j], b[j + 1]))
                 continue;
-              const Point<dim> q0 = deformed(b[j]), q1 = deformed(b[j + 1]);
-              const double     lo = std::min(q0[1], q1[1]);
-              const double     hi = std::max(q0[1], q1[1]);
+              const Point<2> q0 = deformed(b[j]), q1 = deformed(b[j + 1]);
+              const double   lo = std::min(q0[1], q1[1]);
+              const double   hi = std::max(q0[1], q1[1]);
               if (p[1] < lo || p[1] > hi || hi - lo <= 0)
                 continue;
               const double x =

@@ -366,6 +366,12 @@ namespace Suture
                 Triangulation<3>                &tria,
                 BoundaryNames                   &names)
     {
+      // a scene of one's own in 3D: the file's hexahedra as they are
+      if (p.mesh.generator == Parameters::MeshGenerator::file)
+        {
+          make_file_mesh(p, tria, names);
+          return;
+        }
       Triangulation<2> section;
       make_coarse(p, section, names);
       GridGenerator::extrude_triangulation(section,

@@ -154,21 +154,78 @@ namespace Suture
 
   namespace
   {
+    /** The words for a gmsh entity of dimension @p d. */
+    std::string
+    group_kind(const int d)
+    {
+      return d == 1 ? "curve" : d == 2 ? "surface" : "volume";
+    }
+
+    /** The names of the physical groups of dimension @p d by tag (an
+     * unnamed one: "<kind> <tag>"). */
+    std::map<int, std::string>
+    physical_names(const int d)
+    {
+      std::map<int, std::string> out;
+      gmsh::vectorpair           groups;
+      gmsh::model::getPhysicalGroups(groups, d);
+      for (const auto &[gd, tag] : groups)
+        {
+          std::string name;
+          gmsh::model::getPhysicalName(gd, tag, name);
+          out[tag] =
+            name.empty() ? group_kind(d) + " " + std::to_string(tag) : name;
+        }
+      return out;
+    }
+
+    /** Why gmsh's elements of types @p types are not this program's cells
+     * in @p dim dimensions (quadrilaterals, hexahedra); empty if they are. */
+    std::string
+    element_defect(const int dim, const std::vector<int> &types)
+    {
+      const int   wanted = dim == 2 ? 3 : 5; // gmsh's quadrangle, hexahedron
+      const char *cells  = dim == 2 ? "quadrilaterals" : "hexahedra";
+      for (const int type : types)
+        if (type != wanted)
+          {
+            const std::map<int, std::string> kinds = {{2, "triangles"},
+                                                      {4, "tetrahedra"},
+                                                      {6, "prisms"},
+                                                      {7, "pyramids"}};
+            const auto                       it    = kinds.find(type);
+            return "gmsh meshes it with " +
+                   (it == kinds.end() ? std::string("other elements") :
+                                        it->second) +
+                   ", and this program needs " + cells + ": " +
+                   (dim == 2 ?
+                      "recombine them ('Recombine Surface{...};' or "
+                      "'Mesh.RecombineAll = 1;' in the file)" :
+                      "extrude recombined quadrilaterals ('Extrude {...} "
+                      "{ Surface{...}; Layers{n}; Recombine; }') or mesh "
+                      "the volumes as transfinite and recombined ones");
+          }
+      return "";
+    }
+
     /**
      * Open @p file in gmsh (after @p prepare, e.g. the onelab values of a
-     * script), mesh it in 2D unless it is a .msh, and read the mesh into
-     * @p tria (boundary ids = physical curve tags).  Returns the names of
-     * the physical curves by tag (an unnamed one: "curve <tag>").  Throws
-     * InputError naming @p entry if gmsh cannot open or mesh it, or if the
-     * mesh is not all quadrilaterals.
+     * script), mesh it in @p dim dimensions unless it is a .msh, and read
+     * the mesh into @p tria (boundary ids = physical curve (2D) or surface
+     * (3D) tags, material ids = physical surface (2D) or volume (3D)
+     * tags).  Returns the boundary groups' names by tag, and in
+     * @p regions (if given) the cell groups' names.  Throws InputError
+     * naming @p entry if gmsh cannot open or mesh it, or if its cells are
+     * not all quadrilaterals (hexahedra).
      */
+    template <int dim>
     std::map<int, std::string>
     read_with_gmsh(const std::string           &file,
                    const std::string           &entry,
                    const std::function<void()> &prepare,
                    const std::string           &expected,
-                   Triangulation<2>            &tria,
-                   std::map<int, std::string>  *surfaces = nullptr)
+                   Triangulation<dim>          &tria,
+                   std::map<int, std::string>  *regions = nullptr)
     {
       const bool is_mesh = std::filesystem::path(file).extension() == ".msh";
       if (!is_mesh)
@@ -178,7 +235,7 @@ namespace Suture
         ("suture-" + std::to_string(::getpid()) + ".msh");
 
       std::string                shape;
-      std::map<int, std::string> curves;
+      std::map<int, std::string> boundaries;
       gmsh::initialize();
       try
         {
@@ -187,41 +244,19 @@ namespace Suture
           prepare();
           gmsh::open(file);
           if (!is_mesh)
-            gmsh::model::mesh::generate(2);
-          // quadrilaterals only (gmsh element type 3)
+            gmsh::model::mesh::generate(dim);
           std::vector<int> types;
-          gmsh::model::mesh::getElementTypes(types, 2);
+          gmsh::model::mesh::getElementTypes(types, dim);
           if (types.empty())
-            shape = is_mesh ? "it holds no surface elements" :
-                              "it defines no surface to mesh";
-          for (const int type : types)
-            if (type != 3)
-              shape = "gmsh meshes it with " +
-                      std::string(type == 2 ? "triangles" : "other elements") +
-                      ", and this program needs quadrilaterals: recombine "
-                      "them ('Recombine Surface{...};' or "
-                      "'Mesh.RecombineAll = 1;' in the file)";
-          gmsh::vectorpair groups;
-          gmsh::model::getPhysicalGroups(groups, 1);
-          for (const auto &[d, tag] : groups)
-            {
-              std::string name;
-              gmsh::model::getPhysicalName(d, tag, name);
-              curves[tag] =
-                name.empty() ? "curve " + std::to_string(tag) : name;
-            }
-          if (surfaces != nullptr)
-            {
-              surfaces->clear();
-              gmsh::model::getPhysicalGroups(groups, 2);
-              for (const auto &[d, tag] : groups)
-                {
-                  std::string name;
-                  gmsh::model::getPhysicalName(d, tag, name);
-                  (*surfaces)[tag] =
-                    name.empty() ? "surface " + std::to_string(tag) : name;
-                }
-            }
+            shape =
+              (is_mesh ? "it holds no " + group_kind(dim) + " elements" :
+                         "it defines no " + group_kind(dim) + " to mesh") +
+              (dim == 3 ? " (a 3D scene needs a volume mesh)" : "");
+          else
+            shape = element_defect(dim, types);
+          boundaries = physical_names(dim - 1);
+          if (regions != nullptr)
+            *regions = physical_names(dim);
           gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
           gmsh::option::setNumber("Mesh.SaveAll", 0);
           gmsh::write(msh.string());
@@ -245,7 +280,7 @@ namespace Suture
         }
 
       tria.clear();
-      GridIn<2> grid_in;
+      GridIn<dim> grid_in;
       grid_in.attach_triangulation(tria);
       try
         {
@@ -260,7 +295,7 @@ namespace Suture
                            std::string(e.what()).substr(0, 200) + ")");
         }
       std::filesystem::remove(msh);
-      return curves;
+      return boundaries;
     }
   } // namespace
 
@@ -272,7 +307,7 @@ namespace Suture
                  Triangulation<2>       &tria)
   {
     const std::string entry = "Mesh/Gmsh geometry file";
-    read_with_gmsh(
+    read_with_gmsh<2>(
       geo_file,
       entry,
       [&]() {
@@ -315,19 +350,25 @@ namespace Suture
   }
 
   // ------------------------------------------------------------ file mesh
+  template <int dim>
   void
   make_file_mesh(const Parameters::AllParameters &p,
-                 Triangulation<2>                &tria,
+                 Triangulation<dim>              &tria,
                  BoundaryNames                   &names)
   {
-    const std::string                entry = "Mesh/Mesh file";
-    const std::string                file  = p.resolve_path(p.mesh.mesh_file);
-    std::map<int, std::string>       surfaces;
-    const std::map<int, std::string> curves = read_with_gmsh(
+    const std::string entry = "Mesh/Mesh file";
+    const std::string file  = p.resolve_path(p.mesh.mesh_file);
+    // the names of the boundary (curve, surface) and region (surface,
+    // volume) groups
+    const std::string          face_group = "physical " + group_kind(dim - 1);
+    const std::string          cell_group = "physical " + group_kind(dim);
+    std::map<int, std::string> surfaces;
+    const std::map<int, std::string> curves = read_with_gmsh<dim>(
       file,
       entry,
       []() {},
-      "a gmsh .msh or .geo file of quadrilaterals",
+      std::string("a gmsh .msh or .geo file of ") +
+        (dim == 2 ? "quadrilaterals" : "hexahedra"),
       tria,
       &surfaces);
 
@@ -343,8 +384,8 @@ namespace Suture
                                        next++;
         if (names.count(name) > 0)
           throw InputError("parameter '" + entry + "' = " + p.mesh.mesh_file +
-                           " is not allowed: two physical curves are named '" +
-                           name + "'");
+                           " is not allowed: two " + face_group +
+                           "s are named '" + name + "'");
         names[name] = id;
         id_of[tag]  = id;
       }
@@ -355,7 +396,7 @@ namespace Suture
       if (names.count(name) == 0)
         throw InputError("parameter '" + where + "' = '" + name +
                          "' is not allowed: the mesh file " + p.mesh.mesh_file +
-                         " has no physical curve of that name (it has " +
+                         " has no " + face_group + " of that name (it has " +
                          (known.empty() ? std::string("none") : known) + ")");
     };
     if (!p.scene.no_wound())
@@ -380,7 +421,8 @@ namespace Suture
           }
 
     // the regions: material id k for the k-th of 'Scene/Regions' (from 1),
-    // 0 for the cells of every other surface (the Material section's law)
+    // 0 for the cells of every other surface or volume (the Material
+    // section's law)
     std::string known_surfaces;
     for (const auto &[tag, name] : surfaces)
       known_surfaces += (known_surfaces.empty() ? "'" : ", '") + name + "'";
@@ -397,8 +439,8 @@ namespace Suture
         if (!found)
           throw InputError(
             "parameter 'Scene/Regions' = '" + p.scene.regions[k].group +
-            "' is not allowed: the mesh file " + p.mesh.mesh_file +
-            " has no physical surface of that name (it has " +
+            "' is not allowed: the mesh file " + p.mesh.mesh_file + " has no " +
+            cell_group + " of that name (it has " +
             (known_surfaces.empty() ? std::string("none") : known_surfaces) +
             ")");
       }
@@ -408,4 +450,13 @@ namespace Suture
         cell->set_material_id(it == region_of.end() ? 0 : it->second);
       }
   }
+
+  template void
+  make_file_mesh(const Parameters::AllParameters &,
+                 Triangulation<2> &,
+                 BoundaryNames &);
+  template void
+  make_file_mesh(const Parameters::AllParameters &,
+                 Triangulation<3> &,
+                 BoundaryNames &);
 } // namespace Suture

@@ -266,14 +266,15 @@ namespace Suture
     Geometry::validate(const AllParameters &all) const
     {
       const Geometry &g = *this;
+      // a mesh file is its own geometry (in 3D its hexahedra): the V's
+      // entries do not apply
+      if (all.mesh.generator == MeshGenerator::file)
+        return;
       if (g.dimension == 3 && !(g.wound_length > 0))
         reject("Geometry",
                "Wound length",
                to_string(g.wound_length),
                "must be > 0 in 3D");
-      // a mesh file is its own geometry: the V's entries do not apply
-      if (all.mesh.generator == MeshGenerator::file)
-        return;
       if (!(g.length > 0))
         reject("Geometry", "Length", to_string(g.length), "must be > 0");
       if (!(g.height > 0))
@@ -1336,6 +1337,10 @@ namespace Suture
           };
           if (g.dimension != 3)
             bad("needs 'Geometry/Dimension = 3' (0 in 2D)");
+          if (all.mesh.generator == MeshGenerator::file)
+            bad("applies to the extruded V only; a 3D scene from a file "
+                "places its sutures by 'Site fractions' or 'Scene/Stitch "
+                "points' (0)");
           if (s.suture_spacing > g.wound_length)
             bad("must be <= 'Geometry/Wound length' = " +
                 to_string(g.wound_length));

@@ -26,8 +26,13 @@ namespace Suture
                           "left flank",
                           Patterns::Anything(),
                           "Generator = file: the name of the physical curve "
-                          "that is the wound's left face, whose nodes the "
-                          "stitches constrain.");
+                          "(3D: surface) that is the wound's left face, "
+                          "whose nodes the stitches constrain. In 3D the "
+                          "faces are walls through the skin from its "
+                          "surface z = 0 down; their edges on z = 0 place "
+                          "the sites, and a stitch ties the wall's nodes "
+                          "within its bite through the whole depth of the "
+                          "face.");
         prm.declare_entry("Right wound face",
                           "right flank",
                           Patterns::Anything(),
@@ -49,7 +54,8 @@ namespace Suture
                           Patterns::Anything(),
                           "Generator = file: each stitch's entry point on "
                           "the left face in the reference configuration, as "
-                          "'x, y; x, y; ...' [m], one per site in the order "
+                          "'x, y; x, y; ...' [m] (3D: on the skin surface "
+                          "z = 0), one per site in the order "
                           "of their distance from the faces' meeting end; "
                           "the partner is the point at the same arc-length "
                           "fraction of the right face. Empty: at 'Stitches/"

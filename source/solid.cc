@@ -426,7 +426,9 @@ namespace Suture
       }
     else
       solution.reinit(dof_handler.n_dofs());
-    nodes = std::make_unique<NodalGeometry<dim>>(mapping, dof_handler);
+    nodes = std::make_unique<NodalGeometry<dim>>(mapping,
+                                                 dof_handler,
+                                                 stitches.faces().across());
     if (parameters.error_estimate.needed(parameters) && estimator == nullptr)
       estimator = std::make_unique<ReactionErrorEstimator<dim, LA>>(
         dof_handler,
@@ -992,6 +994,17 @@ namespace Suture
     corner[0] = end[0];
     corner[1] = end[1];
     return corner;
+  }
+
+  template <int dim, class LA>
+  Tensor<1, dim>
+  Solid<dim, LA>::corner_displacement(const Vector<double> &all) const
+  {
+    Tensor<1, dim> u = nodes->nodal_displacement(all, left_flank_corner());
+    for (unsigned int d = 0; d < dim; ++d)
+      if (std::abs(u[d]) < stitches.faces().tolerance())
+        u[d] = 0;
+    return u;
   }
 
   template <int dim, class LA>

@@ -53,8 +53,8 @@ namespace Suture
       constraints);
     constraints.close();
 
-    // the lift of a stitch's tension: 1 at its x ties' DoFs (as
-    // stitch_forces() sums them)
+    // the lift of a stitch's tension: its direction's components at its
+    // ties' DoFs (as stitch_forces() sums them)
     const IndexSet         &owned2 = enriched.locally_owned_dofs();
     std::vector<VectorType> lifts;
     std::vector<double>     values;
@@ -66,9 +66,9 @@ namespace Suture
         else
           lift.reinit(enriched.n_dofs());
         for (const TieLine &line : lines)
-          if (line.site == s.site && line.component == 0 &&
-              owned2.is_element(line.dof))
-            lift(line.dof) = 1;
+          if (line.site == s.site && owned2.is_element(line.dof) &&
+              s.direction[line.component] != 0)
+            lift(line.dof) = s.direction[line.component];
         lift.compress(VectorOperation::insert);
         lifts.push_back(lift);
         values.push_back(s.tension);

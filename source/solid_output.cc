@@ -291,13 +291,14 @@ namespace Suture
           net += s.on_left;
           scale += s.on_left.norm();
         }
-    const double overlap = half_domain ?
-                             nodes->mirror_overlap(all, geometry.centre) :
-                             nodes->flank_overlap(all);
-    max_overlap          = std::max(max_overlap, overlap);
+    double overlap = half_domain ? nodes->mirror_overlap(all, geometry.centre) :
+                                   nodes->flank_overlap(all);
+    // faces that touch (closed ties) cross by round-off
+    if (overlap < stitches.faces().tolerance())
+      overlap = 0;
+    max_overlap = std::max(max_overlap, overlap);
     const Tensor<1, dim> u_corner =
-      has_wound() ? nodes->nodal_displacement(all, left_flank_corner()) :
-                    Tensor<1, dim>();
+      has_wound() ? corner_displacement(all) : Tensor<1, dim>();
 
     const StateSummary &q          = last_step.state;
     const std::string   force_unit = dim == 2 ? "N/m" : "N";
@@ -570,8 +571,7 @@ namespace Suture
       }
     if (has_wound())
       {
-        const Tensor<1, dim> corner =
-          nodes->nodal_displacement(all, left_flank_corner());
+        const Tensor<1, dim> corner = corner_displacement(all);
         pcout << "  "
               << (v_scene() ? std::string("top corner of the left flank") :
                               "far end of the left face '" +
@@ -637,10 +637,14 @@ namespace Suture
                   "slack there.";
         else
           wout << " push" << (pushing.size() == 1 ? "es" : "")
-               << " (negative tension): closing the stitches above rotates "
-                  "each half about the ligament under the apex and presses "
-                  "the lower flanks together, which a suture cannot do; the "
-                  "scene needs contact between the wound faces.";
+               << " (negative tension): "
+               << (v_scene() ? "closing the stitches above rotates each half "
+                               "about the ligament under the apex and "
+                               "presses the lower flanks together" :
+                               "the other stitches press the wound faces "
+                               "together there")
+               << ", which a suture cannot do; the scene needs contact "
+                  "between the wound faces.";
         wout << std::endl;
       }
     if (unstable_steps > 0)

@@ -243,14 +243,23 @@ namespace Suture
           const FiniteElement<dim>            &fe = cell->get_fe();
           std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
           cell->get_dof_indices(dofs);
+          // the inverse map is accurate to about 1e-10 of the cell in 3D:
+          // weights below 1e-8 are its error (a point 1e-8 of the cell off a
+          // node), dropped, and the rest scaled to sum to 1 again, so that
+          // the tie's forces on the two faces cancel
+          double sum = 0;
           for (unsigned int j = 0; j < dofs.size(); ++j)
             if (fe.system_to_component_index(j).first == c)
               {
                 const double w = fe.shape_value_component(j, unit, c);
-                if (std::abs(w) > 1e-12)
-                  partners.emplace_back(dofs[j],
-                                        std::abs(w - 1) < 1e-12 ? 1.0 : w);
+                if (std::abs(w) > 1e-8)
+                  {
+                    partners.emplace_back(dofs[j], w);
+                    sum += w;
+                  }
               }
+          for (auto &[j, w] : partners)
+            w = std::abs(w / sum - 1) < 1e-12 ? 1.0 : w / sum;
           break;
         }
       return partners;

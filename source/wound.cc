@@ -127,6 +127,17 @@ namespace Suture
     return spacing;
   }
 
+  Tensor<1, 2>
+  WoundFaces::across() const
+  {
+    Tensor<1, 2> sum;
+    for (unsigned int k = 1; k <= n_sites(); ++k)
+      sum += site(Flank::right, k) - site(Flank::left, k);
+    if (sum.norm() == 0)
+      return Tensor<1, 2>({1., 0.});
+    return sum / sum.norm();
+  }
+
   double
   WoundFaces::tolerance() const
   {
@@ -161,7 +172,10 @@ namespace Suture
           }
     const std::string group = "the boundary group '" + name + "'";
     if (segments.empty())
-      throw InputError(group + " has no faces in the mesh");
+      throw InputError(group + (dim == 2 ? " has no faces in the mesh" :
+                                           " has no edges on the skin "
+                                           "surface z = 0: a wound face "
+                                           "of a 3D mesh must reach it"));
     std::map<unsigned int, std::vector<std::size_t>> at_vertex;
     for (std::size_t s = 0; s < segments.size(); ++s)
       {

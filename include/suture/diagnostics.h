@@ -29,8 +29,14 @@ namespace Suture
     /** force of the stitch on the left / right flank [N/m in 2D, N in 3D] */
     dealii::Tensor<1, dim> on_left, on_right;
     /**
-     * tension: the force on the left flank along X_R - X_L of the site
-     * (+x); positive pulls the flanks together, negative pushes them apart
+     * the unit vector from the left to the right face across the site: the
+     * mean of X_R - X_L over its ties (+x for faces that coincide; +x for
+     * the V and the U)
+     */
+    dealii::Tensor<1, dim> direction;
+    /**
+     * tension: the force on the left flank along @p direction; positive
+     * pulls the faces together, negative pushes them apart
      */
     double tension = 0;
     /** largest |u_L - sum w u_R - (X_R - X_L)| over its ties [m]: the
@@ -60,14 +66,20 @@ namespace Suture
   class NodalGeometry
   {
   public:
+    /**
+     * @p across: the unit vector in the (x, y) plane from the left to the
+     * right face across the wound (+x for the V and the U).
+     */
     NodalGeometry(const dealii::Mapping<dim>    &mapping,
-                  const dealii::DoFHandler<dim> &dof_handler);
+                  const dealii::DoFHandler<dim> &dof_handler,
+                  const dealii::Tensor<1, 2>    &across = {{1., 0.}});
 
     /**
      * Largest overlap of the deformed flanks [m]: how far a node of one
-     * flank lies inside the tissue behind the other flank, measured
-     * horizontally against the other flank's deformed node polyline (per
-     * layer of equal z in 3D); 0 when they do not cross.
+     * flank lies inside the tissue behind the other flank, measured along
+     * the direction across the wound against the other flank's deformed
+     * node polyline (per layer of equal z in 3D); 0 when they do not
+     * cross.
      */
     double
     flank_overlap(const dealii::Vector<double> &u) const;
@@ -104,6 +116,9 @@ namespace Suture
                        const dealii::Point<dim>     &p) const;
 
   private:
+    /** the direction across the wound, and the one along it (+90 deg) */
+    dealii::Tensor<1, 2> across, along;
+
     /** node: its reference point and its DoF per component */
     struct Node
     {

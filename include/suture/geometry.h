@@ -160,16 +160,19 @@ namespace Suture
   /**
    * The coarse mesh of a scene of one's own ('Mesh/Generator = file'): the
    * gmsh .msh of 'Mesh/Mesh file', or its .geo meshed by gmsh's API (a
-   * script that reaches outside the mesh is refused first).  Its physical
-   * curves become boundary ids: the two wound faces of the Scene section
-   * BoundaryIds::left_flank and right_flank, the others ids from
-   * BoundaryIds::n_ids up, listed in @p names; a face in no physical curve
-   * keeps id 0 (traction free).  Throws InputError for a mesh that is not
-   * all quadrilaterals, or that lacks a group the parameters name.
+   * script that reaches outside the mesh is refused first), meshed in
+   * @p dim dimensions.  Its physical curves (3D: surfaces) become boundary
+   * ids: the two wound faces of the Scene section BoundaryIds::left_flank
+   * and right_flank, the others ids from BoundaryIds::n_ids up, listed in
+   * @p names; a face in no group keeps id 0 (traction free).  Its physical
+   * surfaces (3D: volumes) named in 'Scene/Regions' become material ids
+   * 1, 2, ...  Throws InputError for a mesh that is not all
+   * quadrilaterals (hexahedra), or that lacks a group the parameters name.
    */
+  template <int dim>
   void
   make_file_mesh(const Parameters::AllParameters &parameters,
-                 dealii::Triangulation<2, 2>     &triangulation,
+                 dealii::Triangulation<dim>      &triangulation,
                  BoundaryNames                   &names);
 
   /**

@@ -301,6 +301,11 @@ namespace Suture
      * corner of the V's left flank). */
     dealii::Point<dim>
     left_flank_corner() const;
+    /** The displacement of the left face's far end in @p all (every
+     * DoF), a component shorter than the faces' tolerance (round-off
+     * where a symmetry holds it at 0) as 0. */
+    dealii::Tensor<1, dim>
+    corner_displacement(const dealii::Vector<double> &all) const;
     /** The built-in V-wound (any route but 'Mesh/Generator = file'): its
      * mirror symmetry and top-surface points apply. */
     bool

@@ -89,6 +89,11 @@ namespace Suture
     dealii::Point<2>
     end(const Flank flank) const;
 
+    /** The unit vector from the left to the right face across the wound:
+     * the mean of the sites' site(right) - site(left), +x without sites. */
+    dealii::Tensor<1, 2>
+    across() const;
+
     /** The length scale of the stitch pattern [m]. */
     double
     site_spacing() const;

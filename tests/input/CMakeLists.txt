@@ -219,3 +219,13 @@ suture_input_test(probe_outside ${_dir}/probe_outside.prm
   "Output/Probe points" "0.03 0.005" "lies outside the mesh")
 suture_input_test(load_no_phase ${_dir}/load_no_phase.prm
   "Scene/Load increments" "= 0" "give it at least 1 increment")
+
+# 3D scenes of one's own: tetrahedra, the extruded V's sutures along z, and
+# a wound face that does not reach the skin surface
+suture_input_test(file_3d_tetrahedra ${_dir}/file_3d_tetrahedra.prm
+  "Mesh/Mesh file" "geo_tetrahedra.geo" "tetrahedra" "needs hexahedra")
+suture_input_test(file_3d_suture_spacing ${_dir}/file_3d_suture_spacing.prm
+  "Stitches/Suture spacing along z" "0.001" "applies to the extruded V only")
+suture_input_test(file_3d_face_below_surface
+  ${_dir}/file_3d_face_below_surface.prm
+  "'left deep face'" "no edges on the skin surface z = 0")

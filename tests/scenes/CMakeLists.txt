@@ -525,6 +525,25 @@ add_test(NAME scenes/u_wound_pretension_checks
 set_tests_properties(scenes/u_wound_pretension_checks PROPERTIES
   FIXTURES_REQUIRED scene_u_wound_pretension)
 
+# The elliptical excision in 3D (hexahedra of a gmsh file, dermis and
+# subcutis regions): balance, ties, det F, the closed faces no longer apart
+# and not crossed, and the mirror symmetry of the closed state about x = 0
+# (sutures 1 and 5, 2 and 4 pull alike though tied at different times: the
+# closed state of a hyperelastic body does not depend on the order).
+set_tests_properties(scenes/elliptical_excision.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_elliptical_excision)
+suture_scene_run_dir(_ee elliptical_excision)
+add_test(NAME scenes/elliptical_excision_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_ee}
+    "rows == 11" ${_balance} "all(min_det_F > 0)"
+    "max(max_closed_gap) <= 1e-11 * 0.03"
+    "max(flank_overlap) <= 1e-9"
+    "abs(final('tension_1') - final('tension_5')) <= 1e-6 * final('tension_3')"
+    "abs(final('tension_2') - final('tension_4')) <= 1e-6 * final('tension_3')"
+    "all(final('tension_%d' % k) > 0 for k in range(1, 6))")
+set_tests_properties(scenes/elliptical_excision_checks PROPERTIES
+  FIXTURES_REQUIRED scene_elliptical_excision)
+
 # Two tissue regions in series ('Scene/Regions') against the exact split of
 # the stretch between them.
 set_tests_properties(scenes/regions_in_series.${SUTURE_BUILD_SUFFIX} PROPERTIES
