@@ -1,10 +1,14 @@
 #include <deal.II/base/function.h>
+#include <deal.II/base/function_parser.h>
+#include <deal.II/grid/tria.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <suture/loads.h>
 #include <suture/parameter_checks.h>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 namespace Suture
 {
@@ -189,6 +193,122 @@ namespace Suture
         mapping, dofs, p.id, *p.function, values, ComponentMask(p.mask));
     return values;
   }
+
+  // ---------------------------------------------------- finite loads
+  template <int dim>
+  void
+  check_loads_finite(const Parameters::Scene  &scene,
+                     const BoundaryNames      &names,
+                     const Triangulation<dim> &coarse)
+  {
+    // every factor the curve reaches: its points' and 64 steps between the
+    // smallest and the largest
+    std::vector<double> factors;
+    double              lo = 0, hi = 0;
+    for (const auto &[t, f] : scene.load_curve)
+      {
+        factors.push_back(f);
+        lo = std::min(lo, f);
+        hi = std::max(hi, f);
+      }
+    for (unsigned int k = 0; k <= 64; ++k)
+      factors.push_back(lo + (hi - lo) * k / 64.0);
+
+    // points of a boundary group: its faces' vertices and points between
+    // them (a refined mesh's nodes lie near them); of the body: the cells'
+    const auto face_points = [&](const types::boundary_id id) {
+      std::vector<Point<dim>> points;
+      for (const auto &cell : coarse.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && face->boundary_id() == id)
+            for (const unsigned int v : face->vertex_indices())
+              for (unsigned int k = 0; k < 8; ++k)
+                points.push_back(face->vertex(v) +
+                                 (k / 8.0) *
+                                   (face->center() - face->vertex(v)));
+      return points;
+    };
+    std::vector<Point<dim>> body_points;
+    for (const auto &cell : coarse.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        for (unsigned int k = 0; k < 4; ++k)
+          body_points.push_back(cell->vertex(v) +
+                                (k / 4.0) * (cell->center() - cell->vertex(v)));
+
+    const auto check = [&](const std::string              &entry,
+                           const std::string              &item,
+                           const std::vector<std::string> &expressions,
+                           const std::vector<Point<dim>>  &points) {
+      FunctionParser<dim> f(expressions.size());
+      f.initialize(Parameters::expression_variables(dim),
+                   expressions,
+                   {},
+                   true);
+      Vector<double> value(expressions.size());
+      for (const double lambda : factors)
+        {
+          f.set_time(lambda);
+          for (const Point<dim> &x : points)
+            {
+              f.vector_value(x, value);
+              for (unsigned int c = 0; c < value.size(); ++c)
+                if (!std::isfinite(value[c]))
+                  {
+                    std::ostringstream m;
+                    m << "parameter 'Scene/" << entry << "' = '" << item
+                      << "' is not allowed: '" << expressions[c]
+                      << "' evaluates to "
+                      << (std::isnan(value[c]) ? "NaN" :
+                          value[c] > 0         ? "inf" :
+                                                 "-inf")
+                      << " at (";
+                    for (unsigned int d = 0; d < dim; ++d)
+                      m << (d > 0 ? ", " : "") << x[d];
+                    m << ") with lambda = " << lambda
+                      << "; a load must be finite on all of its boundary "
+                         "(the body) for every factor of the load curve";
+                    throw InputError(m.str());
+                  }
+            }
+        }
+    };
+    const auto joined = [](const std::vector<std::string> &e) {
+      std::string out;
+      for (const auto &s : e)
+        out += (out.empty() ? "" : ", ") + s;
+      return out;
+    };
+    const char *axes = "xyz";
+    for (const auto &p : scene.prescribed)
+      check("Prescribed displacements",
+            p.group + ": " + axes[p.component] + " = " + p.expression,
+            {p.expression},
+            face_points(names.at(p.group)));
+    for (const auto &t : scene.tractions)
+      check("Tractions",
+            t.group + ": " + joined(t.expressions),
+            t.expressions,
+            face_points(names.at(t.group)));
+    for (const auto &p : scene.pressures)
+      check("Pressures",
+            p.group + ": " + p.expression,
+            {p.expression},
+            face_points(names.at(p.group)));
+    if (!scene.body_force.empty())
+      check("Body force",
+            joined(scene.body_force),
+            scene.body_force,
+            body_points);
+  }
+
+  template void
+  check_loads_finite(const Parameters::Scene &,
+                     const BoundaryNames &,
+                     const Triangulation<2> &);
+  template void
+  check_loads_finite(const Parameters::Scene &,
+                     const BoundaryNames &,
+                     const Triangulation<3> &);
 
   template class ParsedVector<2>;
   template class ParsedVector<3>;

@@ -147,6 +147,7 @@ namespace Suture
     if (!v_scene())
       parameters.mesh.check_size(parameters, coarse.n_active_cells());
     make_scene_loads();
+    check_loads_finite(parameters.scene, boundary_names, coarse);
     // every probe point must lie in the tissue
     for (const auto &x : parameters.output.probe_points)
       {

@@ -135,6 +135,22 @@ namespace Suture
     std::map<dealii::types::boundary_id, const dealii::Function<dim> *>
       pressure_by_id;
   };
+
+  /**
+   * Refuse (InputError naming the entry, the expression, the point and the
+   * factor) a load of @p scene that is not a finite number somewhere on
+   * its boundary (the body force: in the body) for a factor of the load
+   * curve: the expressions are evaluated at the vertices of the coarse
+   * mesh @p coarse and at points between them and their faces' (cells')
+   * centres, for every factor of the curve's points and 64 between its
+   * smallest and largest.  Every rank holds the coarse mesh, so all refuse
+   * alike.
+   */
+  template <int dim>
+  void
+  check_loads_finite(const Parameters::Scene          &scene,
+                     const BoundaryNames              &names,
+                     const dealii::Triangulation<dim> &coarse);
 } // namespace Suture
 
 #endif

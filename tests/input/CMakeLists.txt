@@ -229,3 +229,12 @@ suture_input_test(file_3d_suture_spacing ${_dir}/file_3d_suture_spacing.prm
 suture_input_test(file_3d_face_below_surface
   ${_dir}/file_3d_face_below_surface.prm
   "'left deep face'" "no edges on the skin surface z = 0")
+
+# loads that are not finite: somewhere on their boundary, or at a factor of
+# the load curve (checked before any increment; nothing written)
+suture_input_test(load_not_finite ${_dir}/load_not_finite.prm
+  "Scene/Tractions" "sqrt(x - 0.03)" "evaluates to NaN at (0.02"
+  "must be finite")
+suture_input_test(load_not_finite_factor ${_dir}/load_not_finite_factor.prm
+  "Scene/Body force" "1e3 / (0.5 - lambda)" "evaluates to inf"
+  "with lambda = 0.5")
