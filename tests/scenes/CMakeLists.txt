@@ -544,6 +544,23 @@ add_test(NAME scenes/elliptical_excision_checks
 set_tests_properties(scenes/elliptical_excision_checks PROPERTIES
   FIXTURES_REQUIRED scene_elliptical_excision)
 
+# The same excision under 3% equibiaxial pre-tension first: the wound gapes,
+# and each suture then pulls more than 1.2 times what it pulls in the
+# stress-free skin (scenes/elliptical_excision: 1.715, 1.294, 1.096 N).
+set_tests_properties(scenes/elliptical_excision_pretension.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_elliptical_excision_pretension)
+suture_scene_run_dir(_eep elliptical_excision_pretension)
+add_test(NAME scenes/elliptical_excision_pretension_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_eep}
+    "rows == 13" ${_balance} "max(max_closed_gap) <= 1e-11 * 0.03"
+    "all(load_factor[2:] == 1)"
+    "all(column('gap_%d' % k)[2] > 1.2 * column('gap_%d' % k)[0] for k in range(1, 6))"
+    "abs(final('tension_1') - final('tension_5')) <= 1e-6 * final('tension_3')"
+    "abs(final('tension_2') - final('tension_4')) <= 1e-6 * final('tension_3')"
+    "final('tension_1') > 1.2 * 1.71465 and final('tension_2') > 1.2 * 1.29368 and final('tension_3') > 1.2 * 1.09575")
+set_tests_properties(scenes/elliptical_excision_pretension_checks PROPERTIES
+  FIXTURES_REQUIRED scene_elliptical_excision_pretension)
+
 # Two tissue regions in series ('Scene/Regions') against the exact split of
 # the stretch between them.
 set_tests_properties(scenes/regions_in_series.${SUTURE_BUILD_SUFFIX} PROPERTIES
