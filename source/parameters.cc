@@ -381,7 +381,11 @@ namespace Suture
                           "a script that runs programs or writes files is "
                           "refused). Quadrilaterals only (recombined); its "
                           "physical curves name the boundaries the Scene "
-                          "section refers to. A relative path refers to the "
+                          "section refers to. In 3D ('Geometry/Dimension = "
+                          "3') the file is meshed in 3D, hexahedra only; its "
+                          "physical surfaces name the boundaries and its "
+                          "physical volumes the regions, and the skin "
+                          "surface is z = 0. A relative path refers to the "
                           "folder of this parameter file.");
         prm.declare_entry("Gmsh size at wound",
                           "0.0015",

@@ -113,8 +113,8 @@ namespace Suture
           "",
           Patterns::Anything(),
           "Generator = file: tissue regions with a law of their own, as "
-          "'name: law E nu; ...' with name a physical surface of the mesh "
-          "file, law one of st_venant_kirchhoff, neo_hookean, demiray (which "
+          "'name: law E nu; ...' with name a physical surface (3D: "
+          "volume) of the mesh file, law one of st_venant_kirchhoff, neo_hookean, demiray (which "
           "takes its stiffening exponent b after nu), E [Pa] and nu, e.g. "
           "'scar: neo_hookean 5e6 0.45'. The cells of other surfaces have "
           "the Material section's law. The plane model and the kinematics "
