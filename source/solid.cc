@@ -490,14 +490,20 @@ namespace Suture
       pcout << " with a P" << fe.degree - 1 << " pressure condensed per cell"
             << " (kappa = " << mixed->bulk_modulus() << " Pa)";
     pcout << std::endl;
-    if (!mixed && parameters.material.poissons_ratio >= 0.45 &&
-        !parameters.material.small_strain)
-      wout << "Warning: nu = " << parameters.material.poissons_ratio
-           << " with the displacement formulation: "
+    // the largest nu of the Material section's law and the regions' laws
+    double nu = parameters.material.poissons_ratio;
+    for (const auto &region : parameters.scene.regions)
+      nu = std::max(nu, region.poissons_ratio);
+    if (!mixed && nu >= 0.45 && !parameters.material.small_strain)
+      wout << "Warning: nu = " << nu << " with the displacement formulation: "
            << (fe.degree == 1 ? "Q1 locks" :
                                 "Q" + std::to_string(fe.degree) + " stiffens")
-           << " as nu -> 0.5 (far too stiff a response). 'Material/"
-              "Formulation = mixed' does not lock."
+           << " as nu -> 0.5 (far too stiff a response). "
+           << (parameters.scene.regions.empty() ?
+                 "'Material/Formulation = mixed' does not lock." :
+                 "Tissue regions cannot use the mixed formulation yet (it "
+                 "has one bulk modulus); a higher degree or a finer mesh "
+                 "reduces the stiffening.")
            << std::endl;
     if (linear_solver.iterative() || (LA::distributed && !test_mode))
       pcout << "Linear solver: " << linear_solver.name() << std::endl;
