@@ -7,8 +7,9 @@
 
 #include <deal.II/grid/grid_in.h>
 
+#include <suture/cad_manifold.h>
 #include <suture/geometry.h>
-#include <suture/gmsh_error.h>
+#include <suture/gmsh_session.h>
 
 #include <gmsh.h>
 #include <unistd.h>
@@ -138,6 +139,22 @@ namespace Suture
     }
   } // namespace
 
+  namespace
+  {
+    bool gmsh_started = false;
+  }
+
+  void
+  start_gmsh()
+  {
+    if (gmsh_started)
+      return;
+    gmsh::initialize();
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 1);
+    gmsh_started = true;
+  }
+
   std::string
   finalize_gmsh_after_error()
   {
@@ -149,6 +166,7 @@ namespace Suture
     catch (...)
       {}
     gmsh::finalize();
+    gmsh_started = false;
     return why;
   }
 
@@ -236,13 +254,16 @@ namespace Suture
 
       std::string                shape;
       std::map<int, std::string> boundaries;
-      gmsh::initialize();
+      start_gmsh();
+      // a model of its own, which stays loaded for the curved faces'
+      // manifolds (a file read again, in a study or a restart, gets another)
+      static unsigned int n_models = 0;
+      const std::string   model = "suture mesh " + std::to_string(++n_models);
       try
         {
-          gmsh::option::setNumber("General.Terminal", 0);
-          gmsh::option::setNumber("General.Verbosity", 1);
           prepare();
-          gmsh::open(file);
+          gmsh::model::add(model);
+          gmsh::merge(file);
           if (!is_mesh)
             gmsh::model::mesh::generate(dim);
           std::vector<int> types;
@@ -271,9 +292,9 @@ namespace Suture
                            (why.empty() ? std::string() : " (" + why + ")") +
                            "; it must be " + expected);
         }
-      gmsh::finalize();
       if (!shape.empty())
         {
+          gmsh::model::remove();
           std::filesystem::remove(msh);
           throw InputError("parameter '" + entry + "' = " + file +
                            " is not allowed: " + shape);
@@ -295,6 +316,12 @@ namespace Suture
                            std::string(e.what()).substr(0, 200) + ")");
         }
       std::filesystem::remove(msh);
+      // refinement follows the file's curved faces (none: the model goes)
+      if (attach_cad_manifolds(model, tria) == 0)
+        {
+          gmsh::model::setCurrent(model);
+          gmsh::model::remove();
+        }
       return boundaries;
     }
   } // namespace

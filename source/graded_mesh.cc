@@ -7,7 +7,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <suture/geometry.h>
-#include <suture/gmsh_error.h>
+#include <suture/gmsh_session.h>
 
 #include <gmsh.h>
 
@@ -127,11 +127,9 @@ namespace Suture
 
     std::vector<Point<2>>    vertices;
     std::vector<CellData<2>> cells;
-    gmsh::initialize();
+    start_gmsh();
     try
       {
-        gmsh::option::setNumber("General.Terminal", 0);
-        gmsh::option::setNumber("General.Verbosity", 1);
         gmsh::model::add("graded V-wound");
         namespace geo    = gmsh::model::geo;
         const auto point = [](const double x, const double y) {
@@ -257,7 +255,7 @@ namespace Suture
                          (why.empty() ? std::string() : ": " + why) +
                          "; check the 'Mesh/Graded ...' sizes");
       }
-    gmsh::finalize();
+    gmsh::model::remove();
 
     if (symmetric)
       {

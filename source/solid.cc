@@ -13,6 +13,7 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <suture/cad_manifold.h>
 #include <suture/refinement.h>
 #include <suture/solid.h>
 
@@ -149,6 +150,23 @@ namespace Suture
     return laws.empty() ? nullptr : &laws;
   }
 
+  template <int dim, typename LA>
+  void
+  Solid<dim, LA>::warn_failed_projections()
+  {
+    static unsigned int reported = 0;
+    const unsigned int  failed =
+      Utilities::MPI::max(n_failed_projections(), comm);
+    if (failed > reported)
+      wout << "Warning: " << failed - reported
+           << " new points of the mesh file's curved faces could not be "
+              "projected onto them (gmsh found no closest point near "
+              "them); they stay on the coarse mesh's flat facets, and "
+              "refinement there does not approach the file's geometry."
+           << std::endl;
+    reported = failed;
+  }
+
   template <int dim, class LA>
   void
   Solid<dim, LA>::make_grid()
@@ -190,6 +208,7 @@ namespace Suture
     fingerprint_mesh(coarse);
     triangulation.copy_triangulation(coarse);
     triangulation.refine_global(parameters.mesh.global_refinements);
+    warn_failed_projections();
 
     const MeshStatistics statistics = compute_mesh_statistics(triangulation);
     if (pcout.is_active())
@@ -862,6 +881,7 @@ namespace Suture
       triangulation.prepare_coarsening_and_refinement();
       transfer.prepare_for_coarsening_and_refinement(in_pointers);
       triangulation.execute_coarsening_and_refinement();
+      warn_failed_projections();
       setup_system();
       std::vector<VectorType>   out(in.size(), solution);
       std::vector<VectorType *> out_pointers;

@@ -43,7 +43,10 @@ namespace Suture
 
     /**
      * The displacement at the reference point @p p, evaluated by the rank
-     * that owns a cell around it and shared with all (collective).
+     * that owns a cell around it and shared with all (collective).  A point
+     * just outside the mesh takes the nearest cell's boundary value (within
+     * a quarter of a cell): a stitch end on a file's curved face (wound.h)
+     * lies up to the sagitta of the mesh's chords outside them.
      */
     template <int dim, class VectorType>
     Vector<double>
@@ -52,35 +55,38 @@ namespace Suture
                        const VectorType      &u,
                        const Point<dim>      &p)
     {
-      std::vector<double> mine;
-      try
+      for (const double tolerance : {1e-10, 0.25})
         {
-          const auto found =
-            GridTools::find_active_cell_around_point(mapping, dof_handler, p);
-          // an invalid cell: the point is not on this rank's part
-          if (found.first.state() == IteratorState::valid &&
-              found.first->is_locally_owned())
+          std::vector<double> mine;
+          try
             {
-              const Quadrature<dim> at(
-                GeometryInfo<dim>::project_to_unit_cell(found.second));
-              FEValues<dim>               fe_values(mapping,
-                                      dof_handler.get_fe(),
-                                      at,
-                                      update_values);
-              std::vector<Vector<double>> value(1, Vector<double>(dim));
-              fe_values.reinit(found.first);
-              fe_values.get_function_values(u, value);
-              mine.assign(value[0].begin(), value[0].end());
+              const auto found = GridTools::find_active_cell_around_point(
+                mapping, dof_handler, p, {}, tolerance);
+              // an invalid cell: the point is not on this rank's part
+              if (found.first.state() == IteratorState::valid &&
+                  found.first->is_locally_owned())
+                {
+                  const Quadrature<dim> at(
+                    GeometryInfo<dim>::project_to_unit_cell(found.second));
+                  FEValues<dim>               fe_values(mapping,
+                                          dof_handler.get_fe(),
+                                          at,
+                                          update_values);
+                  std::vector<Vector<double>> value(1, Vector<double>(dim));
+                  fe_values.reinit(found.first);
+                  fe_values.get_function_values(u, value);
+                  mine.assign(value[0].begin(), value[0].end());
+                }
             }
+          catch (const std::exception &)
+            {
+              // not on this rank's part of the mesh
+            }
+          for (const auto &theirs :
+               Utilities::MPI::all_gather(dof_handler.get_communicator(), mine))
+            if (!theirs.empty())
+              return Vector<double>(theirs.begin(), theirs.end());
         }
-      catch (const std::exception &)
-        {
-          // not on this rank's part of the mesh
-        }
-      for (const auto &theirs :
-           Utilities::MPI::all_gather(dof_handler.get_communicator(), mine))
-        if (!theirs.empty())
-          return Vector<double>(theirs.begin(), theirs.end());
       AssertThrow(false, ExcMessage("a sample point lies off the mesh"));
       return {};
     }

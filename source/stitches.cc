@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -225,18 +226,50 @@ namespace Suture
       return left;
     }
 
-    /** The weights of the right-flank point @p partner in component @p c,
-     * if one of @p right_cells holds it (else none). */
+    /**
+     * The weights of the right-flank point @p partner in component @p c,
+     * if one of @p right_cells holds it (else none).  A point just off
+     * them moves onto the nearest of their faces first: the faces' curve
+     * (wound.h) is the coarse mesh's, and where refinement has put the
+     * face's new vertices on the file's curved face (cad_manifold.h), the
+     * coarse chords lie up to their sagitta outside it.
+     */
     template <int dim>
     std::vector<std::pair<types::global_dof_index, double>>
     partner_weights(
       const Mapping<dim> &mapping,
       const std::vector<typename DoFHandler<dim>::active_cell_iterator>
                         &right_cells,
-      const Point<dim>  &partner,
+      Point<dim>        &partner,
       const unsigned int c)
     {
-      std::vector<std::pair<types::global_dof_index, double>> partners;
+      const auto weights = [c](const auto &cell, const Point<dim> &unit) {
+        std::vector<std::pair<types::global_dof_index, double>> partners;
+        const FiniteElement<dim>            &fe = cell->get_fe();
+        std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+        cell->get_dof_indices(dofs);
+        // the inverse map is accurate to about 1e-10 of the cell in 3D:
+        // weights below 1e-8 are its error (a point 1e-8 of the cell off a
+        // node), dropped, and the rest scaled to sum to 1 again, so that
+        // the tie's forces on the two faces cancel
+        double sum = 0;
+        for (unsigned int j = 0; j < dofs.size(); ++j)
+          if (fe.system_to_component_index(j).first == c)
+            {
+              const double w = fe.shape_value_component(j, unit, c);
+              if (std::abs(w) > 1e-8)
+                {
+                  partners.emplace_back(dofs[j], w);
+                  sum += w;
+                }
+            }
+        for (auto &[j, w] : partners)
+          w = std::abs(w / sum - 1) < 1e-12 ? 1.0 : w / sum;
+        return partners;
+      };
+      double     nearest = std::numeric_limits<double>::max();
+      Point<dim> nearest_point, nearest_unit;
+      typename DoFHandler<dim>::active_cell_iterator nearest_cell;
       for (const auto &cell : right_cells)
         {
           Point<dim> unit;
@@ -248,45 +281,41 @@ namespace Suture
             {
               continue;
             }
-          if (!GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10))
-            continue;
-          const FiniteElement<dim>            &fe = cell->get_fe();
-          std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-          cell->get_dof_indices(dofs);
-          // the inverse map is accurate to about 1e-10 of the cell in 3D:
-          // weights below 1e-8 are its error (a point 1e-8 of the cell off a
-          // node), dropped, and the rest scaled to sum to 1 again, so that
-          // the tie's forces on the two faces cancel
-          double sum = 0;
-          for (unsigned int j = 0; j < dofs.size(); ++j)
-            if (fe.system_to_component_index(j).first == c)
-              {
-                const double w = fe.shape_value_component(j, unit, c);
-                if (std::abs(w) > 1e-8)
-                  {
-                    partners.emplace_back(dofs[j], w);
-                    sum += w;
-                  }
-              }
-          for (auto &[j, w] : partners)
-            w = std::abs(w / sum - 1) < 1e-12 ? 1.0 : w / sum;
-          break;
+          if (GeometryInfo<dim>::is_inside_unit_cell(unit, 1e-10))
+            return weights(cell, unit);
+          const Point<dim> on_cell =
+            GeometryInfo<dim>::project_to_unit_cell(unit);
+          const Point<dim> x =
+            mapping.transform_unit_to_real_cell(cell, on_cell);
+          if (x.distance(partner) < nearest &&
+              x.distance(partner) <= 0.25 * cell->diameter())
+            {
+              nearest       = x.distance(partner);
+              nearest_point = x;
+              nearest_unit  = on_cell;
+              nearest_cell  = cell;
+            }
         }
-      return partners;
+      if (nearest == std::numeric_limits<double>::max())
+        return {};
+      partner = nearest_point;
+      return weights(nearest_cell, nearest_unit);
     }
 
-    /** Every line's partners from the first rank that found them; throws
-     * if no rank did. */
+    /** Every line's partners and reference gap (from the partner point
+     * that rank found) from the first rank that found them; throws if no
+     * rank did. */
     void
     gather_partners(const MPI_Comm comm, std::vector<TieLine> &lines)
     {
-      // as (line, n, (dof, weight) x n) rows
+      // as (line, n, gap, (dof, weight) x n) rows
       std::vector<double> mine;
       for (std::size_t l = 0; l < lines.size(); ++l)
         if (!lines[l].partners.empty())
           {
             mine.push_back(l);
             mine.push_back(lines[l].partners.size());
+            mine.push_back(lines[l].reference_gap);
             for (const auto &[j, w] : lines[l].partners)
               {
                 mine.push_back(j);
@@ -301,14 +330,15 @@ namespace Suture
             const unsigned int m = theirs[r + 1];
             if (!found[l])
               {
+                lines[l].reference_gap = theirs[r + 2];
                 lines[l].partners.clear();
                 for (unsigned int e = 0; e < m; ++e)
                   lines[l].partners.emplace_back(types::global_dof_index(
-                                                   theirs[r + 2 + 2 * e]),
-                                                 theirs[r + 3 + 2 * e]);
+                                                   theirs[r + 3 + 2 * e]),
+                                                 theirs[r + 4 + 2 * e]);
               }
             found[l] = true;
-            r += 2 + 2 * m;
+            r += 3 + 2 * m;
           }
       for (std::size_t l = 0; l < lines.size(); ++l)
         AssertThrow(lines[l].mirrored || found[l],
@@ -379,13 +409,13 @@ namespace Suture
             partner[1]             = P[1];
 
             TieLine line;
-            line.site          = first_site + k;
-            line.dof           = dof;
-            line.component     = c;
-            line.reference_gap = partner[c] - X[c];
-            line.mirrored      = half_domain;
+            line.site      = first_site + k;
+            line.dof       = dof;
+            line.component = c;
+            line.mirrored  = half_domain;
             if (!half_domain)
               line.partners = partner_weights(mapping, right_cells, partner, c);
+            line.reference_gap = partner[c] - X[c];
             lines.push_back(line);
             ++n;
           }

@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/grid/manifold.h>
 
 #include <suture/geometry.h>
 #include <suture/wound.h>
@@ -159,29 +160,44 @@ namespace Suture
   }
 
   // ------------------------------------------------------ boundary chains
+  namespace
+  {
+    /** Points per segment of a curved face's polyline (its chord's
+     * sagitta over 64^2 = 4096: far below the sagitta of the mesh's own
+     * chords after six refinements). */
+    constexpr unsigned int curve_samples = 64;
+  } // namespace
+
   template <int dim>
   std::vector<Point<2>>
   boundary_polyline(const Triangulation<dim> &tria,
                     const types::boundary_id  id,
                     const std::string        &name)
   {
-    // the segments, as pairs of vertex indices
+    // the segments, as pairs of vertex indices, and their manifolds
     std::vector<std::pair<unsigned int, unsigned int>> segments;
+    std::vector<types::manifold_id>                    manifolds;
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary() && face->boundary_id() == id)
           {
             if constexpr (dim == 2)
-              segments.emplace_back(face->vertex_index(0),
-                                    face->vertex_index(1));
+              {
+                segments.emplace_back(face->vertex_index(0),
+                                      face->vertex_index(1));
+                manifolds.push_back(face->manifold_id());
+              }
             else
               for (unsigned int l = 0; l < face->n_lines(); ++l)
                 {
                   const auto line = face->line(l);
                   if (std::abs(line->vertex(0)[dim - 1]) < 1e-12 &&
                       std::abs(line->vertex(1)[dim - 1]) < 1e-12)
-                    segments.emplace_back(line->vertex_index(0),
-                                          line->vertex_index(1));
+                    {
+                      segments.emplace_back(line->vertex_index(0),
+                                            line->vertex_index(1));
+                      manifolds.push_back(line->manifold_id());
+                    }
                 }
           }
     const std::string group = "the boundary group '" + name + "'";
@@ -233,9 +249,22 @@ namespace Suture
             next = s;
         if (next == segments.size())
           break;
-        used[next] = true;
-        v          = segments[next].first == v ? segments[next].second :
-                                                 segments[next].first;
+        used[next]           = true;
+        const unsigned int w = segments[next].first == v ?
+                                 segments[next].second :
+                                 segments[next].first;
+        // a curved face (cad_manifold.h): its curve, not the chord
+        if (manifolds[next] != numbers::flat_manifold_id)
+          for (unsigned int i = 1; i < curve_samples; ++i)
+            {
+              const Point<dim> y =
+                tria.get_manifold(manifolds[next])
+                  .get_intermediate_point(x,
+                                          tria.get_vertices()[w],
+                                          double(i) / curve_samples);
+              out.emplace_back(y[0], y[1]);
+            }
+        v = w;
       }
     if (std::count(used.begin(), used.end(), false) > 0)
       throw InputError(group +

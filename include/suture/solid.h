@@ -162,6 +162,10 @@ namespace Suture
      * located on it. */
     void
     make_grid();
+    /** After refinement: a warning if a new point of a file's curved face
+     * stayed on the coarse facets (cad_manifold.h). */
+    void
+    warn_failed_projections();
     /** DoFs, constraints, tie lines, the equilibrium system and the linear
      * solver of the current mesh. */
     void

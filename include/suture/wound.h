@@ -127,7 +127,10 @@ namespace Suture
   /**
    * The boundary of @p triangulation with id @p id as one polyline in the
    * (x, y) plane: its faces (in 3D the edges of its faces on the plane
-   * z = 0) chained end to end.  Throws InputError naming the group
+   * z = 0) chained end to end; a face on a curved face of the mesh file
+   * (cad_manifold.h) as 64 points of its curve, so that sites and
+   * partners lie on the file's face, which refinement approaches.
+   * Throws InputError naming the group
    * @p name when there are none, when they do not form one open chain
    * (a closed curve or two pieces), or when they branch.
    */

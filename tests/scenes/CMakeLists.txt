@@ -477,6 +477,18 @@ add_test(NAME scenes/u_wound_checks
 set_tests_properties(scenes/u_wound_checks PROPERTIES
   FIXTURES_REQUIRED scene_u_wound)
 
+# The U-wound refined between its stitches, two of them on its circular
+# floor: the refined floor on the file's circle, the ties across it.
+set_tests_properties(scenes/u_wound_adaptive.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_u_wound_adaptive)
+suture_scene_run_dir(_ua u_wound_adaptive)
+add_test(NAME scenes/u_wound_adaptive_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_ua}
+    "rows == 6" ${_balance} "final('cells') > 1.1 * column('cells')[0]"
+    "all(final('tension_%d' % k) > 0 for k in range(1, 6))")
+set_tests_properties(scenes/u_wound_adaptive_checks PROPERTIES
+  FIXTURES_REQUIRED scene_u_wound_adaptive)
+
 # Loads on scenes without a wound (tests/scenes/block.geo): a prescribed
 # displacement and a dead traction against the exact homogeneous
 # plane-strain solution, and a body force with a varying traction against
@@ -589,6 +601,14 @@ add_test(NAME scenes/pressure_ring_checks
     "max_displacement[2] > 0.1 * 0.005" "newton_rate[2] >= 1.8")
 set_tests_properties(scenes/pressure_ring_checks PROPERTIES
   FIXTURES_REQUIRED scene_pressure_ring)
+
+# The pressure at large strain (u(a) = 0.27 a) on a coarse ring refined
+# uniformly and adaptively, against the exact axisymmetric solution: order
+# 2 under refinement, which needs the new boundary vertices on the file's
+# circles (cad_manifold.h).
+add_test(NAME scenes/pressure_ring_large
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/pressure_ring_large.py
+    $<TARGET_FILE:suture> ${_scene_dir}/pressure_ring_large)
 
 # Cook's membrane, the large-deformation benchmark with a traction load.
 # The free slab of the deal.II code gallery against its published corner
