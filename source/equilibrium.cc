@@ -307,7 +307,8 @@ namespace Suture
     /**
      * The stress, tangent and energy at a point with displacement gradient
      * @p grad_u and F = I + grad_u (det F > 0), with the mixed pressure
-     * @p p; the stretches and strain go into @p summary.
+     * @p p of the cell's bulk modulus @p kappa; the stretches and strain go
+     * into @p summary.
      */
     template <int dim>
     MaterialState<dim>
@@ -317,6 +318,7 @@ namespace Suture
                 const Tensor<2, dim>          &grad_u,
                 const Tensor<2, dim>          &F,
                 const double                   p,
+                const double                   kappa,
                 StateSummary                  &summary)
     {
       const SymmetricTensor<2, dim> C = symmetrize(transpose(F) * F);
@@ -339,7 +341,7 @@ namespace Suture
       if (m.mixed != nullptr)
         {
           add_pressure(state, F, p);
-          state.energy += p * p / (2 * m.mixed->bulk_modulus());
+          state.energy += p * p / (2 * kappa);
         }
       return state;
     }
@@ -473,7 +475,9 @@ namespace Suture
         return fe.system_to_component_index(i).first;
       };
       // the cell's region ('Scene/Regions'), or the one law of the run
-      const Material<dim>          &law = law_of(m.material, m.laws, cell);
+      const Material<dim> &law = law_of(m.material, m.laws, cell);
+      const double         kappa =
+        m.mixed != nullptr ? m.mixed->bulk_modulus(cell->material_id()) : 0;
       const SymmetricTensor<4, dim> C0 =
         (m.laws != nullptr && m.small_strain) ?
           law.evaluate(Tensor<2, dim>(unit_symmetric_tensor<dim>())).D :
@@ -494,7 +498,12 @@ namespace Suture
               s.J_q[q]   = volume_change(s.grad_u[q]);
               s.JxW_q[q] = fe_values.JxW(q);
             }
-          m.mixed->project(s.J_q, s.JxW_q, s.psi, s.mass_inverse, s.pressure);
+          m.mixed->project(s.J_q,
+                           s.JxW_q,
+                           s.psi,
+                           s.mass_inverse,
+                           s.pressure,
+                           cell->material_id());
           s.B = 0;
         }
 
@@ -509,7 +518,7 @@ namespace Suture
           for (unsigned int k = 0; k < n_modes; ++k)
             p += s.pressure[k] * s.psi(q, k);
           const MaterialState<dim> state =
-            point_state(m, law, C0, s.grad_u[q], F, p, summary);
+            point_state(m, law, C0, s.grad_u[q], F, p, kappa, summary);
           const double JxW = fe_values.JxW(q);
           summary.energy += state.energy * JxW;
 
@@ -576,7 +585,7 @@ namespace Suture
         {
           // the variation of p~ through Pi_h (J - 1): kappa B^T M^-1 B
           s.mass_inverse.mmult(s.MinvB, s.B);
-          s.B *= m.mixed->bulk_modulus();
+          s.B *= kappa;
           s.B.Tmmult(c.cell_matrix, s.MinvB, true);
         }
       if (m.pressures != nullptr)

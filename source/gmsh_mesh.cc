@@ -147,12 +147,19 @@ namespace Suture
   void
   start_gmsh()
   {
-    if (gmsh_started)
-      return;
+    stop_gmsh();
     gmsh::initialize();
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 1);
     gmsh_started = true;
+  }
+
+  void
+  stop_gmsh()
+  {
+    if (gmsh_started)
+      gmsh::finalize();
+    gmsh_started = false;
   }
 
   std::string
@@ -256,7 +263,7 @@ namespace Suture
       std::map<int, std::string> boundaries;
       start_gmsh();
       // a model of its own, which stays loaded for the curved faces'
-      // manifolds (a file read again, in a study or a restart, gets another)
+      // manifolds until gmsh is next started
       static unsigned int n_models = 0;
       const std::string   model = "suture mesh " + std::to_string(++n_models);
       try
@@ -294,7 +301,7 @@ namespace Suture
         }
       if (!shape.empty())
         {
-          gmsh::model::remove();
+          stop_gmsh();
           std::filesystem::remove(msh);
           throw InputError("parameter '" + entry + "' = " + file +
                            " is not allowed: " + shape);
@@ -316,12 +323,9 @@ namespace Suture
                            std::string(e.what()).substr(0, 200) + ")");
         }
       std::filesystem::remove(msh);
-      // refinement follows the file's curved faces (none: the model goes)
+      // refinement follows the file's curved faces (none: gmsh stops)
       if (attach_cad_manifolds(model, tria) == 0)
-        {
-          gmsh::model::setCurrent(model);
-          gmsh::model::remove();
-        }
+        stop_gmsh();
       return boundaries;
     }
   } // namespace

@@ -255,7 +255,7 @@ namespace Suture
                          (why.empty() ? std::string() : ": " + why) +
                          "; check the 'Mesh/Graded ...' sizes");
       }
-    gmsh::model::remove();
+    stop_gmsh();
 
     if (symmetric)
       {

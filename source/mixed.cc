@@ -32,8 +32,17 @@ namespace Suture
   DilatationProjection<dim>::DilatationProjection(
     const unsigned int displacement_degree,
     const double       bulk_modulus)
-    : kappa(bulk_modulus)
+    : DilatationProjection(displacement_degree,
+                           std::vector<double>{bulk_modulus})
+  {}
+
+  template <int dim>
+  DilatationProjection<dim>::DilatationProjection(
+    const unsigned int         displacement_degree,
+    const std::vector<double> &bulk_moduli)
+    : kappas(bulk_moduli)
   {
+    AssertThrow(!kappas.empty(), ExcInternalError());
     AssertThrow(displacement_degree >= 1, ExcInternalError());
     const unsigned int p = displacement_degree - 1;
     // every exponent tuple of total degree <= p, ordered by total degree
@@ -68,9 +77,13 @@ namespace Suture
 
   template <int dim>
   double
-  DilatationProjection<dim>::bulk_modulus() const
+  DilatationProjection<dim>::bulk_modulus(const types::material_id id) const
   {
-    return kappa;
+    // one modulus: every cell's, whatever its id (the V's meshers set ids)
+    if (kappas.size() == 1)
+      return kappas[0];
+    AssertIndexRange(id, kappas.size());
+    return kappas[id];
   }
 
   template <int dim>
@@ -109,7 +122,8 @@ namespace Suture
                                      const std::vector<double> &JxW,
                                      const FullMatrix<double>  &psi,
                                      FullMatrix<double>        &mass_inverse,
-                                     Vector<double>            &pressure) const
+                                     Vector<double>            &pressure,
+                                     const types::material_id   id) const
   {
     const unsigned int n = n_modes();
     FullMatrix<double> mass(n, n);
@@ -125,7 +139,7 @@ namespace Suture
     mass_inverse.invert(mass);
     pressure.reinit(n);
     mass_inverse.vmult(pressure, b); // Pi_h (J - 1)
-    pressure *= kappa;
+    pressure *= bulk_modulus(id);
   }
 
   template <int dim>
@@ -158,8 +172,12 @@ namespace Suture
               J[q]   = volume_change(grad[q]);
               JxW[q] = fe_values.JxW(q);
             }
-          projection.project(
-            J, JxW, psi, mass_inverse, coefficients[cell->active_cell_index()]);
+          projection.project(J,
+                             JxW,
+                             psi,
+                             mass_inverse,
+                             coefficients[cell->active_cell_index()],
+                             cell->material_id());
         }
   }
 

@@ -475,13 +475,14 @@ namespace Suture
                    "Regions",
                    item,
                    "the Demiray law needs a stiffening exponent b > 0");
-          if (all.material.formulation == Formulation::mixed)
-            reject("Material",
-                   "Formulation",
-                   "mixed",
-                   "the mixed formulation has one bulk modulus, and "
-                   "'Scene/Regions' gives each region its own; use "
-                   "'displacement'");
+          if (all.material.formulation == Formulation::mixed &&
+              r.law != ConstitutiveLaw::neo_hookean)
+            reject("Scene",
+                   "Regions",
+                   item,
+                   "'Material/Formulation = mixed' needs neo_hookean in "
+                   "every region (its volumetric part is what the "
+                   "pressure carries)");
         }
       validate_loads(all);
       if (!file)

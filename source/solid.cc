@@ -449,8 +449,12 @@ namespace Suture
       }
     if (parameters.material.formulation == Parameters::Formulation::mixed)
       {
-        mixed = std::make_unique<DilatationProjection<dim>>(
-          fe.degree, parameters.material.kappa());
+        // a bulk modulus per region (material id k), the Material
+        // section's for the other cells (0)
+        std::vector<double> kappas = {parameters.material.kappa()};
+        for (const auto &region : parameters.scene.regions)
+          kappas.push_back(region.applied_to(parameters.material).kappa());
+        mixed = std::make_unique<DilatationProjection<dim>>(fe.degree, kappas);
         system->set_mixed(mixed.get());
       }
     if (contact)
@@ -530,8 +534,14 @@ namespace Suture
               << (k + 1 == parameters.scene.regions.size() ? ")" : "");
       }
     if (mixed)
-      pcout << " with a P" << fe.degree - 1 << " pressure condensed per cell"
-            << " (kappa = " << mixed->bulk_modulus() << " Pa)";
+      {
+        pcout << " with a P" << fe.degree - 1 << " pressure condensed per cell"
+              << " (kappa = " << mixed->bulk_modulus() << " Pa";
+        for (unsigned int k = 0; k < parameters.scene.regions.size(); ++k)
+          pcout << ", " << mixed->bulk_modulus(k + 1) << " Pa in '"
+                << parameters.scene.regions[k].group << "'";
+        pcout << ")";
+      }
     pcout << std::endl;
     // the largest nu of the Material section's law and the regions' laws
     double nu = parameters.material.poissons_ratio;
@@ -542,11 +552,11 @@ namespace Suture
            << (fe.degree == 1 ? "Q1 locks" :
                                 "Q" + std::to_string(fe.degree) + " stiffens")
            << " as nu -> 0.5 (far too stiff a response). "
+           << "'Material/Formulation = mixed' does not lock"
            << (parameters.scene.regions.empty() ?
-                 "'Material/Formulation = mixed' does not lock." :
-                 "Tissue regions cannot use the mixed formulation yet (it "
-                 "has one bulk modulus); a higher degree or a finer mesh "
-                 "reduces the stiffening.")
+                 "." :
+                 " (with neo-Hookean regions: each gets its own bulk "
+                 "modulus).")
            << std::endl;
     if (linear_solver.iterative() || (LA::distributed && !test_mode))
       pcout << "Linear solver: " << linear_solver.name() << std::endl;

@@ -6,14 +6,19 @@
 namespace Suture
 {
   /**
-   * gmsh, initialised once for the rest of the program (quiet): the models
-   * of a file scene stay loaded, because refinement asks them where the
-   * new points of curved faces lie (cad_manifold.h).  Every mesher that
-   * uses gmsh starts it through this; none finalises it but the error
-   * path below.
+   * A fresh gmsh (quiet), as every mesher that uses it needs: a gmsh that
+   * runs is finalised first, so that no option, script variable or model
+   * of an earlier mesh carries over.  A file scene with curved faces keeps
+   * its gmsh running after it is read, because refinement asks its model
+   * where new points on those faces lie (cad_manifold.h); the next mesh
+   * made with gmsh ends that model: one such scene at a time.
    */
   void
   start_gmsh();
+
+  /** gmsh finalised, if it runs (a mesher done with it). */
+  void
+  stop_gmsh();
 
   /**
    * After a gmsh call threw: gmsh's own reason (empty if it gives none),

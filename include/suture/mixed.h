@@ -3,6 +3,7 @@
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/quadrature.h>
+#include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/full_matrix.h>
@@ -51,13 +52,19 @@ namespace Suture
     DilatationProjection(const unsigned int displacement_degree,
                          const double       bulk_modulus);
 
+    /** The same with a bulk modulus per material id: the Material
+     * section's law (0) and the tissue regions (1, 2, ...). */
+    DilatationProjection(const unsigned int         displacement_degree,
+                         const std::vector<double> &bulk_moduli);
+
     /** number of pressure modes per cell: 1 (P0), 3 (P1 in 2D), ... */
     unsigned int
     n_modes() const;
 
-    /** kappa [Pa] */
+    /** kappa [Pa] of the cells of material id @p id (of every cell if
+     * there is one) */
     double
-    bulk_modulus() const;
+    bulk_modulus(const dealii::types::material_id id = 0) const;
 
     /**
      * The pressure modes at a point of the unit cell: the monomials of
@@ -73,18 +80,20 @@ namespace Suture
     /**
      * On one cell, from J - 1, JxW and the modes (@p psi: points x modes)
      * at its quadrature points: the inverse mass matrix of the modes and the
-     * coefficients of the pressure p~ = kappa Pi_h (J - 1).
+     * coefficients of the pressure p~ = kappa Pi_h (J - 1), kappa that of
+     * the cell's material id @p id.
      */
     void
     project(const std::vector<double>        &J_minus_1,
             const std::vector<double>        &JxW,
             const dealii::FullMatrix<double> &psi,
             dealii::FullMatrix<double>       &mass_inverse,
-            dealii::Vector<double>           &pressure) const;
+            dealii::Vector<double>           &pressure,
+            const dealii::types::material_id  id = 0) const;
 
   private:
     std::vector<std::array<unsigned int, dim>> exponents;
-    double                                     kappa;
+    std::vector<double>                        kappas;
   };
 
   /** The condensed pressure p~ of one displacement, cell by cell. */

@@ -213,6 +213,8 @@ suture_input_test(region_unknown ${_dir}/region_unknown.prm
   "Scene/Regions" "'scar'" "has no physical surface of that name" "'soft', 'stiff'")
 suture_input_test(region_bad_law ${_dir}/region_bad_law.prm
   "Scene/Regions" "'stiff: mooney_rivlin 5e6 0.45'" "neo_hookean_decoupled or demiray")
+suture_input_test(region_mixed_law ${_dir}/region_mixed_law.prm
+  "Scene/Regions" "'stiff: ... 5e+06 0.45'" "needs neo_hookean in every region")
 suture_input_test(pressure_amg ${_dir}/pressure_amg.prm
   "Linear solver/Type" "amg_cg" "non-symmetric, which CG cannot solve")
 suture_input_test(probe_outside ${_dir}/probe_outside.prm

@@ -584,6 +584,16 @@ add_test(NAME scenes/regions_in_series_checks
 set_tests_properties(scenes/regions_in_series_checks PROPERTIES
   FIXTURES_REQUIRED scene_regions_in_series)
 
+# The same with the mixed formulation: a bulk modulus per region.
+set_tests_properties(scenes/regions_in_series_mixed.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_regions_in_series_mixed)
+suture_scene_run_dir(_rsm regions_in_series_mixed)
+add_test(NAME scenes/regions_in_series_mixed_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_homogeneous.py ${_rsm}
+    0.02 0.01 1e6 0.49 "0 0; 1 1" series_mixed 0.003 4e6 0.45)
+set_tests_properties(scenes/regions_in_series_mixed_checks PROPERTIES
+  FIXTURES_REQUIRED scene_regions_in_series_mixed)
+
 # A follower pressure inside a thick ring: Lame's solution at 100 Pa, the
 # resultant p (a + u(a)) on the deformed face at 100 Pa and 100 kPa, and
 # Newton's quadratic rate at 100 kPa (the non-symmetric tangent).
@@ -605,10 +615,11 @@ set_tests_properties(scenes/pressure_ring_checks PROPERTIES
 # The pressure at large strain (u(a) = 0.27 a) on a coarse ring refined
 # uniformly and adaptively, against the exact axisymmetric solution: order
 # 2 under refinement, which needs the new boundary vertices on the file's
-# circles (cad_manifold.h).
+# circles (cad_manifold.h); the adaptive run on 2 ranks too.
 add_test(NAME scenes/pressure_ring_large
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/pressure_ring_large.py
-    $<TARGET_FILE:suture> ${_scene_dir}/pressure_ring_large)
+    $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC} ${_scene_dir}/pressure_ring_large)
+set_tests_properties(scenes/pressure_ring_large PROPERTIES PROCESSORS 2)
 
 # Cook's membrane, the large-deformation benchmark with a traction load.
 # The free slab of the deal.II code gallery against its published corner

@@ -4,6 +4,7 @@
   check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> prescribed <u>
   check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> traction <T>
   check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> series <u> <E2> <nu2>
+  check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> series_mixed <u> <E2> <nu2>
 
 The block [0, L] x [0, H] on rollers at x = 0 and y = 0 is pulled at
 x = L, either to u_x = u * lambda (prescribed) or by the nominal traction
@@ -23,6 +24,11 @@ series: two halves x < L/2 (E, nu) and x > L/2 (E2, nu2) in uniaxial
 strain (rollers on every other side), F = diag(a_i, 1), the same P11 in
 both and (a_1 + a_2) L/2 = L + u lambda; the reaction P11 H, the energy
 and the largest displacement must match to 1e-8.
+
+series_mixed: the same with 'Material/Formulation = mixed' in both halves,
+whose law is W = mu/2 (J^-2/3 I1 - 3) + kappa/2 (J - 1)^2 (I1 of the 3D C,
+kappa = E / (3 (1 - 2 nu))): under F = diag(a, 1) the projected J is J = a
+itself, and P11 = 2 mu/3 (a^1/3 - a^-5/3) + kappa (a - 1).
 """
 import math
 import os
@@ -78,16 +84,29 @@ def confined_energy(a, mu, lam):
     return mu / 2 * (a * a - 1 - 2 * math.log(a)) + lam / 2 * math.log(a) ** 2
 
 
+def mixed_stress(a, mu, kappa):
+    """P11 of uniaxial strain F = diag(a, 1), the mixed formulation's law."""
+    return 2 * mu / 3 * (a ** (1 / 3) - a ** (-5 / 3)) + kappa * (a - 1)
+
+
+def mixed_energy(a, mu, kappa):
+    return mu / 2 * (a ** (-2 / 3) * (a * a + 2) - 3) + kappa / 2 * (a - 1) ** 2
+
+
+def mixed_moduli(E, nu):
+    return E / (2 * (1 + nu)), E / (3 * (1 - 2 * nu))
+
+
 def lame(E, nu):
     return E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))
 
 
-def series_split(total, soft, stiff):
+def series_split(total, soft, stiff, stress=confined_stress):
     """a_1 + a_2 = total with the same P11 in both halves (bisection)."""
     lo, hi = 0.2, total - 0.2
     for _ in range(200):
         a1 = 0.5 * (lo + hi)
-        if confined_stress(a1, *soft) < confined_stress(total - a1, *stiff):
+        if stress(a1, *soft) < stress(total - a1, *stiff):
             lo = a1
         else:
             hi = a1
@@ -95,13 +114,13 @@ def series_split(total, soft, stiff):
     return a1, total - a1
 
 
-def series_row(f, L, H, soft, stiff, u):
+def series_row(f, L, H, soft, stiff, u, stress=confined_stress,
+               energy=confined_energy):
     """Two halves in series under uniaxial strain, pulled to u * f."""
-    a1, a2 = series_split(2 + 2 * u * f / L, soft, stiff)
+    a1, a2 = series_split(2 + 2 * u * f / L, soft, stiff, stress)
     return {
-        "reaction_right_side_x": confined_stress(a1, *soft) * H,
-        "energy": (confined_energy(a1, *soft) + confined_energy(a2, *stiff))
-        * L / 2 * H,
+        "reaction_right_side_x": stress(a1, *soft) * H,
+        "energy": (energy(a1, *soft) + energy(a2, *stiff)) * L / 2 * H,
         "max_displacement": u * f,
     }
 
@@ -142,6 +161,11 @@ def main():
             expected = series_row(f, L, H, (mu, lam),
                                   lame(float(sys.argv[9]), float(sys.argv[10])),
                                   size)
+        elif mode == "series_mixed":
+            expected = series_row(f, L, H, mixed_moduli(E, nu),
+                                  mixed_moduli(float(sys.argv[9]),
+                                               float(sys.argv[10])),
+                                  size, mixed_stress, mixed_energy)
         else:
             # the factor to round-off; the load column has 6 digits
             if not abs(f - curve_value(points, table["load"][i])) <= 1e-6:

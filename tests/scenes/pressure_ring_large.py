@@ -2,7 +2,7 @@
 """A follower pressure at large strain on a ring read from a gmsh file, under
 uniform and adaptive refinement, against the exact axisymmetric solution.
 
-  pressure_ring_large.py <suture> <work dir>
+  pressure_ring_large.py <suture> <mpiexec> <work dir>
 
 The quarter ring of quarter_ring_coarse.geo (a = 5 mm, b = 10 mm, 16 x 2
 cells, rollers on the symmetry lines), neo-Hookean E = 1 MPa, nu = 0.4, Q2,
@@ -21,6 +21,8 @@ Asserted:
 - an adaptive run (Kelly, fraction 0.3, three final-state cycles from level
   1; hanging nodes next to the arcs): its error at most half of level 1's,
   on fewer cells than level 2;
+- the adaptive run on 2 ranks (p4est: each rank refines its part onto the
+  circles) gives the same u(a) to 1e-9;
 - in every run the pressure's resultant on the deformed quarter face is p
   times the face's extent across it (along x: p (a + u_y(0, a))), and the
   supports balance it; in the uniform runs u(a) on the two axes is the
@@ -30,10 +32,11 @@ Asserted:
 import math
 import os
 import shutil
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(__file__))
-from check_run import run_scene  # noqa: E402
+from check_run import read_table  # noqa: E402
 from ring_reference import inner_displacement, lame  # noqa: E402
 
 A, B, E, NU, P = 0.005, 0.01, 1e6, 0.4, 1e5
@@ -79,7 +82,7 @@ end
 
 
 def main():
-    exe, work = sys.argv[1], sys.argv[2]
+    exe, mpiexec, work = sys.argv[1:4]
     shutil.rmtree(work, ignore_errors=True)  # a run owns its folder
     os.makedirs(work)
     mesh = os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -100,10 +103,20 @@ def main():
           f"reference at 100 kPa {reference:.12e} m, at half the steps "
           f"{half:.12e} m")
 
-    def run(name, level, refinement):
-        t = run_scene(exe, work, name,
-                      SCENE.format(mesh=mesh, level=level, name=name,
-                                   refinement=refinement))
+    def run(name, level, refinement, ranks=0):
+        prm = os.path.join(work, name + ".prm")
+        with open(prm, "w") as f:
+            f.write(SCENE.format(mesh=mesh, level=level, name=name,
+                                 refinement=refinement))
+        command = [exe, prm]
+        if ranks > 0:
+            command = [mpiexec, "-n", str(ranks)] + command
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
+                   OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                   OMPI_MCA_rmaps_base_oversubscribe="1")
+        subprocess.run(command, cwd=work, env=env, check=True,
+                       stdout=subprocess.DEVNULL)
+        t, _ = read_table(os.path.join(work, "runs", name, "increments.txt"))
         u, v = t["probe_1_ux"][-1], t["probe_2_uy"][-1]
         for axis, force, extent in (("x", "applied_fx", v),
                                     ("y", "applied_fy", u)):
@@ -120,17 +133,21 @@ def main():
         error = u / reference - 1
         print(f"{name}: {int(t['cells'][-1])} cells, {int(t['dofs'][-1])} "
               f"DoFs, u(a) = {u:.12e} m, error {error:+.3e}")
-        return abs(error), int(t["cells"][-1])
+        return abs(error), int(t["cells"][-1]), u
 
     uniform = [run(f"level_{level}", level, "none") for level in range(4)]
     for k in (1, 2):
         order = math.log2(uniform[k][0] / uniform[k + 1][0])
         check(order >= 1.8, f"order from level {k} to {k + 1}: {order:.2f}")
     check(uniform[3][0] <= 3e-5, f"level 3 error {uniform[3][0]:.2e} <= 3e-5")
-    error, cells = run("adaptive", 1, "final_state")
+    error, cells, u = run("adaptive", 1, "final_state")
     check(error <= 0.5 * uniform[1][0] and cells < uniform[2][1],
           f"adaptive: error {error:.2e} <= half of level 1's "
           f"({uniform[1][0]:.2e}) on {cells} < {uniform[2][1]} cells")
+    _, cells_2, u_2 = run("adaptive_two_ranks", 1, "final_state", ranks=2)
+    check(abs(u_2 / u - 1) <= 1e-9 and cells_2 == cells,
+          f"adaptive on 2 ranks: u(a) {u_2:.12e} on {cells_2} cells = "
+          f"{u:.12e} on {cells} on one")
     if failed:
         sys.exit(f"{len(failed)} checks failed")
 
