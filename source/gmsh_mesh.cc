@@ -262,15 +262,14 @@ namespace Suture
       std::string                shape;
       std::map<int, std::string> boundaries;
       start_gmsh();
-      // a model of its own, which stays loaded for the curved faces'
+      // the file's model, which stays loaded for the curved faces'
       // manifolds until gmsh is next started
-      static unsigned int n_models = 0;
-      const std::string   model = "suture mesh " + std::to_string(++n_models);
+      std::string model;
       try
         {
           prepare();
-          gmsh::model::add(model);
-          gmsh::merge(file);
+          gmsh::open(file);
+          gmsh::model::getCurrent(model);
           if (!is_mesh)
             gmsh::model::mesh::generate(dim);
           std::vector<int> types;

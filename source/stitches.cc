@@ -241,8 +241,10 @@ namespace Suture
       const std::vector<typename DoFHandler<dim>::active_cell_iterator>
                         &right_cells,
       Point<dim>        &partner,
-      const unsigned int c)
+      const unsigned int c,
+      double            &moved)
     {
+      moved              = 0;
       const auto weights = [c](const auto &cell, const Point<dim> &unit) {
         std::vector<std::pair<types::global_dof_index, double>> partners;
         const FiniteElement<dim>            &fe = cell->get_fe();
@@ -299,16 +301,20 @@ namespace Suture
       if (nearest == std::numeric_limits<double>::max())
         return {};
       partner = nearest_point;
+      moved   = nearest;
       return weights(nearest_cell, nearest_unit);
     }
 
     /** Every line's partners and reference gap (from the partner point
-     * that rank found) from the first rank that found them; throws if no
-     * rank did. */
+     * that rank found) from the rank whose cell holds the partner, or
+     * else from the one that moved it least onto its cells (@p moved, per
+     * line: 0 for a point inside); throws if no rank found one. */
     void
-    gather_partners(const MPI_Comm comm, std::vector<TieLine> &lines)
+    gather_partners(const MPI_Comm             comm,
+                    std::vector<TieLine>      &lines,
+                    const std::vector<double> &moved)
     {
-      // as (line, n, gap, (dof, weight) x n) rows
+      // as (line, n, gap, moved, (dof, weight) x n) rows
       std::vector<double> mine;
       for (std::size_t l = 0; l < lines.size(); ++l)
         if (!lines[l].partners.empty())
@@ -316,29 +322,32 @@ namespace Suture
             mine.push_back(l);
             mine.push_back(lines[l].partners.size());
             mine.push_back(lines[l].reference_gap);
+            mine.push_back(moved[l]);
             for (const auto &[j, w] : lines[l].partners)
               {
                 mine.push_back(j);
                 mine.push_back(w);
               }
           }
-      std::vector<bool> found(lines.size(), false);
+      std::vector<bool>   found(lines.size(), false);
+      std::vector<double> best(lines.size());
       for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
         for (std::size_t r = 0; r < theirs.size();)
           {
             const std::size_t  l = theirs[r];
             const unsigned int m = theirs[r + 1];
-            if (!found[l])
+            if (!found[l] || theirs[r + 3] < best[l])
               {
                 lines[l].reference_gap = theirs[r + 2];
+                best[l]                = theirs[r + 3];
                 lines[l].partners.clear();
                 for (unsigned int e = 0; e < m; ++e)
                   lines[l].partners.emplace_back(types::global_dof_index(
-                                                   theirs[r + 3 + 2 * e]),
-                                                 theirs[r + 4 + 2 * e]);
+                                                   theirs[r + 4 + 2 * e]),
+                                                 theirs[r + 5 + 2 * e]);
               }
             found[l] = true;
-            r += 3 + 2 * m;
+            r += 4 + 2 * m;
           }
       for (std::size_t l = 0; l < lines.size(); ++l)
         AssertThrow(lines[l].mirrored || found[l],
@@ -387,6 +396,7 @@ namespace Suture
       }
 
     std::vector<TieLine> lines;
+    std::vector<double>  partner_moved; // per line, see partner_weights
     // the nodes within half the bite of the site, along the left face
     const double                              reach = 0.5 * bite_width + tol;
     std::map<types::global_dof_index, double> arc; // of each left node
@@ -413,10 +423,13 @@ namespace Suture
             line.dof       = dof;
             line.component = c;
             line.mirrored  = half_domain;
+            double moved   = 0;
             if (!half_domain)
-              line.partners = partner_weights(mapping, right_cells, partner, c);
+              line.partners =
+                partner_weights(mapping, right_cells, partner, c, moved);
             line.reference_gap = partner[c] - X[c];
             lines.push_back(line);
+            partner_moved.push_back(moved);
             ++n;
           }
         if (n == 0)
@@ -427,7 +440,7 @@ namespace Suture
             Utilities::to_string(bite_width) +
             " m) of its site; widen the bite or refine the mesh there");
       }
-    gather_partners(dof_handler.get_communicator(), lines);
+    gather_partners(dof_handler.get_communicator(), lines, partner_moved);
     return lines;
   }
 

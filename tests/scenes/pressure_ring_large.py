@@ -16,8 +16,8 @@ Asserted:
 - uniform refinement 0..3: the error of u(a) falls at order >= 1.8 (the
   cells' straight sides converge to the arcs at order 2) and is below 3e-5
   at level 3.  This holds only because refinement puts the new boundary
-  vertices on the file's circles: on the coarse mesh's 16 chords the error
-  would stay at its level-0 value;
+  vertices on the file's circles: the same mesh from a .msh, which carries
+  no CAD, keeps its 16 chords and errs by 1.2e-3 after three refinements;
 - an adaptive run (Kelly, fraction 0.3, three final-state cycles from level
   1; hanging nodes next to the arcs): its error at most half of level 1's,
   on fewer cells than level 2;
