@@ -79,9 +79,7 @@ namespace Suture
   {
     gmsh::model::setCurrent(model);
     // the scene's size, for a tolerance on the faces' centres
-    double size = 0;
-    for (const auto &cell : tria.active_cell_iterators())
-      size = std::max(size, cell->diameter());
+    double                size = 0;
     std::array<double, 3> lo, hi;
     gmsh::model::getBoundingBox(
       -1, -1, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
