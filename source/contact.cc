@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace Suture
@@ -58,63 +59,180 @@ namespace Suture
     }
 
     /** A point as dim coordinates of type T (double, or AD). */
-    template <typename T, std::size_t dim>
+    template <typename T, int dim>
     using Coordinates = std::array<T, dim>;
 
+    /** A point of a face in its dim - 1 parameters. */
+    template <typename T, int dim>
+    using Parameters = std::array<T, dim - 1>;
+
     /**
-     * x(xi), x'(xi) and x''(xi) of the face with nodes @p x at parameters
-     * @p s.
+     * A face's surface at a parameter point: x, its first derivatives
+     * x_k = dx/dxi_k and second derivatives x_kl.
      */
-    template <typename T, std::size_t dim>
-    std::array<Coordinates<T, dim>, 3>
-    face_curve(const std::vector<double>              &s,
-               const std::vector<Coordinates<T, dim>> &x,
-               const T                                &xi)
+    template <typename T, int dim>
+    struct SurfaceDerivatives
     {
-      const auto                         N = lagrange(s, xi);
-      std::array<Coordinates<T, dim>, 3> r;
-      for (auto &rk : r)
-        rk.fill(T(0.));
+      /** the shape values N_a(xi) */
+      std::vector<T>                                                N;
+      Coordinates<T, dim>                                           x;
+      std::array<Coordinates<T, dim>, dim - 1>                      d;
+      std::array<std::array<Coordinates<T, dim>, dim - 1>, dim - 1> dd;
+    };
+
+    /**
+     * The face x(xi) = sum_a N_a(xi) x_a at @p xi, with N_a the tensor
+     * product of the 1D Lagrange polynomials of the nodes @p grid: node a
+     * sits at the grid points index[a][0], index[a][1] (3D).
+     */
+    template <typename T, int dim>
+    SurfaceDerivatives<T, dim>
+    face_surface(const std::vector<double>                            &grid,
+                 const std::vector<std::array<unsigned int, dim - 1>> &index,
+                 const std::vector<Coordinates<T, dim>>               &x,
+                 const Parameters<T, dim>                             &xi)
+    {
+      constexpr int                                 fd = dim - 1;
+      std::array<std::array<std::vector<T>, 3>, fd> L;
+      for (int k = 0; k < fd; ++k)
+        L[k] = lagrange(grid, xi[k]);
+      SurfaceDerivatives<T, dim> r;
+      r.x.fill(T(0.));
+      for (auto &dk : r.d)
+        dk.fill(T(0.));
+      for (auto &ddk : r.dd)
+        for (auto &ddkl : ddk)
+          ddkl.fill(T(0.));
+      // the product over the directions of L[m][order[m]] at node a
+      const auto product = [&](const unsigned int                  a,
+                               const std::array<unsigned int, fd> &order) {
+        T p = 1.;
+        for (int m = 0; m < fd; ++m)
+          p = p * L[m][order[m]][index[a][m]];
+        return p;
+      };
+      r.N.resize(x.size());
       for (unsigned int a = 0; a < x.size(); ++a)
-        for (unsigned int k = 0; k < 3; ++k)
-          for (unsigned int c = 0; c < dim; ++c)
-            r[k][c] += N[k][a] * x[a][c];
+        {
+          std::array<unsigned int, fd> order{};
+          const T                      N = product(a, order);
+          r.N[a]                         = N;
+          std::array<T, fd>                 dN;
+          std::array<std::array<T, fd>, fd> ddN;
+          for (int k = 0; k < fd; ++k)
+            {
+              order.fill(0);
+              ++order[k];
+              dN[k] = product(a, order);
+              for (int l = 0; l < fd; ++l)
+                {
+                  order.fill(0);
+                  ++order[k];
+                  ++order[l];
+                  ddN[k][l] = product(a, order);
+                }
+            }
+          for (int c = 0; c < dim; ++c)
+            {
+              r.x[c] += N * x[a][c];
+              for (int k = 0; k < fd; ++k)
+                {
+                  r.d[k][c] += dN[k] * x[a][c];
+                  for (int l = 0; l < fd; ++l)
+                    r.dd[k][l][c] += ddN[k][l] * x[a][c];
+                }
+            }
+        }
       return r;
     }
 
     /**
-     * f = (x_s - x(xi)) . x'(xi), zero at the closest-point projection of
-     * @p xs onto the face, and df/dxi, from the face curve @p r at xi.
+     * The Newton step delta with J delta = -f for the closest-point
+     * projection of @p xs onto the face: f_k = (x_s - x) . x_k is zero at
+     * the projection, J_kl = (x_s - x) . x_kl - x_k . x_l its derivative.
+     * Returns false where J is not negative definite (no local minimum of
+     * the distance near this point).
      */
-    template <typename T, std::size_t dim>
-    std::pair<T, T>
-    projection_equation(const Coordinates<T, dim>                &xs,
-                        const std::array<Coordinates<T, dim>, 3> &r)
+    template <typename T, int dim>
+    bool
+    projection_step(const Coordinates<T, dim>        &xs,
+                    const SurfaceDerivatives<T, dim> &r,
+                    Parameters<T, dim>               &delta)
     {
-      T f = 0., df = 0.;
-      for (unsigned int c = 0; c < dim; ++c)
+      constexpr int                     fd = dim - 1;
+      std::array<T, fd>                 f;
+      std::array<std::array<T, fd>, fd> J;
+      for (int k = 0; k < fd; ++k)
         {
-          const T d = xs[c] - r[0][c];
-          f += d * r[1][c];
-          df += d * r[2][c] - r[1][c] * r[1][c];
+          f[k] = 0.;
+          for (int l = 0; l < fd; ++l)
+            J[k][l] = 0.;
+          for (int c = 0; c < dim; ++c)
+            {
+              const T d = xs[c] - r.x[c];
+              f[k] += d * r.d[k][c];
+              for (int l = 0; l < fd; ++l)
+                J[k][l] += d * r.dd[k][l][c] - r.d[k][c] * r.d[l][c];
+            }
         }
-      return {f, df};
+      if constexpr (fd == 1)
+        {
+          if (!(J[0][0] < 0))
+            return false;
+          delta[0] = -f[0] / J[0][0];
+        }
+      else
+        {
+          const T det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+          if (!(J[0][0] < 0) || !(det > 0))
+            return false;
+          delta[0] = -(J[1][1] * f[0] - J[0][1] * f[1]) / det;
+          delta[1] = -(J[0][0] * f[1] - J[1][0] * f[0]) / det;
+        }
+      return true;
     }
 
     /**
-     * The signed distance of @p xs from the face point r[0] along the
-     * normal sign R x' / |x'| (2D; R the rotation by +90 degrees).
+     * The outward unit normal sign n / |n| of the face at r: n = R x_0 in
+     * 2D (R the rotation by +90 degrees), x_0 x x_1 in 3D.
      */
-    template <typename T, std::size_t dim>
-    T
-    signed_gap(const double                              sign,
-               const Coordinates<T, dim>                &xs,
-               const std::array<Coordinates<T, dim>, 3> &r)
+    template <typename T, int dim>
+    Coordinates<T, dim>
+    unit_normal(const double sign, const SurfaceDerivatives<T, dim> &r)
     {
       using std::sqrt;
-      return sign *
-             ((xs[0] - r[0][0]) * (-r[1][1]) + (xs[1] - r[0][1]) * r[1][0]) /
-             sqrt(r[1][0] * r[1][0] + r[1][1] * r[1][1]);
+      Coordinates<T, dim> n;
+      if constexpr (dim == 2)
+        {
+          n[0] = -r.d[0][1];
+          n[1] = r.d[0][0];
+        }
+      else
+        for (int c = 0; c < dim; ++c)
+          n[c] = r.d[0][(c + 1) % 3] * r.d[1][(c + 2) % 3] -
+                 r.d[0][(c + 2) % 3] * r.d[1][(c + 1) % 3];
+      T n2 = 0.;
+      for (int c = 0; c < dim; ++c)
+        n2 += n[c] * n[c];
+      const T scale = sign / sqrt(n2);
+      for (int c = 0; c < dim; ++c)
+        n[c] = n[c] * scale;
+      return n;
+    }
+
+    /** The signed distance of @p xs from the face point r.x along the
+     * outward unit normal. */
+    template <typename T, int dim>
+    T
+    signed_gap(const double                      sign,
+               const Coordinates<T, dim>        &xs,
+               const SurfaceDerivatives<T, dim> &r)
+    {
+      const Coordinates<T, dim> n   = unit_normal<T, dim>(sign, r);
+      T                         gap = 0.;
+      for (int c = 0; c < dim; ++c)
+        gap += (xs[c] - r.x[c]) * n[c];
+      return gap;
     }
   } // namespace
 
@@ -148,9 +266,6 @@ namespace Suture
                        const types::boundary_id               id) {
       return std::find(ids.begin(), ids.end(), id) != ids.end();
     };
-    AssertThrow(dim == 2,
-                ExcMessage("contact between wound faces is implemented in 2D "
-                           "only"));
     const FiniteElement<dim> &fe = dof_handler.get_fe();
     FEFaceValues<dim>         fe_face(mapping,
                               fe,
@@ -173,7 +288,8 @@ namespace Suture
           for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
             if (fe.has_support_on_face(i, f))
               on_face.push_back(i);
-          const double       h       = cell->face(f)->measure();
+          // the face's size: its length, or the root of its area
+          const double h = std::pow(cell->face(f)->measure(), 1. / (dim - 1));
           const unsigned int surface = in(first, id) ? 0 : 1;
           // the face's quadrature points, kept out of the other surface
           fe_face.reinit(cell, f);
@@ -193,48 +309,52 @@ namespace Suture
               p.surface = surface;
               points.push_back(p);
             }
-          // the face as the other surface's points see it: its nodes in
-          // order along it
-          struct Node
-          {
-            Point<dim>                               X;
-            std::array<types::global_dof_index, dim> dofs;
-          };
-          std::vector<Node> nodes;
+          // the face as the other surface's points see it: its nodes, each
+          // at the unit cell's support point's coordinates along the face
+          // (all but the face's normal direction f / 2)
+          Face face;
           for (const unsigned int i : on_face)
             {
+              const Point<dim> unit = fe.unit_support_point(i);
               const Point<dim> X =
-                mapping.transform_unit_to_real_cell(cell,
-                                                    fe.unit_support_point(i));
-              auto node =
-                std::find_if(nodes.begin(), nodes.end(), [&](auto &n) {
-                  return n.X.distance(X) < 1e-12 * h;
-                });
-              if (node == nodes.end())
+                mapping.transform_unit_to_real_cell(cell, unit);
+              auto node = std::find_if(face.X.begin(),
+                                       face.X.end(),
+                                       [&](const Point<dim> &Y) {
+                                         return Y.distance(X) < 1e-12 * h;
+                                       });
+              if (node == face.X.end())
                 {
-                  nodes.push_back({X, {}});
-                  node = nodes.end() - 1;
+                  std::array<unsigned int, dim - 1> index;
+                  for (unsigned int d = 0, k = 0; d < dim; ++d)
+                    if (d != f / 2)
+                      {
+                        auto g =
+                          std::find_if(face.grid.begin(),
+                                       face.grid.end(),
+                                       [&](double t) {
+                                         return std::abs(t - unit[d]) < 1e-12;
+                                       });
+                        if (g == face.grid.end())
+                          {
+                            face.grid.push_back(unit[d]);
+                            g = face.grid.end() - 1;
+                          }
+                        index[k++] = g - face.grid.begin();
+                      }
+                  face.X.push_back(X);
+                  face.dofs.emplace_back();
+                  face.index.push_back(index);
+                  node = face.X.end() - 1;
                 }
-              node->dofs[fe.system_to_component_index(i).first] = dofs[i];
-            }
-          const Point<dim>     v0 = cell->face(f)->vertex(0);
-          const Tensor<1, dim> along =
-            cell->face(f)->vertex(1) - cell->face(f)->vertex(0);
-          std::sort(nodes.begin(), nodes.end(), [&](auto &a, auto &b) {
-            return (a.X - v0) * along < (b.X - v0) * along;
-          });
-          Face face;
-          for (const Node &node : nodes)
-            {
-              face.dofs.push_back(node.dofs);
-              face.X.push_back(node.X);
-              face.s.push_back((node.X - v0) * along / (along * along));
+              face.dofs[node - face.X.begin()]
+                       [fe.system_to_component_index(i).first] = dofs[i];
             }
           face.surface = surface;
-          // the sign that turns R x' outward, from the reference face: a
+          // the sign that turns n_xi outward, from the reference face: a
           // point outside has a positive gap
-          std::vector<Coordinates<double, dim>> X(nodes.size());
-          for (unsigned int a = 0; a < nodes.size(); ++a)
+          std::vector<Coordinates<double, dim>> X(face.X.size());
+          for (unsigned int a = 0; a < face.X.size(); ++a)
             for (unsigned int c = 0; c < dim; ++c)
               X[a][c] = face.X[a][c];
           const Point<dim> outside = cell->face(f)->center() +
@@ -242,13 +362,21 @@ namespace Suture
           Coordinates<double, dim> xo;
           for (unsigned int c = 0; c < dim; ++c)
             xo[c] = outside[c];
+          Parameters<double, dim> centre;
+          centre.fill(0.5);
           face.sign =
-            signed_gap(1., xo, face_curve(face.s, X, 0.5)) > 0 ? 1. : -1.;
+            signed_gap<double, dim>(
+              1.,
+              xo,
+              face_surface<double, dim>(face.grid, face.index, X, centre)) > 0 ?
+              1. :
+              -1.;
           faces.push_back(face);
         }
 
-    // every rank's faces: packed as the node count, then per node dim DoFs,
-    // dim coordinates and s, then the sign and the surface
+    // every rank's faces: packed as the node count, then per node dim
+    // DoFs, dim coordinates and dim - 1 grid indices, then the grid's size
+    // and values, the sign and the surface
     std::vector<double> mine;
     for (const Face &face : faces)
       {
@@ -259,8 +387,11 @@ namespace Suture
               mine.push_back(face.dofs[a][c]);
             for (unsigned int c = 0; c < dim; ++c)
               mine.push_back(face.X[a][c]);
-            mine.push_back(face.s[a]);
+            for (unsigned int k = 0; k < dim - 1; ++k)
+              mine.push_back(face.index[a][k]);
           }
+        mine.push_back(face.grid.size());
+        mine.insert(mine.end(), face.grid.begin(), face.grid.end());
         mine.push_back(face.sign);
         mine.push_back(face.surface);
       }
@@ -272,15 +403,19 @@ namespace Suture
           const unsigned int m = theirs[k++];
           face.dofs.resize(m);
           face.X.resize(m);
-          face.s.resize(m);
+          face.index.resize(m);
           for (unsigned int a = 0; a < m; ++a)
             {
               for (unsigned int c = 0; c < dim; ++c)
                 face.dofs[a][c] = types::global_dof_index(theirs[k++]);
               for (unsigned int c = 0; c < dim; ++c)
                 face.X[a][c] = theirs[k++];
-              face.s[a] = theirs[k++];
+              for (unsigned int d = 0; d < dim - 1; ++d)
+                face.index[a][d] = theirs[k++];
             }
+          face.grid.resize(theirs[k++]);
+          for (double &t : face.grid)
+            t = theirs[k++];
           face.sign    = theirs[k++];
           face.surface = theirs[k++];
           for (const auto &node : face.dofs)
@@ -334,7 +469,6 @@ namespace Suture
                              VectorType &internal_force) const
   {
     using AD1 = Sacado::Fad::DFad<double>;
-    using AD2 = Sacado::Fad::DFad<AD1>;
     ContactSummary<dim> summary;
 
     for (const SurfacePoint &p : points)
@@ -347,43 +481,67 @@ namespace Suture
           xs[p.component[k]] += p.phi[k] * u[p.dofs[k]];
         // its closest-point projection onto each face of the other surface
         // (Newton on the projection equation), the nearest one kept
-        const Face *nearest = nullptr;
-        double      gap = 0, xi_nearest = 0;
+        const Face             *nearest = nullptr;
+        double                  gap     = 0;
+        Parameters<double, dim> xi_nearest;
         for (const Face &face : faces)
           {
             if (face.surface == p.surface)
               continue;
             const unsigned int                    m = face.X.size();
             std::vector<Coordinates<double, dim>> x(m);
+            Coordinates<double, dim>              lo, hi;
+            lo.fill(std::numeric_limits<double>::max());
+            hi.fill(-std::numeric_limits<double>::max());
             for (unsigned int a = 0; a < m; ++a)
               for (unsigned int c = 0; c < dim; ++c)
-                x[a][c] = face.X[a][c] + u[face.dofs[a][c]];
-            // start from the chord
-            double chord2 = 0, xi = 0;
+                {
+                  x[a][c] = face.X[a][c] + u[face.dofs[a][c]];
+                  lo[c]   = std::min(lo[c], x[a][c]);
+                  hi[c]   = std::max(hi[c], x[a][c]);
+                }
+            // a face farther from the point than p.h (beyond the bulge of
+            // a curved face over its nodes' box) would not put it in
+            // contact even as the nearest face, so that skipping it changes
+            // nothing
+            double outside2 = 0, diagonal2 = 0;
             for (unsigned int c = 0; c < dim; ++c)
               {
-                const double t = x[m - 1][c] - x[0][c];
-                chord2 += t * t;
-                xi += (xs[c] - x[0][c]) * t;
+                const double e = std::max({lo[c] - xs[c], xs[c] - hi[c], 0.});
+                outside2 += e * e;
+                diagonal2 += (hi[c] - lo[c]) * (hi[c] - lo[c]);
               }
-            xi /= chord2;
-            bool converged = false;
-            for (unsigned int it = 0; it < 20 && !converged; ++it)
-              {
-                const auto [f, df] =
-                  projection_equation(xs, face_curve(face.s, x, xi));
-                if (!(df < 0))
-                  break;
-                const double step = f / df;
-                xi -= step;
-                converged = std::abs(step) < 1e-14;
-                if (xi < -0.5 || xi > 1.5)
-                  break;
-              }
-            if (!converged || xi < -1e-12 || xi > 1 + 1e-12)
+            const double reach = p.h + 0.5 * std::sqrt(diagonal2);
+            if (outside2 > reach * reach)
               continue;
-            const double g =
-              signed_gap(face.sign, xs, face_curve(face.s, x, xi));
+            Parameters<double, dim> xi;
+            xi.fill(0.5);
+            bool converged = false, inside = true;
+            for (unsigned int it = 0; it < 30 && !converged && inside; ++it)
+              {
+                Parameters<double, dim> step;
+                if (!projection_step<double, dim>(
+                      xs,
+                      face_surface<double, dim>(face.grid, face.index, x, xi),
+                      step))
+                  break;
+                converged = true;
+                for (int k = 0; k < dim - 1; ++k)
+                  {
+                    xi[k] += step[k];
+                    converged = converged && std::abs(step[k]) < 1e-14;
+                    inside    = inside && xi[k] > -0.5 && xi[k] < 1.5;
+                  }
+              }
+            if (!converged ||
+                std::any_of(xi.begin(), xi.end(), [](const double t) {
+                  return t < -1e-12 || t > 1 + 1e-12;
+                }))
+              continue;
+            const double g = signed_gap<double, dim>(
+              face.sign,
+              xs,
+              face_surface<double, dim>(face.grid, face.index, x, xi));
             if (nearest == nullptr || std::abs(g) < std::abs(gap))
               {
                 nearest    = &face;
@@ -397,36 +555,66 @@ namespace Suture
           continue;
 
         // local DoFs: the point's face's, then the other face's nodes' (a
-        // node may be both, at the apex); the penalty energy of this point
-        // in AD
+        // node may be both, at the apex).  The energy depends on the
+        // point's face only through the deformed point x_s, linear in its
+        // DoFs, so that AD runs over the dim + m dim coordinates of x_s and
+        // the other face's nodes, and each DoF k maps to a variable var[k]
+        // with the factor dx/du_k
         std::vector<types::global_dof_index> local = p.dofs;
         for (const auto &node : nearest->dofs)
           local.insert(local.end(), node.begin(), node.end());
-        const unsigned int n_s = p.dofs.size(), n = local.size();
-        const unsigned int m = nearest->X.size();
-        std::vector<AD2>   v(n);
+        const unsigned int        n_s = p.dofs.size(), n = local.size();
+        const unsigned int        m = nearest->X.size(), n_v = dim + m * dim;
+        std::vector<unsigned int> var(n);
+        std::vector<double>       factor(n, 1.);
         for (unsigned int k = 0; k < n; ++k)
-          v[k] = AD2(n, k, AD1(n, k, u[local[k]]));
-        Coordinates<AD2, dim> xs_ad;
+          if (k < n_s)
+            {
+              var[k]    = p.component[k];
+              factor[k] = p.phi[k];
+            }
+          else
+            var[k] = dim + (k - n_s);
+        // The gradient of g is analytic: with xi held (g is stationary in
+        // it) and x_s - x parallel to n (so that the change of n drops
+        // out), dg/dx_s = n and dg/dx_a = -N_a(xi) n for n the unit normal
+        // times its sign.  Its derivatives, the Hessian of g, come from
+        // forward AD through xi(v), which one Newton step from the
+        // converged projection gives with exact first derivatives.
+        Coordinates<AD1, dim> xs_ad;
         for (unsigned int c = 0; c < dim; ++c)
-          xs_ad[c] = p.X[c];
-        for (unsigned int k = 0; k < n_s; ++k)
-          xs_ad[p.component[k]] += p.phi[k] * v[k];
-        std::vector<Coordinates<AD2, dim>> x(m);
+          xs_ad[c] = AD1(n_v, c, xs[c]);
+        std::vector<Coordinates<AD1, dim>> x(m);
         for (unsigned int a = 0; a < m; ++a)
           for (unsigned int c = 0; c < dim; ++c)
-            x[a][c] = nearest->X[a][c] + v[n_s + a * dim + c];
-        // one Newton step from the converged projection: the exact first
-        // derivatives of xi
-        AD2 xi = xi_nearest;
+            {
+              const unsigned int j = dim + a * dim + c;
+              x[a][c] = AD1(n_v, j, nearest->X[a][c] + u[nearest->dofs[a][c]]);
+            }
+        Parameters<AD1, dim> xi;
+        for (int k = 0; k < dim - 1; ++k)
+          xi[k] = xi_nearest[k];
         {
-          const auto [f, df] =
-            projection_equation(xs_ad, face_curve(nearest->s, x, xi));
-          xi = xi - f / df;
+          Parameters<AD1, dim> step;
+          projection_step<AD1, dim>(
+            xs_ad,
+            face_surface<AD1, dim>(nearest->grid, nearest->index, x, xi),
+            step);
+          for (int k = 0; k < dim - 1; ++k)
+            xi[k] = xi[k] + step[k];
         }
-        const AD2 g =
-          signed_gap(nearest->sign, xs_ad, face_curve(nearest->s, x, xi));
-        const AD2 energy = 0.5 * p.penalty * p.weight * g * g;
+        const SurfaceDerivatives<AD1, dim> r =
+          face_surface<AD1, dim>(nearest->grid, nearest->index, x, xi);
+        const Coordinates<AD1, dim> normal =
+          unit_normal<AD1, dim>(nearest->sign, r);
+        std::vector<AD1> grad_g(n_v);
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            grad_g[c] = normal[c];
+            for (unsigned int a = 0; a < m; ++a)
+              grad_g[dim + a * dim + c] = -r.N[a] * normal[c];
+          }
+        const double k_w = p.penalty * p.weight;
 
         // merge repeated DoFs
         std::vector<types::global_dof_index> dofs;
@@ -442,7 +630,7 @@ namespace Suture
         FullMatrix<double> matrix(dofs.size(), dofs.size());
         for (unsigned int k = 0; k < n; ++k)
           {
-            const double f_k = energy.dx(k).val();
+            const double f_k = factor[k] * k_w * gap * grad_g[var[k]].val();
             force[slot[k]] += f_k;
             // the force the contact exerts on each surface
             const unsigned int c  = k < n_s ? p.component[k] : (k - n_s) % dim;
@@ -450,7 +638,10 @@ namespace Suture
             (on == 0 ? summary.on_first : summary.on_second)[c] -= f_k;
             if (with_tangent)
               for (unsigned int j = 0; j < n; ++j)
-                matrix(slot[k], slot[j]) += energy.dx(k).dx(j);
+                matrix(slot[k], slot[j]) +=
+                  factor[k] * factor[j] * k_w *
+                  (grad_g[var[k]].val() * grad_g[var[j]].val() +
+                   gap * grad_g[var[k]].dx(var[j]));
           }
         internal_force.add(dofs, force);
         for (unsigned int k = 0; k < dofs.size(); ++k)
@@ -461,7 +652,7 @@ namespace Suture
         else
           constraints.distribute_local_to_global(local_rhs, dofs, rhs);
 
-        summary.energy += energy.val().val();
+        summary.energy += 0.5 * k_w * gap * gap;
         summary.max_penetration = std::max(summary.max_penetration, -gap);
         summary.max_relative_penetration =
           std::max(summary.max_relative_penetration, -gap / p.h);

@@ -1790,7 +1790,8 @@ namespace Suture
           "100",
           Patterns::Double(0.0, 1e8),
           "alpha in the penalty eps = alpha E' / h per slave face (E' = E / "
-          "(1 - nu^2), h the face length). A contact pressure p leaves a "
+          "(1 - nu^2), h the face length, in 3D the square root of the face "
+          "area). A contact pressure p leaves a "
           "penetration p h / (alpha E'), i.e. p / (alpha E') of a face: at "
           "alpha = 100 and p = E' / 10, 1/1000 of a face. Larger alpha: "
           "less penetration, a stiffer Newton system.");
@@ -1830,8 +1831,6 @@ namespace Suture
       if (mode != ContactMode::off)
         {
           const std::string shown = mode == ContactMode::on ? "on" : "auto";
-          if (all.geometry.dimension != 2)
-            reject("Contact", "Mode", shown, "is available in 2D only");
           if (all.solver.mode != SolutionMode::newton)
             reject("Contact",
                    "Mode",

@@ -1061,6 +1061,16 @@ namespace Suture
   }
 
   template <int dim, class LA>
+  double
+  Solid<dim, LA>::flank_crossing(const Vector<double> &all) const
+  {
+    const double overlap = half_domain ?
+                             nodes->mirror_overlap(all, geometry.centre) :
+                             nodes->flank_overlap(all);
+    return overlap < stitches.faces().tolerance() ? 0. : overlap;
+  }
+
+  template <int dim, class LA>
   Tensor<1, dim>
   Solid<dim, LA>::corner_displacement(const Vector<double> &all) const
   {
@@ -1224,8 +1234,7 @@ namespace Suture
         const VectorType start = solution;
         advance(i, stitches.load().time(i - 1), stitches.load().time(i));
         if (contact != nullptr && !contact_active)
-          if (const double crossing =
-                nodes->flank_overlap(localized_solution());
+          if (const double crossing = flank_crossing(localized_solution());
               crossing > 0)
             {
               pcout << "  increment " << i << ": the flanks cross by "

@@ -304,12 +304,8 @@ namespace Suture
           net += s.on_left;
           scale += s.on_left.norm();
         }
-    double overlap = half_domain ? nodes->mirror_overlap(all, geometry.centre) :
-                                   nodes->flank_overlap(all);
-    // faces that touch (closed ties) cross by round-off
-    if (overlap < stitches.faces().tolerance())
-      overlap = 0;
-    max_overlap = std::max(max_overlap, overlap);
+    const double overlap = flank_crossing(all);
+    max_overlap          = std::max(max_overlap, overlap);
     const Tensor<1, dim> u_corner =
       has_wound() ? corner_displacement(all) : Tensor<1, dim>();
 
@@ -389,6 +385,8 @@ namespace Suture
         table->add("contact_force", on_first, 8, force_unit);
         table->add("contact_fx", f1[0], 8, force_unit);
         table->add("contact_fy", f1[1], 8, force_unit);
+        if (dim == 3)
+          table->add("contact_fz", f1[2], 8, force_unit);
         table->add("contact_balance",
                    on_first > 0 ? mismatch / on_first : 0.0,
                    4);
@@ -614,13 +612,20 @@ namespace Suture
       }
     if (contact_active)
       {
-        const auto &f = last_step.state.contact_on_first;
-        const auto &q = last_step.state;
+        const auto &f    = last_step.state.contact_on_first;
+        const auto &q    = last_step.state;
+        const char *unit = dim == 2 ? "N/m" : "N";
+        // a component below 1e-12 of |F| is round-off (e.g. where the
+        // mirror symmetry holds it at 0): written as 0
+        const double F = std::hypot(f[0], f[1], f[2]);
         pcout << "  contact between the flanks: " << q.contact_points
-              << " points, force on the left flank (" << std::setprecision(6)
-              << f[0] << ", " << f[1] << ") N/m, |F| "
-              << std::hypot(f[0], f[1], f[2]) << " N/m; deepest penetration "
-              << std::setprecision(3) << q.max_penetration * 1e3 << " mm ("
+              << " points, force on the left flank (" << std::setprecision(6);
+        for (unsigned int d = 0; d < dim; ++d)
+          pcout << (d > 0 ? ", " : "")
+                << (std::abs(f[d]) < 1e-12 * F ? 0. : f[d]);
+        pcout << ") " << unit << ", |F| " << F << " " << unit
+              << "; deepest penetration " << std::setprecision(3)
+              << q.max_penetration * 1e3 << " mm ("
               << q.max_relative_penetration << " of a face)"
               << std::setprecision(6) << std::endl;
       }

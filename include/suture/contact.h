@@ -43,7 +43,10 @@
  * point come from Sacado forward AD (the projection parameter enters
  * through one Newton step from its converged value, which gives its exact
  * first derivatives; the gap is stationary in it), so the tangent is
- * consistent, geometric terms included.  2D only.  On a distributed mesh
+ * consistent, geometric terms included.  In 3D the faces are the
+ * hexahedra's quadrilaterals, parametrised over the unit square, h is the
+ * square root of a face's area and the projection is Newton in two
+ * parameters.  On a distributed mesh
  * each rank samples its own cells' faces and sees every face of the other
  * surface (gathered at construction).
  */
@@ -53,10 +56,10 @@ namespace Suture
   template <int dim>
   struct ContactSummary
   {
-    /** the penalty energy [J/m] */
+    /** the penalty energy [J/m in 2D, J in 3D] */
     double energy = 0;
     /** the resultant of the contact forces on the first and on the second
-     * surface [N/m]: equal and opposite */
+     * surface [N/m in 2D, N in 3D]: equal and opposite */
     dealii::Tensor<1, dim> on_first, on_second;
     /** the largest penetration -g [m] and the largest -g / h */
     double max_penetration = 0, max_relative_penetration = 0;
@@ -71,7 +74,8 @@ namespace Suture
     /**
      * Contact between the faces with boundary ids @p first and
      * @p second, penalty eps = @p penalty_factor
-     * @p modulus / (2 h) (h the length of the face of the point).  Every
+     * @p modulus / (2 h) (h the size of the face of the point:
+     * its length, or the square root of its area in 3D).  Every
      * face is sampled with @p n_points Gauss points.
      */
     ContactPair(const dealii::Mapping<dim>      &mapping,
@@ -133,7 +137,8 @@ namespace Suture
       std::vector<double>                          phi;
       std::vector<unsigned int>                    component;
       dealii::Point<dim>                           X;
-      /** reference weight [m] and penalty eps [Pa/m] and face length */
+      /** reference weight [m^(dim-1)], penalty eps [Pa/m] and face size
+       * (length; square root of the area in 3D) */
       double weight, penalty, h;
       /** 0: the first surface, 1: the second */
       unsigned int surface;
@@ -141,14 +146,17 @@ namespace Suture
     /** A face of a surface as the other surface's points see it. */
     struct Face
     {
-      /** its nodes in order along it: x and y DoFs, reference positions
-       * and parameters s in [0, 1] (the face is x(xi) = sum N_a(xi) x_a
-       * with the 1D Lagrange polynomials N_a of the nodes s_a) */
+      /** its nodes: their DoFs per component and reference positions; the
+       * face is x(xi) = sum_a N_a(xi) x_a over xi in [0, 1]^(dim - 1),
+       * N_a the tensor product of the 1D Lagrange polynomials of the
+       * parameters @p grid (the unit cell's support points along an edge),
+       * node a at grid[index[a][k]] in direction k */
       std::vector<std::array<dealii::types::global_dof_index, dim>> dofs;
       std::vector<dealii::Point<dim>>                               X;
-      std::vector<double>                                           s;
-      /** n = sign R x'(xi) / |x'| points out of the body, R the rotation
-       * by +90 degrees */
+      std::vector<std::array<unsigned int, dim - 1>>                index;
+      std::vector<double>                                           grid;
+      /** n = sign n_xi / |n_xi| points out of the body, with n_xi = R x_0
+       * in 2D (R the rotation by +90 degrees) and x_0 x x_1 in 3D */
       double       sign;
       unsigned int surface;
     };

@@ -310,6 +310,12 @@ namespace Suture
      * where a symmetry holds it at 0) as 0. */
     dealii::Tensor<1, dim>
     corner_displacement(const dealii::Vector<double> &all) const;
+    /** How far the deformed wound faces in @p all (every DoF) cross each
+     * other (on the half domain: the left flank its mirror image), 0 below
+     * the faces' tolerance (faces that touch, e.g. at closed ties or where
+     * the two faces of a wound share an edge, cross by round-off). */
+    double
+    flank_crossing(const dealii::Vector<double> &all) const;
     /** The built-in V-wound (any route but 'Mesh/Generator = file'): its
      * mirror symmetry and top-surface points apply. */
     bool

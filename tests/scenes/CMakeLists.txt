@@ -343,6 +343,14 @@ set_tests_properties(scenes/v_wound_3d_sutures.${SUTURE_BUILD_SUFFIX}
 set_tests_properties(scenes/v_wound_3d_sutures.mpirun=2.${SUTURE_BUILD_SUFFIX}
   PROPERTIES FIXTURES_SETUP scene_v_wound_3d_sutures_two_ranks)
 suture_hard_checks(v_wound_3d_sutures "rows == 4" ${_equilibrium})
+# 3D contact (issue #20): the faces near the apex cross at the ninth
+# stitch, and contact keeps them apart from there on
+set_tests_properties(scenes/v_wound_3d_contact.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_v_wound_3d_contact)
+suture_hard_checks(v_wound_3d_contact "rows == 11" ${_equilibrium}
+  "max(contact_balance) <= 1e-10" "max(flank_overlap) <= 1e-5"
+  "max(relative_penetration) <= 2e-3" "final('contact_force') > 0"
+  "contact_on[8] == 0" "contact_on[9] == 1" "final('contact_on') == 1")
 
 # the stiffening law in the solver (issue #5)
 set_tests_properties(scenes/v_wound_demiray.${SUTURE_BUILD_SUFFIX}

@@ -2,12 +2,15 @@
 // The contact patch test for ContactPair (source/contact.cc): two blocks,
 // [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9 above, so that
 // they are separate bodies), pressed together frictionlessly, neo-Hookean,
-// plane strain, E = 1 MPa, nu = 0.4.  The lower block stands on a roller
-// (u_y = 0), both have u_x = 0 on x = 0, and the top face is moved down by
-// 1% of the height.  The exact solution is a homogeneous uniaxial
-// compression of both blocks, with a uniform contact pressure equal to the
-// nominal stress -P_yy.  Required, for Q1 and Q2, with matching meshes (3
-// and 3 cells across) and non-matching ones (3 and 5: no quadrature point
+// plane strain, E = 1 MPa, nu = 0.4; and in 3D the same with unit squares
+// across, [0, 1]^2 x [0, 1] and [0, 1]^2 x [1, 2].  The lower block stands
+// on a roller (u_y = 0, u_z in 3D), both have u_x = 0 on x = 0 (and u_y = 0
+// on y = 0 in 3D), and the top face is moved down by 1% of the height.  The
+// exact solution is a homogeneous uniaxial compression of both blocks, with
+// a uniform contact pressure equal to the nominal stress -P_yy (-P_zz in
+// 3D).  Required, in 2D and 3D, for Q1 and Q2, with matching meshes (3
+// and 3 cells across, in each direction in 3D) and non-matching ones (3
+// and 5: no quadrature point
 // of either block projects onto a node where two faces of the other meet,
 // where the gap has a kink and differences would not match the tangent),
 // and a penalty factor alpha = 1000:
@@ -15,15 +18,16 @@
 //    block 2% deep into the lower one), and the contact tangent equals
 //    central differences of the contact forces (1e-6);
 //  - the first Piola-Kirchhoff stress is uniform: P_yy at every quadrature
-//    point of both blocks equals its mean, P_xx = P_xy = 0 (to 1e-8 of
+//    point of both blocks equals its mean, the other components are 0 (to
+//    1e-8 of
 //    |P_yy| on matching meshes; on non-matching ones the half pass that
 //    samples a face at the other face's points is not exact, and the
 //    deviation is bounded by 2%: measured 0.08% for Q1, 0.7% for Q2);
 //  - the contact force on each block is the reaction of its support, and
 //    the two are equal and opposite (to 1e-10);
 //  - the penetration is the one of the penalty law, -g = |P_yy| h /
-//    (alpha E') with E' = E / (1 - nu^2) and h the face length (matching
-//    meshes, to 1e-6).
+//    (alpha E') with E' = E / (1 - nu^2) and h the face length (in 3D the
+//    root of the face area) (matching meshes, to 1e-6).
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -57,17 +61,19 @@ using suture_tests::yes;
 namespace
 {
   constexpr types::boundary_id support = 1, loaded = 2, roller = 3,
-                               free_side = 4, lower_face = 6, upper_face = 7;
+                               free_side = 4, roller_y = 5, lower_face = 6,
+                               upper_face = 7;
   const double E = 1e6, nu = 0.4, alpha = 1e3, strain = 0.01;
 
   /**
    * |K d - (f(u + h d) - f(u - h d)) / 2h| / |K d| for the contact forces f
    * alone and a pseudo-random direction d.
    */
+  template <int dim>
   double
-  tangent_error(const ContactPair<2> &contact,
-                const DoFHandler<2>  &dof_handler,
-                const Vector<double> &u)
+  tangent_error(const ContactPair<dim> &contact,
+                const DoFHandler<dim>  &dof_handler,
+                const Vector<double>   &u)
   {
     const AffineConstraints<double> none;
     DynamicSparsityPattern          dsp(dof_handler.n_dofs());
@@ -97,73 +103,99 @@ namespace
     return difference.l2_norm() / Kd.l2_norm();
   }
 
+  /** The neo-Hookean law, E = 1 MPa, nu = 0.4 (plane strain in 2D). */
+  template <int dim>
+  std::unique_ptr<Material<dim>>
+  block_law()
+  {
+    if constexpr (dim == 2)
+      return suture_tests::plane_strain_law(false, E, nu);
+    else
+      {
+        Parameters::Material p;
+        p.law            = Parameters::ConstitutiveLaw::neo_hookean;
+        p.youngs_modulus = E;
+        p.poissons_ratio = nu;
+        return create_material<3>(p);
+      }
+  }
+
+  template <int dim>
   void
   patch_test(const unsigned int degree, const unsigned int upper_cells)
   {
-    Triangulation<2> lower, upper, tria;
+    constexpr unsigned int    up = dim - 1;
+    Triangulation<dim>        lower, upper, tria;
+    std::vector<unsigned int> n_lower(dim, 3), n_upper(dim, upper_cells);
+    n_lower[up] = n_upper[up] = dim == 2 ? 2 : 1;
+    Point<dim> top_lower, bottom_upper, top_upper;
+    for (unsigned int d = 0; d < up; ++d)
+      top_lower[d] = top_upper[d] = 1;
+    top_lower[up]    = 1;
+    bottom_upper[up] = 1 + 1e-9;
+    top_upper[up]    = 2 + 1e-9;
     GridGenerator::subdivided_hyper_rectangle(lower,
-                                              {3, 2},
-                                              Point<2>(0, 0),
-                                              Point<2>(1, 1));
+                                              n_lower,
+                                              Point<dim>(),
+                                              top_lower);
     GridGenerator::subdivided_hyper_rectangle(upper,
-                                              {upper_cells, 2},
-                                              Point<2>(0, 1 + 1e-9),
-                                              Point<2>(1, 2 + 1e-9));
+                                              n_upper,
+                                              bottom_upper,
+                                              top_upper);
     GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary())
           {
-            const Point<2> c = face->center();
+            const Point<dim> c = face->center();
             face->set_boundary_id(
-              c[1] < 1e-12    ? support :
-              c[1] > 2 - 1e-6 ? loaded :
-              c[0] < 1e-12    ? roller :
-              std::abs(c[1] - 1) < 1e-6 ?
-                             (cell->center()[1] < 1 ? lower_face : upper_face) :
-                             free_side);
+              c[up] < 1e-12            ? support :
+              c[up] > 2 - 1e-6         ? loaded :
+              c[0] < 1e-12             ? roller :
+              dim == 3 && c[1] < 1e-12 ? roller_y :
+              std::abs(c[up] - 1) < 1e-6 ?
+                                         (cell->center()[up] < 1 ? lower_face :
+                                                                   upper_face) :
+                                         free_side);
           }
 
-    const FESystem<2> fe(FE_Q<2>(degree), 2);
-    DoFHandler<2>     dof_handler(tria);
+    const FESystem<dim> fe(FE_Q<dim>(degree), dim);
+    DoFHandler<dim>     dof_handler(tria);
     dof_handler.distribute_dofs(fe);
-    const MappingQ1<2> mapping;
-    const QGauss<2>    quadrature(degree + 1);
-    const auto         material = suture_tests::plane_strain_law(false, E, nu);
+    const MappingQ1<dim> mapping;
+    const QGauss<dim>    quadrature(degree + 1);
+    const auto           material = block_law<dim>();
 
     const auto constraints = [&](const double top) {
       AffineConstraints<double> c;
-      VectorTools::interpolate_boundary_values(
-        mapping,
-        dof_handler,
-        support,
-        Functions::ZeroFunction<2>(2),
-        c,
-        fe.component_mask(FEValuesExtractors::Scalar(1)));
-      VectorTools::interpolate_boundary_values(
-        mapping,
-        dof_handler,
-        roller,
-        Functions::ZeroFunction<2>(2),
-        c,
-        fe.component_mask(FEValuesExtractors::Scalar(0)));
-      VectorTools::interpolate_boundary_values(
-        mapping,
-        dof_handler,
-        loaded,
-        Functions::ConstantFunction<2>(std::vector<double>{0, top}),
-        c,
-        fe.component_mask(FEValuesExtractors::Scalar(1)));
+      const auto                fixed = [&](const types::boundary_id id,
+                             const unsigned int       component,
+                             const double             value) {
+        std::vector<double> v(dim, 0.);
+        v[component] = value;
+        VectorTools::interpolate_boundary_values(
+          mapping,
+          dof_handler,
+          id,
+          Functions::ConstantFunction<dim>(v),
+          c,
+          fe.component_mask(FEValuesExtractors::Scalar(component)));
+      };
+      fixed(support, up, 0);
+      fixed(roller, 0, 0);
+      if (dim == 3)
+        fixed(roller_y, 1, 0);
+      fixed(loaded, up, top);
       c.close();
       return c;
     };
     const AffineConstraints<double> step       = constraints(-strain * 2),
                                     correction = constraints(0);
 
-    const double   E1 = E / (1 - nu * nu);
-    ContactPair<2> contact(
+    const double     E1 = E / (1 - nu * nu);
+    ContactPair<dim> contact(
       mapping, dof_handler, lower_face, upper_face, alpha, E1, degree + 1);
-    EquilibriumSystem<2> system(dof_handler, quadrature, *material);
+    EquilibriumSystem<dim> system(dof_handler, quadrature, *material);
     system.set_contact(&contact);
     system.reinit(step);
     LinearSolver       linear_solver;
@@ -179,10 +211,10 @@ namespace
       solve_load_step(system, linear_solver, step, correction, p, u, nullptr);
 
     // the stress at every quadrature point
-    FEValues<2> fe_values(mapping, fe, quadrature, update_gradients);
-    std::vector<Tensor<2, 2>> grad_u(quadrature.size());
-    double                    sum = 0, n = 0;
-    std::vector<Tensor<2, 2>> P;
+    FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
+    std::vector<Tensor<2, dim>> grad_u(quadrature.size());
+    double                      sum = 0, n = 0;
+    std::vector<Tensor<2, dim>> P;
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         fe_values.reinit(cell);
@@ -190,34 +222,35 @@ namespace
                                                                         grad_u);
         for (const auto &g : grad_u)
           {
-            const Tensor<2, 2> F = unit_symmetric_tensor<2>() + g;
-            P.push_back(F * Tensor<2, 2>(material->evaluate(F).S));
-            sum += P.back()[1][1];
+            const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + g;
+            P.push_back(F * Tensor<2, dim>(material->evaluate(F).S));
+            sum += P.back()[up][up];
             ++n;
           }
       }
     const double Pyy       = sum / n;
     double       deviation = 0;
     for (const auto &Pq : P)
-      deviation = std::max({deviation,
-                            std::abs(Pq[1][1] - Pyy),
-                            std::abs(Pq[0][0]),
-                            std::abs(Pq[0][1]),
-                            std::abs(Pq[1][0])});
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          deviation =
+            std::max(deviation,
+                     std::abs(Pq[i][j] - (i == up && j == up ? Pyy : 0.)));
     deviation /= std::abs(Pyy);
 
-    // supports: the summed y-reaction of the bottom; the contact forces
-    const StateSummary    s = system.assemble(u, correction, false, true);
-    double                R_bottom = 0;
-    std::vector<Point<2>> X(dof_handler.n_dofs());
+    // supports: the summed vertical reaction of the bottom; the contact
+    // forces
+    const StateSummary      s = system.assemble(u, correction, false, true);
+    double                  R_bottom = 0;
+    std::vector<Point<dim>> X(dof_handler.n_dofs());
     DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
     for (const auto i : DoFTools::extract_dofs(
-           dof_handler, fe.component_mask(FEValuesExtractors::Scalar(1))))
-      if (std::abs(X[i][1]) < 1e-12)
+           dof_handler, fe.component_mask(FEValuesExtractors::Scalar(up))))
+      if (std::abs(X[i][up]) < 1e-12)
         R_bottom += system.internal_force[i];
-    // the pressure on the unit width of the interface
-    const double on_lower = s.contact_on_first[1],
-                 on_upper = s.contact_on_second[1];
+    // the pressure on the unit width (area) of the interface
+    const double on_lower = s.contact_on_first[up],
+                 on_upper = s.contact_on_second[up];
     const double balance =
       std::max(std::abs(on_lower + on_upper), std::abs(on_lower + R_bottom)) /
       std::abs(on_lower);
@@ -228,9 +261,9 @@ namespace
       std::abs(s.max_penetration - std::abs(Pyy) * h / (alpha * E1)) /
       s.max_penetration;
 
-    std::cout << "Q" << degree << (matching ? " matching" : " non-matching")
-              << " meshes (3 and " << upper_cells
-              << " cells across):" << std::endl
+    std::cout << (dim == 3 ? "3D " : "") << "Q" << degree
+              << (matching ? " matching" : " non-matching") << " meshes (3 and "
+              << upper_cells << " cells across):" << std::endl
               << "  Newton converged in at most 8 solves: "
               << yes(report.converged && report.iterations <= 8) << std::endl
               << "  contact tangent = central differences of the contact "
@@ -256,5 +289,8 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   for (const unsigned int degree : {1u, 2u})
     for (const unsigned int upper_cells : {3u, 5u})
-      patch_test(degree, upper_cells);
+      patch_test<2>(degree, upper_cells);
+  for (const unsigned int degree : {1u, 2u})
+    for (const unsigned int upper_cells : {3u, 5u})
+      patch_test<3>(degree, upper_cells);
 }
