@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
+#include <suture/goh_material.h>
 #include <suture/material.h>
 
 #include <cmath>
@@ -259,6 +260,15 @@ namespace Suture
                                                 p.stiffening_exponent);
         case Parameters::ConstitutiveLaw::neo_hookean_decoupled:
           return std::make_unique<DecoupledNeoHookean<dim>>(lambda, p.mu());
+        case Parameters::ConstitutiveLaw::gasser_ogden_holzapfel:
+          return std::make_unique<GasserOgdenHolzapfel<dim>>(
+            p.mu(),
+            p.kappa(),
+            p.fibre_k1,
+            p.fibre_k2,
+            p.fibre_dispersion,
+            fibre_directions(p.fibre_angles, p.fibre_plane_normal),
+            p.formulation != Parameters::Formulation::mixed);
       }
     AssertThrow(false, ExcInternalError());
     return nullptr;

@@ -782,7 +782,7 @@ namespace Suture
                           "neo_hookean",
                           Patterns::Selection(
                             "st_venant_kirchhoff|neo_hookean|demiray|"
-                            "neo_hookean_decoupled"),
+                            "neo_hookean_decoupled|gasser_ogden_holzapfel"),
                           "'st_venant_kirchhoff': S = D E with constant "
                           "isotropic D, the seed paper's incremental Hooke "
                           "law (eq. 8). 'neo_hookean': W = mu/2 (I1 - 3 - "
@@ -796,13 +796,55 @@ namespace Suture
                           "of the Cook membrane benchmark, "
                           "parameters/cook_membrane.prm). All use the Lame "
                           "constants of E and nu, so they agree for small "
-                          "strains.");
+                          "strains. 'gasser_ogden_holzapfel': skin's "
+                          "fibre-reinforced law (Gasser, Ogden and Holzapfel "
+                          "2006), W = mu/2 (I1b - 3) + k1/(2 k2) sum_i "
+                          "[exp(k2 <E_i>^2) - 1] + kappa/4 (J^2 - 1 - 2 ln "
+                          "J), E_i = kappa_f (I1b - 3) + (1 - 3 kappa_f) "
+                          "(I4b_i - 1) with the isochoric invariants, a "
+                          "family bearing load only while E_i > 0; E and nu "
+                          "give the ground matrix's mu and the bulk modulus "
+                          "kappa, the 'Fibre ...' entries the fibres.");
         prm.declare_entry("Stiffening exponent",
                           "0",
                           Patterns::Double(0.0, 100.0),
                           "b of 'Constitutive law = demiray' (dimensionless, "
                           "> 0): how fast the tissue stiffens under stretch; "
                           "the law is neo-Hookean as b -> 0.");
+        prm.declare_entry("Fibre k1",
+                          "0",
+                          Patterns::Double(0.0, 1e10),
+                          "k1 of 'Constitutive law = gasser_ogden_holzapfel': "
+                          "the fibres' stiffness. Units: Pa (> 0).");
+        prm.declare_entry("Fibre k2",
+                          "1",
+                          Patterns::Double(0.0, 1e3),
+                          "k2 of 'Constitutive law = gasser_ogden_holzapfel': "
+                          "the fibres' exponential stiffening, dimensionless "
+                          "(> 0).");
+        prm.declare_entry("Fibre dispersion",
+                          "0",
+                          Patterns::Double(0.0, 1.0 / 3.0),
+                          "kappa_f of 'Constitutive law = "
+                          "gasser_ogden_holzapfel', in [0, 1/3]: 0 aligned "
+                          "fibres, 1/3 isotropically dispersed ones.");
+        prm.declare_entry("Fibre angles",
+                          "0",
+                          Patterns::List(Patterns::Double(-360.0, 360.0), 1, 2),
+                          "The fibre families of 'Constitutive law = "
+                          "gasser_ogden_holzapfel' (one or two), each as its "
+                          "angle in degrees in the fibre plane (2D: the x-y "
+                          "plane, from x toward y), e.g. '30, -30' for two "
+                          "families at +-30 degrees to x. A region takes its "
+                          "own after nu ('Scene/Regions').");
+        prm.declare_entry("Fibre plane normal",
+                          "0, 0, 1",
+                          Patterns::List(Patterns::Double(), 3, 3),
+                          "3D: the normal of the plane the 'Fibre angles' lie "
+                          "in (the skin surface's normal); the angles are "
+                          "measured from the x axis projected onto the plane "
+                          "(the z axis if the normal is along x) toward n x "
+                          "that axis. The default z gives (cos t, sin t, 0).");
         prm.declare_entry("Young's modulus",
                           "1e6",
                           Patterns::Double(0.0, 1e10),
@@ -854,17 +896,30 @@ namespace Suture
               l == "demiray"     ? ConstitutiveLaw::demiray :
               l == "neo_hookean_decoupled" ?
                                ConstitutiveLaw::neo_hookean_decoupled :
+              l == "gasser_ogden_holzapfel" ?
+                               ConstitutiveLaw::gasser_ogden_holzapfel :
                                ConstitutiveLaw::st_venant_kirchhoff;
         stiffening_exponent = prm.get_double("Stiffening exponent");
-        youngs_modulus      = prm.get_double("Young's modulus");
-        poissons_ratio      = prm.get_double("Poisson's ratio");
-        plane_model         = prm.get("Plane model") == "plane_strain" ?
-                                PlaneModel::plane_strain :
-                                PlaneModel::plane_stress;
-        small_strain        = prm.get("Kinematics") == "small_strain";
-        formulation         = prm.get("Formulation") == "mixed" ?
-                                Formulation::mixed :
-                                Formulation::displacement;
+        fibre_k1            = prm.get_double("Fibre k1");
+        fibre_k2            = prm.get_double("Fibre k2");
+        fibre_dispersion    = prm.get_double("Fibre dispersion");
+        fibre_angles.clear();
+        for (const std::string &a :
+             Utilities::split_string_list(prm.get("Fibre angles")))
+          fibre_angles.push_back(Utilities::string_to_double(a));
+        const std::vector<std::string> normal =
+          Utilities::split_string_list(prm.get("Fibre plane normal"));
+        for (unsigned int d = 0; d < 3; ++d)
+          fibre_plane_normal[d] = Utilities::string_to_double(normal[d]);
+        youngs_modulus = prm.get_double("Young's modulus");
+        poissons_ratio = prm.get_double("Poisson's ratio");
+        plane_model    = prm.get("Plane model") == "plane_strain" ?
+                           PlaneModel::plane_strain :
+                           PlaneModel::plane_stress;
+        small_strain   = prm.get("Kinematics") == "small_strain";
+        formulation    = prm.get("Formulation") == "mixed" ?
+                           Formulation::mixed :
+                           Formulation::displacement;
       }
       prm.leave_subsection();
     }
@@ -893,9 +948,11 @@ namespace Suture
             if (!ok)
               reject("Material", "Formulation", "mixed", "needs " + what);
           };
-          needs(law == ConstitutiveLaw::neo_hookean,
-                "'Material/Constitutive law = neo_hookean' (its volumetric "
-                "part is what the pressure carries)");
+          needs(law == ConstitutiveLaw::neo_hookean ||
+                  law == ConstitutiveLaw::gasser_ogden_holzapfel,
+                "'Material/Constitutive law = neo_hookean' or "
+                "gasser_ogden_holzapfel (their volumetric part is what the "
+                "pressure carries)");
           needs(!small_strain, "'Material/Kinematics = finite_strain'");
           needs(all.solver.mode == SolutionMode::newton,
                 "'Solver/Solution mode = newton'");
@@ -910,6 +967,27 @@ namespace Suture
                to_string(stiffening_exponent),
                "must be > 0 with 'Constitutive law = demiray' (b -> 0 is "
                "neo_hookean)");
+      if (law == ConstitutiveLaw::gasser_ogden_holzapfel)
+        {
+          if (!(fibre_k1 > 0))
+            reject("Material",
+                   "Fibre k1",
+                   to_string(fibre_k1),
+                   "must be > 0 with 'Constitutive law = "
+                   "gasser_ogden_holzapfel' (units: Pa; k1 -> 0 is the "
+                   "decoupled neo-Hookean ground matrix alone)");
+          if (!(fibre_k2 > 0))
+            reject("Material",
+                   "Fibre k2",
+                   to_string(fibre_k2),
+                   "must be > 0 with 'Constitutive law = "
+                   "gasser_ogden_holzapfel' (dimensionless)");
+          if (!(fibre_plane_normal.norm() > 0))
+            reject("Material",
+                   "Fibre plane normal",
+                   "0, 0, 0",
+                   "must be a non-zero vector");
+        }
       if (!(youngs_modulus >= 1.0))
         reject("Material",
                "Young's modulus",

@@ -137,7 +137,11 @@ namespace Suture
           "'name: law E nu; ...' with name a physical surface (3D: "
           "volume) of the mesh file, law one of st_venant_kirchhoff, neo_hookean, "
           "neo_hookean_decoupled, demiray (which "
-          "takes its stiffening exponent b after nu), E [Pa] and nu, e.g. "
+          "takes its stiffening exponent b after nu), gasser_ogden_holzapfel "
+          "(the Material section's 'Fibre k1', 'Fibre k2' and 'Fibre "
+          "dispersion'; its own one or two fibre angles in degrees after "
+          "nu, or the Material section's 'Fibre angles'), E [Pa] and nu, "
+          "e.g. "
           "'scar: neo_hookean 5e6 0.45'. The cells of other surfaces have "
           "the Material section's law. The plane model and the kinematics "
           "are the Material section's.");
@@ -411,14 +415,22 @@ namespace Suture
                                      ConstitutiveLaw::demiray :
                                    words[0] == "neo_hookean_decoupled" ?
                                      ConstitutiveLaw::neo_hookean_decoupled :
+                                   words[0] == "gasser_ogden_holzapfel" ?
+                                     ConstitutiveLaw::gasser_ogden_holzapfel :
                                      throw std::invalid_argument(item);
                 r.youngs_modulus = Utilities::string_to_double(words[1]);
                 r.poissons_ratio = Utilities::string_to_double(words[2]);
-                if (words.size() !=
-                    (r.law == ConstitutiveLaw::demiray ? 4u : 3u))
+                const bool fibres =
+                  r.law == ConstitutiveLaw::gasser_ogden_holzapfel;
+                if (fibres ? words.size() > 5 :
+                             words.size() !=
+                               (r.law == ConstitutiveLaw::demiray ? 4u : 3u))
                   throw std::invalid_argument(item);
                 if (r.law == ConstitutiveLaw::demiray)
                   r.stiffening_exponent = Utilities::string_to_double(words[3]);
+                for (unsigned int k = 3; fibres && k < words.size(); ++k)
+                  r.fibre_angles.push_back(
+                    Utilities::string_to_double(words[k]));
               }
             catch (...)
               {
@@ -428,8 +440,11 @@ namespace Suture
                        "'" + item +
                          "' is not 'name: law E nu' with a law "
                          "st_venant_kirchhoff, neo_hookean, "
-                         "neo_hookean_decoupled or demiray (and "
-                         "demiray's exponent b after nu)");
+                         "neo_hookean_decoupled, demiray (and "
+                         "demiray's exponent b after nu) or "
+                         "gasser_ogden_holzapfel (and, if not the Material "
+                         "section's, one or two fibre angles in degrees "
+                         "after nu)");
               }
             regions.push_back(r);
           }
@@ -476,13 +491,22 @@ namespace Suture
                    item,
                    "the Demiray law needs a stiffening exponent b > 0");
           if (all.material.formulation == Formulation::mixed &&
-              r.law != ConstitutiveLaw::neo_hookean)
+              r.law != ConstitutiveLaw::neo_hookean &&
+              r.law != ConstitutiveLaw::gasser_ogden_holzapfel)
             reject("Scene",
                    "Regions",
                    item,
                    "'Material/Formulation = mixed' needs neo_hookean in "
-                   "every region (its volumetric part is what the "
-                   "pressure carries)");
+                   "every region, or gasser_ogden_holzapfel (their "
+                   "volumetric part is what the pressure carries)");
+          if (r.law == ConstitutiveLaw::gasser_ogden_holzapfel)
+            r.applied_to(all.material).validate(all);
+          for (const double a : r.fibre_angles)
+            if (!(std::abs(a) <= 360))
+              reject("Scene",
+                     "Regions",
+                     item,
+                     "a fibre angle must lie in [-360, 360] degrees");
         }
       validate_loads(all);
       if (!file)
@@ -746,6 +770,8 @@ namespace Suture
       m.youngs_modulus      = youngs_modulus;
       m.poissons_ratio      = poissons_ratio;
       m.stiffening_exponent = stiffening_exponent;
+      if (!fibre_angles.empty())
+        m.fibre_angles = fibre_angles;
       return m;
     }
   } // namespace Parameters

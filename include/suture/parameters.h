@@ -2,6 +2,7 @@
 #define suture_parameters_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
 
 #include <array>
 #include <stdexcept>
@@ -181,7 +182,10 @@ namespace Suture
       /** compressible neo-Hookean */
       neo_hookean,
       /** Simo-Miehe decoupled neo-Hookean, one field */
-      neo_hookean_decoupled
+      neo_hookean_decoupled,
+      /** fibre-reinforced: neo-Hookean ground matrix and dispersed
+       * collagen fibres (goh_material.h) */
+      gasser_ogden_holzapfel
     };
 
     /** 2D kinematic assumption. */
@@ -211,6 +215,12 @@ namespace Suture
       Formulation     formulation = Formulation::displacement;
       /** b of the Demiray law (dimensionless) */
       double stiffening_exponent = 0;
+      /** the Gasser-Ogden-Holzapfel fibres: k1 [Pa], k2 [-], the
+       * dispersion kappa_f in [0, 1/3], the families' angles [degrees] in
+       * the plane normal to fibre_plane_normal */
+      double               fibre_k1 = 0, fibre_k2 = 1, fibre_dispersion = 0;
+      std::vector<double>  fibre_angles       = {0};
+      dealii::Tensor<1, 3> fibre_plane_normal = dealii::Tensor<1, 3>({0, 0, 1});
       /** small-strain linear elasticity instead of the geometrically
        * non-linear model (a model reduction) */
       bool small_strain;
@@ -473,6 +483,9 @@ namespace Suture
         double          youngs_modulus;
         double          poissons_ratio;
         double          stiffening_exponent = 0;
+        /** a Gasser-Ogden-Holzapfel region's fibre angles [degrees]
+         * (empty: the Material section's) */
+        std::vector<double> fibre_angles;
 
         /** @p base (the Material section) with this region's law and
          * constants. */

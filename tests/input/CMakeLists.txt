@@ -212,7 +212,11 @@ suture_input_test(load_curve_order ${_dir}/load_curve_order.prm
 suture_input_test(region_unknown ${_dir}/region_unknown.prm
   "Scene/Regions" "'scar'" "has no physical surface of that name" "'soft', 'stiff'")
 suture_input_test(region_bad_law ${_dir}/region_bad_law.prm
-  "Scene/Regions" "'stiff: mooney_rivlin 5e6 0.45'" "neo_hookean_decoupled or demiray")
+  "Scene/Regions" "'stiff: mooney_rivlin 5e6 0.45'" "neo_hookean_decoupled, demiray")
+suture_input_test(region_goh_angles ${_dir}/region_goh_angles.prm
+  "Scene/Regions" "gasser_ogden_holzapfel 5e6 0.45 0 45 90" "one or two fibre angles")
+suture_input_test(goh_without_k1 ${_dir}/goh_without_k1.prm
+  "Material/Fibre k1" "0" "must be > 0")
 suture_input_test(region_mixed_law ${_dir}/region_mixed_law.prm
   "Scene/Regions" "'stiff: ... 5e+06 0.45'" "needs neo_hookean in every region")
 suture_input_test(pressure_amg ${_dir}/pressure_amg.prm

@@ -602,6 +602,18 @@ add_test(NAME scenes/regions_in_series_mixed_checks
 set_tests_properties(scenes/regions_in_series_mixed_checks PROPERTIES
   FIXTURES_REQUIRED scene_regions_in_series_mixed)
 
+# The same with the fibre-reinforced law: a fibre family along the pull in
+# one half, across it (and so slack) in the other.
+set_tests_properties(scenes/regions_in_series_goh.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_regions_in_series_goh)
+suture_scene_run_dir(_rsg regions_in_series_goh)
+add_test(NAME scenes/regions_in_series_goh_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_homogeneous.py ${_rsg}
+    0.02 0.01 1e6 0.4 "0 0; 1 1" series_goh 0.003 4e6 0.3
+    243.6e3 0.1327 0.1404 0 90)
+set_tests_properties(scenes/regions_in_series_goh_checks PROPERTIES
+  FIXTURES_REQUIRED scene_regions_in_series_goh)
+
 # A follower pressure inside a thick ring: Lame's solution at 100 Pa, the
 # resultant p (a + u(a)) on the deformed face at 100 Pa and 100 kPa, and
 # Newton's quadratic rate at 100 kPa (the non-symmetric tangent).

@@ -5,6 +5,8 @@
   check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> traction <T>
   check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> series <u> <E2> <nu2>
   check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> series_mixed <u> <E2> <nu2>
+  check_homogeneous.py <run dir> <L> <H> <E> <nu> <curve> series_goh <u> <E2> <nu2>
+      <k1> <k2> <kappa_f> <angle 1> <angle 2>
 
 The block [0, L] x [0, H] on rollers at x = 0 and y = 0 is pulled at
 x = L, either to u_x = u * lambda (prescribed) or by the nominal traction
@@ -29,6 +31,13 @@ series_mixed: the same with 'Material/Formulation = mixed' in both halves,
 whose law is W = mu/2 (J^-2/3 I1 - 3) + kappa/2 (J - 1)^2 (I1 of the 3D C,
 kappa = E / (3 (1 - 2 nu))): under F = diag(a, 1) the projected J is J = a
 itself, and P11 = 2 mu/3 (a^1/3 - a^-5/3) + kappa (a - 1).
+
+series_goh: the same with the Gasser-Ogden-Holzapfel law in both halves,
+W = mu/2 (I1b - 3) + k1/(2 k2) [exp(k2 <E>^2) - 1] + kappa/4 (J^2 - 1 -
+2 ln J), E = kappa_f (I1b - 3) + (1 - 3 kappa_f)(I4b - 1), one fibre
+family per half at the given angle to x (0 or 90 degrees: no shear under
+F = diag(a, 1)); I1b = a^-2/3 (a^2 + 2), I4b = a^-2/3 (c^2 a^2 + s^2), and
+P11 = dW/da term by term.
 """
 import math
 import os
@@ -97,6 +106,32 @@ def mixed_moduli(E, nu):
     return E / (2 * (1 + nu)), E / (3 * (1 - 2 * nu))
 
 
+def goh_terms(a, mu, kappa, k1, k2, kf, angle):
+    """W and P11 = dW/da of the GOH law under F = diag(a, 1)."""
+    c2 = math.cos(math.radians(angle)) ** 2
+    s2 = 1 - c2
+    I1 = a ** (-2 / 3) * (a * a + 2)
+    dI1 = -2 / 3 * a ** (-5 / 3) * (a * a + 2) + 2 * a ** (1 / 3)
+    I4 = a ** (-2 / 3) * (c2 * a * a + s2)
+    dI4 = -2 / 3 * a ** (-5 / 3) * (c2 * a * a + s2) + 2 * c2 * a ** (1 / 3)
+    E = kf * (I1 - 3) + (1 - 3 * kf) * (I4 - 1)
+    dE = kf * dI1 + (1 - 3 * kf) * dI4
+    W = mu / 2 * (I1 - 3) + kappa / 4 * (a * a - 1 - 2 * math.log(a))
+    P = mu / 2 * dI1 + kappa / 4 * (2 * a - 2 / a)
+    if E > 0:
+        W += k1 / (2 * k2) * (math.exp(k2 * E * E) - 1)
+        P += k1 * E * math.exp(k2 * E * E) * dE
+    return W, P
+
+
+def goh_stress(a, *law):
+    return goh_terms(a, *law)[1]
+
+
+def goh_energy(a, *law):
+    return goh_terms(a, *law)[0]
+
+
 def lame(E, nu):
     return E / (2 * (1 + nu)), E * nu / ((1 + nu) * (1 - 2 * nu))
 
@@ -161,6 +196,12 @@ def main():
             expected = series_row(f, L, H, (mu, lam),
                                   lame(float(sys.argv[9]), float(sys.argv[10])),
                                   size)
+        elif mode == "series_goh":
+            k1, k2, kf, angle1, angle2 = (float(v) for v in sys.argv[11:16])
+            expected = series_row(
+                f, L, H, (*mixed_moduli(E, nu), k1, k2, kf, angle1),
+                (*mixed_moduli(float(sys.argv[9]), float(sys.argv[10])), k1,
+                 k2, kf, angle2), size, goh_stress, goh_energy)
         elif mode == "series_mixed":
             expected = series_row(f, L, H, mixed_moduli(E, nu),
                                   mixed_moduli(float(sys.argv[9]),
