@@ -138,6 +138,15 @@ add_test(NAME scenes/refinement_study_checks
     16 0.4 1.5 0.005 0.25)
 set_tests_properties(scenes/refinement_study_checks PROPERTIES
   FIXTURES_REQUIRED scene_refinement_study)
+# The same study of a scene read from a file (issue #20)
+set_tests_properties(scenes/file_refinement_study.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_file_refinement_study)
+suture_scene_run_dir(_file_study file_refinement_study)
+add_test(NAME scenes/file_refinement_study_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_study.py ${_file_study}
+    12 0.6 1.5 0.005 0.25)
+set_tests_properties(scenes/file_refinement_study_checks PROPERTIES
+  FIXTURES_REQUIRED scene_file_refinement_study)
 
 # The half-domain reduction (Model reductions = half_domain) on the bite
 # scene: the half run balances like the whole one once its stitch forces
