@@ -623,6 +623,17 @@ add_test(NAME scenes/regions_in_series_goh_checks
 set_tests_properties(scenes/regions_in_series_goh_checks PROPERTIES
   FIXTURES_REQUIRED scene_regions_in_series_goh)
 
+# A dermis strip in uniaxial tension with the fibre-reinforced law against
+# the exact homogeneous state of the same energy (complex-step derivatives)
+set_tests_properties(scenes/skin_strip_goh.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_skin_strip_goh)
+suture_scene_run_dir(_strip skin_strip_goh)
+add_test(NAME scenes/skin_strip_goh_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_strip.py ${_strip}
+    0.010 0.005 0.002 603870 0.4999 243.6e6 0.1327 0.1404 59)
+set_tests_properties(scenes/skin_strip_goh_checks PROPERTIES
+  FIXTURES_REQUIRED scene_skin_strip_goh)
+
 # A follower pressure inside a thick ring: Lame's solution at 100 Pa, the
 # resultant p (a + u(a)) on the deformed face at 100 Pa and 100 kPa, and
 # Newton's quadratic rate at 100 kPa (the non-symmetric tangent).
