@@ -39,10 +39,12 @@
  * other surface (negative inside), w the reference quadrature weight and
  * eps = alpha E' / (2 h).  The faces are the finite element's own (curved
  * for Q2), so that each half pass loads the other surface with the
- * consistent nodal forces of its pressure.  The gradient and Hessian per
- * point come from Sacado forward AD (the projection parameter enters
- * through one Newton step from its converged value, which gives its exact
- * first derivatives; the gap is stationary in it), so the tangent is
+ * consistent nodal forces of its pressure.  The gap's gradient per point
+ * is analytic (the gap is stationary in the projection's parameters and
+ * x_s - x is normal to the face: n for the point, -N_a n for node a); its
+ * Hessian is the forward-AD derivative of that gradient, the projection's
+ * parameters entering through one Newton step from their converged values,
+ * which gives their exact first derivatives.  So the tangent is
  * consistent, geometric terms included.  In 3D the faces are the
  * hexahedra's quadrilaterals, parametrised over the unit square, h is the
  * square root of a face's area and the projection is Newton in two
