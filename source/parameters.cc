@@ -810,7 +810,10 @@ namespace Suture
                           Patterns::Double(0.0, 100.0),
                           "b of 'Constitutive law = demiray' (dimensionless, "
                           "> 0): how fast the tissue stiffens under stretch; "
-                          "the law is neo-Hookean as b -> 0.");
+                          "the law is neo-Hookean as b -> 0. No default: a "
+                          "calibration to the tensile means of human back "
+                          "skin, not a published fit, is b = 5.81 with mu = "
+                          "0.393 MPa (doc/skin_law.md).");
         prm.declare_entry("Fibre k1",
                           "0",
                           Patterns::Double(0.0, 1e10),

@@ -633,6 +633,15 @@ add_test(NAME scenes/skin_strip_goh_checks
     0.010 0.005 0.002 603870 0.4999 243.6e6 0.1327 0.1404 59)
 set_tests_properties(scenes/skin_strip_goh_checks PROPERTIES
   FIXTURES_REQUIRED scene_skin_strip_goh)
+# the same strip with the Demiray law calibrated to the tensile means
+set_tests_properties(scenes/skin_strip_demiray.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_skin_strip_demiray)
+suture_scene_run_dir(_strip_d skin_strip_demiray)
+add_test(NAME scenes/skin_strip_demiray_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_strip.py ${_strip_d}
+    0.010 0.005 0.002 1179921 0.4999 demiray 5.81)
+set_tests_properties(scenes/skin_strip_demiray_checks PROPERTIES
+  FIXTURES_REQUIRED scene_skin_strip_demiray)
 
 # A follower pressure inside a thick ring: Lame's solution at 100 Pa, the
 # resultant p (a + u(a)) on the deformed face at 100 Pa and 100 kPa, and

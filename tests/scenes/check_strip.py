@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""Check a run of the skin strip (tests/scenes/skin_strip_goh.prm) against
-the exact homogeneous uniaxial tension of the Gasser-Ogden-Holzapfel law.
+"""Check a run of the skin strip (tests/scenes/skin_strip_*.prm) against
+the exact homogeneous uniaxial tension of its law.
 
   check_strip.py <run dir> <L> <W> <T> <E> <nu> <k1> <k2> <kappa_f> <angle>
+  check_strip.py <run dir> <L> <W> <T> <E> <nu> demiray <b>
 
 The strip [0, L] x [0, W] x [0, T] on rollers at x = 0, y = 0 and z = 0 is
 pulled to u_x = 0.6 L lambda at x = L with its other faces free; two
@@ -10,7 +11,9 @@ fibre families lie at +-angle to x in the x-y plane, so that F = diag(a,
 b, c) with the lateral stretches b and c from P22 = P33 = 0.  W is the
 law's energy (goh_material.h) with mu = E / (2 (1 + nu)) and kappa = E /
 (3 (1 - 2 nu)); its derivatives are taken by complex steps (exact to
-round-off), independent of the program's Sacado ones.  Every row must
+round-off), independent of the program's Sacado ones.  'demiray': the
+compressible Demiray law W = mu/(2 b) [exp(b psi) - 1] + lambda/2 (ln J)^2,
+psi = I1 - 3 - 2 ln J (material.h), no fibres (b = c).  Every row must
 match the reaction at x = L (P11 W T) and the energy (W L W T) to 1e-8.
 """
 import cmath
@@ -37,13 +40,25 @@ def energy(s, mu, kappa, k1, k2, kf, angle):
     return W
 
 
+def demiray_energy(s, mu, lam, b):
+    a1, a2, a3 = s
+    J = a1 * a2 * a3
+    psi = a1 * a1 + a2 * a2 + a3 * a3 - 3 - 2 * cmath.log(J)
+    return mu / (2 * b) * (cmath.exp(b * psi) - 1) + lam / 2 * cmath.log(J) ** 2
+
+
+def law_energy(s, law):
+    return demiray_energy(s, *law[1:]) if law[0] == "demiray" else \
+        energy(s, *law[1:])
+
+
 def nominal(s, law, h=1e-30):
     """P_i = dW/d(stretch i) by complex steps."""
     P = []
     for i in range(3):
         t = [complex(v) for v in s]
         t[i] += 1j * h
-        P.append(energy(t, *law).imag / h)
+        P.append(law_energy(t, law).imag / h)
     return P
 
 
@@ -70,8 +85,14 @@ def lateral(a, law, start):
 
 def main():
     directory = sys.argv[1]
-    L, W, T, E, nu, k1, k2, kf, angle = (float(v) for v in sys.argv[2:11])
-    law = (E / (2 * (1 + nu)), E / (3 * (1 - 2 * nu)), k1, k2, kf, angle)
+    L, W, T, E, nu = (float(v) for v in sys.argv[2:7])
+    mu = E / (2 * (1 + nu))
+    if sys.argv[7] == "demiray":
+        law = ("demiray", mu, E * nu / ((1 + nu) * (1 - 2 * nu)),
+               float(sys.argv[8]))
+    else:
+        k1, k2, kf, angle = (float(v) for v in sys.argv[7:11])
+        law = ("goh", mu, E / (3 * (1 - 2 * nu)), k1, k2, kf, angle)
     table, n = read_table(os.path.join(directory, "increments.txt"))
     failed = 0
     worst = {"reaction_x1_x": 0.0, "energy": 0.0}
@@ -82,7 +103,7 @@ def main():
         lateral_stretches = lateral(a, law, lateral_stretches)
         s = (a, *lateral_stretches)
         expected = {"reaction_x1_x": nominal(s, law)[0] * W * T,
-                    "energy": energy(s, *law).real * L * W * T}
+                    "energy": law_energy(s, law).real * L * W * T}
         for name, value in expected.items():
             error = abs(table[name][i] - value) / scale[name]
             worst[name] = max(worst[name], error)
