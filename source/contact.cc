@@ -633,7 +633,7 @@ namespace Suture
             const double f_k = factor[k] * k_w * gap * grad_g[var[k]].val();
             force[slot[k]] += f_k;
             // the force the contact exerts on each surface
-            const unsigned int c  = k < n_s ? p.component[k] : (k - n_s) % dim;
+            const unsigned int c  = var[k] % dim;
             const unsigned int on = k < n_s ? p.surface : 1 - p.surface;
             (on == 0 ? summary.on_first : summary.on_second)[c] -= f_k;
             if (with_tangent)

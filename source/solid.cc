@@ -545,33 +545,27 @@ namespace Suture
     pcout << std::endl;
     // the fibres of the fibre-reinforced law, where any part has it
     {
-      using Law      = Parameters::ConstitutiveLaw;
-      const auto &m  = parameters.material;
-      const auto  is = [](const Law l) {
-        return l == Law::gasser_ogden_holzapfel;
+      const auto &m      = parameters.material;
+      const auto  angles = [](const std::vector<double> &a) {
+        std::ostringstream o;
+        for (unsigned int k = 0; k < a.size(); ++k)
+          o << (k > 0 ? ", " : "") << a[k];
+        return o.str() + " degrees";
       };
-      bool any = is(m.law);
+      const auto fibres = Parameters::ConstitutiveLaw::gasser_ogden_holzapfel;
+      std::vector<std::string> where;
+      if (m.law == fibres)
+        where.push_back(angles(m.fibre_angles));
       for (const auto &r : parameters.scene.regions)
-        any = any || is(r.law);
-      if (any)
+        if (r.law == fibres)
+          where.push_back(angles(r.applied_to(m).fibre_angles) + " in '" +
+                          r.group + "'");
+      if (!where.empty())
         {
-          const auto angles = [](const std::vector<double> &a) {
-            std::ostringstream o;
-            for (unsigned int k = 0; k < a.size(); ++k)
-              o << (k > 0 ? ", " : "") << a[k];
-            return o.str() + " degrees";
-          };
           const std::streamsize precision = pcout.get_stream().precision();
           pcout << std::setprecision(6) << "Fibres: k1 = " << m.fibre_k1
                 << " Pa, k2 = " << m.fibre_k2 << ", dispersion "
                 << m.fibre_dispersion << "; families at ";
-          std::vector<std::string> where;
-          if (is(m.law))
-            where.push_back(angles(m.fibre_angles));
-          for (const auto &r : parameters.scene.regions)
-            if (is(r.law))
-              where.push_back(angles(r.applied_to(m).fibre_angles) + " in '" +
-                              r.group + "'");
           for (unsigned int k = 0; k < where.size(); ++k)
             pcout << (k > 0 ? "; " : "") << where[k];
           if (dim == 3)
