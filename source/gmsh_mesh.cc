@@ -453,6 +453,8 @@ namespace Suture
       need(s.group, "Scene/Tractions");
     for (const auto &s : p.scene.pressures)
       need(s.group, "Scene/Pressures");
+    if (!p.orientation_study.skin_surface.empty())
+      need(p.orientation_study.skin_surface, "Orientation study/Skin surface");
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary())

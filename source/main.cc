@@ -4,6 +4,7 @@
 #include <suture/linear_solver.h>
 #include <suture/model_reductions.h>
 #include <suture/newton.h>
+#include <suture/orientation_study.h>
 #include <suture/parameters.h>
 #include <suture/refinement_study.h>
 #include <suture/run_folder.h>
@@ -174,10 +175,12 @@ main(int argc, char *argv[])
                         Parameters::ManufacturedDomain::none ||
                       !parameters.model_reductions.reductions.empty() ||
                       !parameters.refinement_study.discretisations.empty() ||
-                      !parameters.sequence_study.orders.empty()))
+                      !parameters.sequence_study.orders.empty() ||
+                      !parameters.orientation_study.angles.empty()))
         throw InputError("--restart resumes a single run; '" + arg +
                          "' describes a study (a manufactured-solution, "
-                         "model-reduction, refinement or sequence study)");
+                         "model-reduction, refinement, sequence or orientation "
+                         "study)");
       // checks the back end against the rank count
       use_trilinos(parameters);
       if (where_only)
@@ -204,6 +207,8 @@ main(int argc, char *argv[])
         run_refinement_study(parameters, prm);
       else if (!parameters.sequence_study.orders.empty())
         run_sequence_study(parameters, prm);
+      else if (!parameters.orientation_study.angles.empty())
+        run_orientation_study(parameters, prm);
       else
         with_solid(parameters, prm, [](auto &solid) { solid.run(); });
     }

@@ -843,11 +843,16 @@ namespace Suture
         prm.declare_entry("Fibre plane normal",
                           "0, 0, 1",
                           Patterns::List(Patterns::Double(), 3, 3),
-                          "3D: the normal of the plane the 'Fibre angles' lie "
+                          "The normal of the plane the 'Fibre angles' lie "
                           "in (the skin surface's normal); the angles are "
                           "measured from the x axis projected onto the plane "
                           "(the z axis if the normal is along x) toward n x "
-                          "that axis. The default z gives (cos t, sin t, 0).");
+                          "that axis. The default z gives (cos t, sin t, 0). "
+                          "In 2D (plane strain) another normal turns the "
+                          "fibres out of the section: '0, 1, 0' for a "
+                          "cross-section whose y is the skin's depth puts "
+                          "them in the skin surface x-z, (cos t, 0, -sin t); "
+                          "plane strain holds the section's u_z = 0.");
         prm.declare_entry("Young's modulus",
                           "1e6",
                           Patterns::Double(0.0, 1e10),
@@ -1294,6 +1299,119 @@ namespace Suture
                    "ties other stitches than '" + orders[0] +
                      "'; every order must tie the same stitches");
         }
+    }
+
+    // ---------------------------------------------------- OrientationStudy
+    void
+    OrientationStudy::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Orientation study");
+      {
+        prm.declare_entry(
+          "Angles",
+          "",
+          Patterns::List(Patterns::Double(-180.0, 180.0), 0, 37),
+          "The angles of the fibres to the wound's long axis to compare "
+          "[degrees], e.g. '0, 15, 30, 45, 60, 75, 90'. Each run turns "
+          "every fibre family of 'Constitutive law = gasser_ogden_holzapfel' "
+          "to 'Wound axis' + angle + its 'Material/Fibre angles' value (so "
+          "'Fibre angles = 59, -59' gives two families at +-59 degrees "
+          "about the direction the angle names). Empty: a single run. Each "
+          "angle runs into <Directory>/<Run name>/angle_<angle>/, and "
+          "<Directory>/<Run name>/orientation_study.txt (and .csv) compares "
+          "them.");
+        prm.declare_entry("Wound axis",
+                          "0",
+                          Patterns::Double(-360.0, 360.0),
+                          "The wound's long axis as an angle in the fibre "
+                          "plane, measured as 'Material/Fibre angles' are "
+                          "[degrees]: 0 for a wound along x in the x-y "
+                          "plane; 90 for the built-in V in 2D with 'Fibre "
+                          "plane normal = 0, 1, 0' (the V runs along z).");
+        prm.declare_entry("Skin surface",
+                          "",
+                          Patterns::Anything(),
+                          "The boundary whose displacement along 'Material/"
+                          "Fibre plane normal' is the surface profile: "
+                          "'top' for the built-in V's top surface, a "
+                          "physical name of a file scene's mesh (e.g. 'top' "
+                          "of parameters/elliptical_excision.geo), or empty "
+                          "for none. A file scene's mesh must have the "
+                          "name.");
+        prm.declare_entry("Stress exclusion radius",
+                          "0.002",
+                          Patterns::Double(0.0, 10.0),
+                          "The largest first principal Cauchy stress is "
+                          "taken over the quadrature points farther than "
+                          "this from the notch apex and from every tied "
+                          "stitch site, where the stress is singular [m].");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    OrientationStudy::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Orientation study");
+      {
+        angles.clear();
+        for (const std::string &a :
+             Utilities::split_string_list(prm.get("Angles")))
+          angles.push_back(Utilities::string_to_double(a));
+        wound_axis       = prm.get_double("Wound axis");
+        skin_surface     = prm.get("Skin surface");
+        exclusion_radius = prm.get_double("Stress exclusion radius");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    OrientationStudy::validate(const AllParameters &all) const
+    {
+      if (!skin_surface.empty() && skin_surface != "top" &&
+          all.mesh.generator != MeshGenerator::file)
+        reject("Orientation study",
+               "Skin surface",
+               "'" + skin_surface + "'",
+               "names a boundary of a mesh file; the built-in V's is 'top' "
+               "(or empty for none)");
+      if (angles.empty())
+        return;
+      std::ostringstream first;
+      first << angles[0];
+      const auto refuse = [&](const std::string &why) {
+        reject("Orientation study", "Angles", first.str(), why);
+      };
+      if (!all.sequence_study.orders.empty() ||
+          !all.refinement_study.discretisations.empty() ||
+          !all.model_reductions.reductions.empty() ||
+          all.verification.domain != ManufacturedDomain::none)
+        refuse("cannot be combined with a sequence, refinement, "
+               "model-reduction or manufactured-solution study; leave the "
+               "others empty / none");
+      if (all.solver.mode != SolutionMode::newton)
+        refuse("needs 'Solver/Solution mode = newton' (a study compares "
+               "converged equilibria)");
+      const auto fibres = ConstitutiveLaw::gasser_ogden_holzapfel;
+      bool       any    = all.material.law == fibres;
+      for (const auto &r : all.scene.regions)
+        {
+          any = any || r.law == fibres;
+          if (r.law == fibres && !r.fibre_angles.empty())
+            reject("Scene",
+                   "Regions",
+                   "'" + r.group + ": ...'",
+                   "gives fibre angles of its own, which an orientation "
+                   "study cannot turn; leave them out so that the region "
+                   "takes the Material section's 'Fibre angles'");
+        }
+      if (!any)
+        refuse("needs fibres to turn: 'Material/Constitutive law = "
+               "gasser_ogden_holzapfel' or a region with that law");
+      std::vector<double> sorted = angles;
+      std::sort(sorted.begin(), sorted.end());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        refuse("lists an angle twice; each angle may be run once only");
     }
 
     void
@@ -2437,6 +2555,7 @@ namespace Suture
       Output::declare_parameters(prm);
       Contact::declare_parameters(prm);
       SequenceStudy::declare_parameters(prm);
+      OrientationStudy::declare_parameters(prm);
       Verification::declare_parameters(prm);
       Adaptivity::declare_parameters(prm);
       RefinementStudy::declare_parameters(prm);
@@ -2459,6 +2578,7 @@ namespace Suture
       output.parse_parameters(prm);
       contact.parse_parameters(prm);
       sequence_study.parse_parameters(prm);
+      orientation_study.parse_parameters(prm);
       verification.parse_parameters(prm);
       adaptivity.parse_parameters(prm);
       refinement_study.parse_parameters(prm);
@@ -2499,6 +2619,7 @@ namespace Suture
       refinement_study.validate(*this);
       model_reductions.validate(*this);
       sequence_study.validate(*this);
+      orientation_study.validate(*this);
       error_estimate.validate(*this);
     }
 

@@ -568,7 +568,8 @@ namespace Suture
                 << m.fibre_dispersion << "; families at ";
           for (unsigned int k = 0; k < where.size(); ++k)
             pcout << (k > 0 ? "; " : "") << where[k];
-          if (dim == 3)
+          if (dim == 3 || m.fibre_plane_normal[0] != 0 ||
+              m.fibre_plane_normal[1] != 0)
             pcout << " (in the plane normal to (" << m.fibre_plane_normal
                   << "))";
           pcout << std::setprecision(precision) << std::endl;

@@ -8,6 +8,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <suture/boundary_ids.h>
 #include <suture/postprocess.h>
 #include <suture/solid.h>
 
@@ -793,6 +794,64 @@ namespace Suture
   Solid<dim, LA>::samples() const
   {
     return study_samples;
+  }
+
+  template <int dim, class LA>
+  std::vector<std::pair<Point<dim>, double>>
+  Solid<dim, LA>::surface_profile(const std::string  &surface,
+                                  const Tensor<1, 3> &normal)
+  {
+    std::set<types::boundary_id> ids;
+    if (parameters.mesh.generator == Parameters::MeshGenerator::file)
+      ids = {boundary_names.at(surface)};
+    else
+      ids = {BoundaryIds::top_left, BoundaryIds::top_right};
+    Tensor<1, dim> n;
+    for (unsigned int d = 0; d < dim; ++d)
+      n[d] = normal[d] / normal.norm();
+    const VectorType &u = ghosted_solution();
+    // this rank's vertices as (x, y[, z], u.n) rows
+    std::vector<double>    rows;
+    std::set<unsigned int> seen;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && ids.count(face->boundary_id()) > 0)
+            for (const unsigned int v : face->vertex_indices())
+              if (seen.insert(face->vertex_index(v)).second)
+                {
+                  double un = 0;
+                  for (unsigned int c = 0; c < dim; ++c)
+                    un += n[c] * u[face->vertex_dof_index(v, c)];
+                  for (unsigned int d = 0; d < dim; ++d)
+                    rows.push_back(face->vertex(v)[d]);
+                  rows.push_back(un);
+                }
+    std::vector<std::pair<Point<dim>, double>> profile;
+    for (const std::vector<double> &part :
+         Utilities::MPI::all_gather(comm, rows))
+      for (std::size_t i = 0; i + dim < part.size(); i += dim + 1)
+        {
+          Point<dim> x;
+          for (unsigned int d = 0; d < dim; ++d)
+            x[d] = part[i + d];
+          profile.emplace_back(x, part[i + dim]);
+        }
+    // a vertex on the border of two ranks' cells comes twice
+    const auto before = [](const auto &a, const auto &b) {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (a.first[d] != b.first[d])
+          return a.first[d] < b.first[d];
+      return false;
+    };
+    std::sort(profile.begin(), profile.end(), before);
+    profile.erase(std::unique(profile.begin(),
+                              profile.end(),
+                              [](const auto &a, const auto &b) {
+                                return a.first == b.first;
+                              }),
+                  profile.end());
+    return profile;
   }
 
   template <int dim, class LA>

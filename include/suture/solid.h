@@ -153,6 +153,17 @@ namespace Suture
     const std::vector<StudySample> &
     samples() const;
 
+    /**
+     * The skin surface at the current state: every vertex of the boundary
+     * @p surface (a physical name of the mesh file; the built-in V's is
+     * its top surface, 'top') with its reference position and its
+     * displacement along the unit vector of @p normal, sorted by position,
+     * on every rank (collective).
+     */
+    std::vector<std::pair<dealii::Point<dim>, double>>
+    surface_profile(const std::string          &surface,
+                    const dealii::Tensor<1, 3> &normal);
+
     /** Largest |principal Green-Lagrange strain| of the last state. */
     double
     max_strain() const;

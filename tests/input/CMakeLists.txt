@@ -217,6 +217,15 @@ suture_input_test(region_goh_angles ${_dir}/region_goh_angles.prm
   "Scene/Regions" "gasser_ogden_holzapfel 5e6 0.45 0 45 90" "one or two fibre angles")
 suture_input_test(goh_without_k1 ${_dir}/goh_without_k1.prm
   "Material/Fibre k1" "0" "must be > 0")
+suture_input_test(orientation_without_fibres
+  ${_dir}/orientation_without_fibres.prm
+  "Orientation study/Angles" "0" "needs fibres to turn")
+suture_input_test(orientation_region_angles
+  ${_dir}/orientation_region_angles.prm
+  "Scene/Regions" "'tissue: ...'" "an orientation study cannot turn")
+suture_input_test(orientation_unknown_surface
+  ${_dir}/orientation_unknown_surface.prm
+  "Orientation study/Skin surface" "'skin'" "has no")
 suture_input_test(region_mixed_law ${_dir}/region_mixed_law.prm
   "Scene/Regions" "'stiff: ... 5e+06 0.45'" "needs neo_hookean in every region")
 suture_input_test(pressure_amg ${_dir}/pressure_amg.prm

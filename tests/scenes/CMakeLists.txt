@@ -763,3 +763,24 @@ add_test(NAME scenes/two_wounds_estimate_checks
     --reference 66.60 --pairs 1:4,2:5,3:6 --closer 2)
 set_tests_properties(scenes/two_wounds_estimate_checks PROPERTIES
   FIXTURES_REQUIRED scene_two_wounds_estimate)
+
+# Wound-orientation studies: the mirror images of a fibre direction give
+# the same closure, the force sum rises as the fibres turn across the
+# wound, and isotropically dispersed fibres make every angle alike (the
+# reasons are in the .prm files).
+foreach(_study orientation_study orientation_study_isotropic)
+  set_tests_properties(scenes/${_study}.${SUTURE_BUILD_SUFFIX}
+    PROPERTIES FIXTURES_SETUP scene_${_study})
+endforeach()
+suture_scene_run_dir(_ori orientation_study)
+add_test(NAME scenes/orientation_study_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_orientation.py ${_ori}
+    columns 4 mirror 45 -45 increasing 0 45 90)
+set_tests_properties(scenes/orientation_study_checks PROPERTIES
+  FIXTURES_REQUIRED scene_orientation_study)
+suture_scene_run_dir(_ori_iso orientation_study_isotropic)
+add_test(NAME scenes/orientation_study_isotropic_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_orientation.py ${_ori_iso}
+    columns 2 same)
+set_tests_properties(scenes/orientation_study_isotropic_checks PROPERTIES
+  FIXTURES_REQUIRED scene_orientation_study_isotropic)

@@ -1,0 +1,348 @@
+#include <deal.II/grid/tria.h>
+
+#include <suture/geometry.h>
+#include <suture/newton.h>
+#include <suture/orientation_study.h>
+#include <suture/output.h>
+#include <suture/run_folder.h>
+#include <suture/solid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** What the study keeps of one angle's run. */
+    struct AngleRun
+    {
+      double              angle;
+      std::string         label;
+      std::vector<double> families;
+      RunHistory          history;
+      /** the final state's energy, stress and stitch-force sum */
+      StudySample final_state;
+      /** the skin surface's largest and smallest displacement along the
+       * normal [m] (NaN: no surface) */
+      double      un_max = std::numeric_limits<double>::quiet_NaN();
+      double      un_min = std::numeric_limits<double>::quiet_NaN();
+      std::string failure;
+
+      /** peak: the tension of largest magnitude while tied */
+      double
+      peak(const unsigned int j) const
+      {
+        double p = 0;
+        for (unsigned int i = 0; i < history.tension.size(); ++i)
+          if (history.inserted[i][j] &&
+              std::abs(history.tension[i][j]) > std::abs(p))
+            p = history.tension[i][j];
+        return p;
+      }
+    };
+
+    std::string
+    number(const double x)
+    {
+      std::ostringstream o;
+      o << x;
+      return o.str();
+    }
+
+    /** a folder name for an angle: angle_30, angle_-15, angle_22.5 */
+    std::string
+    label_of(const double angle)
+    {
+      return "angle_" + number(angle);
+    }
+
+    /** the profile as CSV with a units row (rank 0) */
+    template <int dim>
+    void
+    write_profile(const std::vector<std::pair<Point<dim>, double>> &profile,
+                  const std::string                                &file)
+    {
+      std::ofstream f(rank_file(file));
+      const char   *names[] = {"x", "y", "z"};
+      for (unsigned int d = 0; d < dim; ++d)
+        f << names[d] << ',';
+      f << "u_n\n";
+      for (unsigned int d = 0; d <= dim; ++d)
+        f << (d > 0 ? "," : "") << 'm';
+      f << '\n' << std::setprecision(10);
+      for (const auto &[x, un] : profile)
+        {
+          for (unsigned int d = 0; d < dim; ++d)
+            f << x[d] << ',';
+          f << un << '\n';
+        }
+      AssertThrow(f, ExcIO());
+    }
+
+    void
+    run_angle(const Parameters::AllParameters &p,
+              ParameterHandler                &prm,
+              const std::string               &folder,
+              AngleRun                        &run)
+    {
+      const auto &study = p.orientation_study;
+      with_solid(p, prm, [&](auto &solid) {
+        solid.sample_final_states({}, study.exclusion_radius);
+        run.failure = solid.run_reporting_failure();
+        run.history = solid.history();
+        if (!solid.samples().empty())
+          run.final_state = solid.samples().back();
+        // a failed run's profile would not be of an equilibrium
+        if (!study.skin_surface.empty() && run.failure.empty())
+          {
+            const auto profile =
+              solid.surface_profile(study.skin_surface,
+                                    p.material.fibre_plane_normal);
+            write_profile(profile, folder + "/surface_profile.csv");
+            for (const auto &[x, un] : profile)
+              {
+                run.un_max =
+                  std::isnan(run.un_max) ? un : std::max(run.un_max, un);
+                run.un_min =
+                  std::isnan(run.un_min) ? un : std::min(run.un_min, un);
+              }
+          }
+      });
+      if (!run.failure.empty() &&
+          dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cerr << "Solve failed (angle " << number(run.angle)
+                  << "): " << run.failure << std::endl;
+    }
+  } // namespace
+
+  void
+  run_orientation_study(const Parameters::AllParameters &parameters,
+                        ParameterHandler                &prm)
+  {
+    namespace fs                       = std::filesystem;
+    const auto        &study           = parameters.orientation_study;
+    const std::string  study_directory = parameters.output.run_directory();
+    const unsigned int loading         = parameters.scene.load_increments;
+    // a file scene's mesh must name the skin surface: refused before
+    // anything is written
+    if (parameters.mesh.generator == Parameters::MeshGenerator::file)
+      {
+        if (parameters.geometry.dimension == 2)
+          {
+            Triangulation<2> coarse;
+            make_coarse_mesh(parameters, coarse);
+          }
+        else
+          {
+            Triangulation<3> coarse;
+            make_coarse_mesh(parameters, coarse);
+          }
+      }
+    prepare_run_directory(study_directory);
+
+    std::vector<AngleRun> runs;
+    for (const double angle : study.angles)
+      {
+        AngleRun run;
+        run.angle = angle;
+        run.label = label_of(angle);
+        std::string families;
+        for (const double a : parameters.material.fibre_angles)
+          {
+            // in [-180, 180], as 'Fibre angles' takes them
+            run.families.push_back(
+              std::remainder(study.wound_axis + angle + a, 360.));
+            families +=
+              (families.empty() ? "" : ", ") + number(run.families.back());
+          }
+        Parameters::set_entry(prm, "Material", "Fibre angles", families);
+        Parameters::set_entry(prm, "Output", "Directory", study_directory);
+        Parameters::set_entry(prm, "Output", "Run name", run.label);
+        Parameters::set_entry(prm, "Orientation study", "Angles", "");
+        const Parameters::AllParameters p =
+          Parameters::parse(prm, parameters.input_directory);
+
+        if (parameters.output.verbosity != Parameters::Verbosity::quiet)
+          std::cout << "=== Orientation study: fibres at " << number(angle)
+                    << " degrees to the wound's long axis (families at "
+                    << families << " degrees)" << std::endl;
+        run_angle(p, prm, p.output.run_directory(), run);
+        runs.push_back(run);
+      }
+
+    // the report
+    const bool         two_d       = parameters.geometry.dimension == 2;
+    const char        *force       = two_d ? "N/m" : "N";
+    const char        *energy_unit = two_d ? "J/m" : "J";
+    const auto        &m           = parameters.material;
+    std::ostringstream out;
+    out << "Wound-orientation study: " << runs.size()
+        << " angles of the fibres to the wound's long axis (at "
+        << number(study.wound_axis) << " degrees in the plane normal to ("
+        << m.fibre_plane_normal << ")); families at the angle";
+    for (const double a : m.fibre_angles)
+      out << (a < 0 ? " - " : " + ") << number(std::abs(a));
+    out << " degrees; k1 = " << number(m.fibre_k1)
+        << " Pa, k2 = " << number(m.fibre_k2) << ", dispersion "
+        << number(m.fibre_dispersion) << std::endl;
+    out << "Stress: the largest first principal Cauchy stress farther than "
+        << number(1e3 * study.exclusion_radius)
+        << " mm from the apex and the tied sites."
+        << (study.skin_surface.empty() ?
+              std::string() :
+              " Surface: the largest and smallest displacement u_n of '" +
+                study.skin_surface + "' along the plane's normal.")
+        << std::endl;
+    std::vector<std::string> head = {"angle [deg]",
+                                     std::string("final sum [") + force + "]",
+                                     std::string("largest peak [") + force +
+                                       "]",
+                                     std::string("energy [") + energy_unit +
+                                       "]",
+                                     "stress [Pa]"};
+    if (!study.skin_surface.empty())
+      {
+        head.push_back("surface max u_n [mm]");
+        head.push_back("min u_n [mm]");
+      }
+    if (loading > 0)
+      {
+        head.push_back("gape mean [mm]");
+        head.push_back("gape max [mm]");
+      }
+    std::ostringstream csv;
+    csv << "angle,tension_sum,peak_max,energy,max_principal_stress";
+    if (!study.skin_surface.empty())
+      csv << ",surface_un_max,surface_un_min";
+    if (loading > 0)
+      csv << ",gape_mean,gape_max";
+    if (!runs.empty())
+      for (const unsigned int k : runs.front().history.sites)
+        csv << ",final_" << k << ",peak_" << k;
+    csv << '\n' << std::setprecision(10);
+    for (const std::string &h : head)
+      out << std::setw(std::max<std::size_t>(h.size(), 12) + 2) << h;
+    out << std::endl;
+
+    for (const AngleRun &run : runs)
+      {
+        const auto &h = run.history;
+        out << std::setw(13) << number(run.angle);
+        if (!run.failure.empty())
+          {
+            out << "  FAILED: " << run.failure << std::endl;
+            continue;
+          }
+        double largest_peak = 0;
+        for (unsigned int j = 0; j < h.sites.size(); ++j)
+          if (std::abs(run.peak(j)) > std::abs(largest_peak))
+            largest_peak = run.peak(j);
+        std::vector<double> row = {run.final_state.quantity("tension_sum"),
+                                   largest_peak,
+                                   run.final_state.quantity("energy"),
+                                   run.final_state.quantity(
+                                     "max_principal_stress")};
+        if (!study.skin_surface.empty())
+          {
+            row.push_back(1e3 * run.un_max);
+            row.push_back(1e3 * run.un_min);
+          }
+        if (loading > 0 && h.gap.size() > loading)
+          {
+            const std::vector<double> &g    = h.gap[loading];
+            double                     mean = 0;
+            for (const double x : g)
+              mean += x / g.size();
+            row.push_back(1e3 * mean);
+            row.push_back(1e3 * *std::max_element(g.begin(), g.end()));
+          }
+        csv << number(run.angle);
+        for (unsigned int c = 0; c < row.size(); ++c)
+          {
+            out << std::setw(std::max<std::size_t>(head[c + 1].size(), 12) + 2)
+                << std::setprecision(6) << row[c];
+            csv << ',' << row[c];
+          }
+        for (unsigned int j = 0; j < h.sites.size(); ++j)
+          csv << ',' << h.tension.back()[j] << ',' << run.peak(j);
+        csv << '\n';
+        out << std::endl;
+      }
+
+    // per stitch
+    if (!runs.empty())
+      for (const bool final : {true, false})
+        {
+          out << (final ? "Final" : "Peak") << " tension per stitch [" << force
+              << "]" << (final ? "" : " (largest magnitude while tied)") << ":"
+              << std::endl
+              << std::setw(13) << "angle [deg]";
+          for (const unsigned int k : runs.front().history.sites)
+            out << std::setw(12) << k;
+          out << std::endl;
+          for (const AngleRun &run : runs)
+            if (run.failure.empty())
+              {
+                out << std::setw(13) << number(run.angle);
+                for (unsigned int j = 0; j < run.history.sites.size(); ++j)
+                  out << std::setw(12) << std::setprecision(6)
+                      << (final ? run.history.tension.back()[j] : run.peak(j));
+                out << std::endl;
+              }
+        }
+
+    // the spread across the angles
+    const AngleRun *low = nullptr, *high = nullptr;
+    for (const AngleRun &run : runs)
+      if (run.failure.empty())
+        {
+          const double s = run.final_state.quantity("tension_sum");
+          if (low == nullptr || s < low->final_state.quantity("tension_sum"))
+            low = &run;
+          if (high == nullptr || s > high->final_state.quantity("tension_sum"))
+            high = &run;
+        }
+    if (low != nullptr && low != high)
+      {
+        const double a = low->final_state.quantity("tension_sum");
+        const double b = high->final_state.quantity("tension_sum");
+        out << "The final stitch-force sum is lowest at " << number(low->angle)
+            << " degrees (" << std::setprecision(6) << a << ' ' << force
+            << ") and highest at " << number(high->angle) << " degrees (" << b
+            << ' ' << force << "), " << std::setprecision(4) << b / a
+            << " times as much." << std::endl;
+      }
+
+    const fs::path report = fs::path(study_directory) / "orientation_study.txt";
+    for (const auto &[file, text] :
+         {std::pair{report, out.str()},
+          std::pair{fs::path(study_directory) / "orientation_study.csv",
+                    csv.str()}})
+      {
+        std::ofstream f(rank_file(file));
+        f << text;
+        AssertThrow(f, ExcIO());
+      }
+    if (parameters.output.verbosity != Parameters::Verbosity::quiet)
+      std::cout << out.str()
+                << (parameters.output.test_mode ?
+                      std::string() :
+                      "Written to " + report.string() + "\n");
+    const bool all_converged =
+      std::all_of(runs.begin(), runs.end(), [](const AngleRun &r) {
+        return r.failure.empty();
+      });
+    if (!all_converged)
+      throw SolveFailure("the orientation study has angles whose runs "
+                         "failed (see above); the report lists them");
+  }
+} // namespace Suture
