@@ -202,6 +202,21 @@ namespace Suture
               " Surface: the largest and smallest displacement u_n of '" +
                 study.skin_surface + "' along the plane's normal.")
         << std::endl;
+    // the gap before any load is the same at every angle
+    for (const AngleRun &run : runs)
+      if (loading > 0 && !run.history.gap.empty())
+        {
+          const std::vector<double> &g    = run.history.gap.front();
+          double                     mean = 0;
+          for (const double x : g)
+            mean += x / g.size();
+          out << "Gape: the stitch sites' mean and widest gap at the end of "
+                 "the loading phase (before it: "
+              << std::setprecision(6) << 1e3 * mean << " and "
+              << 1e3 * *std::max_element(g.begin(), g.end()) << " mm)."
+              << std::endl;
+          break;
+        }
     std::vector<std::string> head = {"angle [deg]",
                                      std::string("final sum [") + force + "]",
                                      std::string("largest peak [") + force +

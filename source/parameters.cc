@@ -815,31 +815,45 @@ namespace Suture
                           "skin, not a published fit, is b = 5.81 with mu = "
                           "0.393 MPa (doc/skin_law.md).");
         prm.declare_entry("Fibre k1",
-                          "0",
+                          "243.6e6",
                           Patterns::Double(0.0, 1e10),
                           "k1 of 'Constitutive law = gasser_ogden_holzapfel': "
-                          "the fibres' stiffness. Units: Pa (> 0).");
+                          "the fibres' stiffness. Units: Pa (> 0). The "
+                          "default is Ni Annaidh et al. 2012 (Ann. Biomed. "
+                          "Eng. 40:1666-1678), human back skin, 243.6 read "
+                          "in MPa (doc/skin_law.md decides the unit).");
         prm.declare_entry("Fibre k2",
-                          "1",
+                          "0.1327",
                           Patterns::Double(0.0, 1e3),
                           "k2 of 'Constitutive law = gasser_ogden_holzapfel': "
                           "the fibres' exponential stiffening, dimensionless "
-                          "(> 0).");
+                          "(> 0). The default is Ni Annaidh et al. 2012's.");
         prm.declare_entry("Fibre dispersion",
-                          "0",
+                          "0.1404",
                           Patterns::Double(0.0, 1.0 / 3.0),
                           "kappa_f of 'Constitutive law = "
                           "gasser_ogden_holzapfel', in [0, 1/3]: 0 aligned "
-                          "fibres, 1/3 isotropically dispersed ones.");
+                          "fibres, 1/3 isotropically dispersed ones. The "
+                          "default is Ni Annaidh et al. 2012's (0.1404 +- "
+                          "0.0028). Their ground matrix, mu = 0.2014 MPa, is "
+                          "'Young's modulus' = 2 mu (1 + nu), e.g. 584060 "
+                          "at nu = 0.45.");
         prm.declare_entry("Fibre angles",
-                          "0",
+                          "31, -31",
                           Patterns::List(Patterns::Double(-360.0, 360.0), 1, 2),
                           "The fibre families of 'Constitutive law = "
                           "gasser_ogden_holzapfel' (one or two), each as its "
                           "angle in degrees in the fibre plane (2D: the x-y "
                           "plane, from x toward y), e.g. '30, -30' for two "
                           "families at +-30 degrees to x. A region takes its "
-                          "own after nu ('Scene/Regions').");
+                          "own after nu ('Scene/Regions'). The default, two "
+                          "families at +-31 degrees to the Langer line along "
+                          "x, is a calibration and not a published value: "
+                          "the strip meets the tensile means of human back "
+                          "skin (Ni Annaidh et al. 2012, J. Mech. Behav. "
+                          "Biomed. Mater. 5:139-148) with the pull at 59 "
+                          "degrees to the families, placed across the stiffer "
+                          "Langer line (doc/skin_law.md).");
         prm.declare_entry("Fibre plane normal",
                           "0, 0, 1",
                           Patterns::List(Patterns::Double(), 3, 3),

@@ -217,9 +217,10 @@ namespace Suture
       double stiffening_exponent = 0;
       /** the Gasser-Ogden-Holzapfel fibres: k1 [Pa], k2 [-], the
        * dispersion kappa_f in [0, 1/3], the families' angles [degrees] in
-       * the plane normal to fibre_plane_normal */
-      double               fibre_k1 = 0, fibre_k2 = 1, fibre_dispersion = 0;
-      std::vector<double>  fibre_angles       = {0};
+       * the plane normal to fibre_plane_normal (the defaults: Ni Annaidh et
+       * al. 2012's fit and the calibrated angle, doc/skin_law.md) */
+      double fibre_k1 = 243.6e6, fibre_k2 = 0.1327, fibre_dispersion = 0.1404;
+      std::vector<double>  fibre_angles       = {31, -31};
       dealii::Tensor<1, 3> fibre_plane_normal = dealii::Tensor<1, 3>({0, 0, 1});
       /** small-strain linear elasticity instead of the geometrically
        * non-linear model (a model reduction) */
