@@ -326,15 +326,21 @@ namespace Suture
           if (high == nullptr || s > high->final_state.quantity("tension_sum"))
             high = &run;
         }
-    if (low != nullptr && low != high)
+    if (low != nullptr && runs.size() > 1)
       {
         const double a = low->final_state.quantity("tension_sum");
         const double b = high->final_state.quantity("tension_sum");
-        out << "The final stitch-force sum is lowest at " << number(low->angle)
-            << " degrees (" << std::setprecision(6) << a << ' ' << force
-            << ") and highest at " << number(high->angle) << " degrees (" << b
-            << ' ' << force << "), " << std::setprecision(4) << b / a
-            << " times as much." << std::endl;
+        if (b - a <= 1e-6 * std::abs(b))
+          out << "The final stitch-force sum is the same at every angle "
+                 "(within 1e-6, solver tolerance)."
+              << std::endl;
+        else
+          out << "The final stitch-force sum is lowest at "
+              << number(low->angle) << " degrees (" << std::setprecision(6) << a
+              << ' ' << force << ") and highest at " << number(high->angle)
+              << " degrees (" << b << ' ' << force << "), "
+              << std::setprecision(4) << b / a << " times as much."
+              << std::endl;
       }
 
     const fs::path report = fs::path(study_directory) / "orientation_study.txt";

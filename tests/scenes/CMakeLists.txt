@@ -765,10 +765,12 @@ set_tests_properties(scenes/two_wounds_estimate_checks PROPERTIES
   FIXTURES_REQUIRED scene_two_wounds_estimate)
 
 # Wound-orientation studies: the mirror images of a fibre direction give
-# the same closure, the force sum rises as the fibres turn across the
-# wound, and isotropically dispersed fibres make every angle alike (the
-# reasons are in the .prm files).
-foreach(_study orientation_study orientation_study_isotropic)
+# the same closure (the V in 2D, the elliptical excision under pre-tension
+# in 3D), the force sum rises as the fibres turn across the wound, and
+# isotropically dispersed fibres make every angle alike (the reasons are
+# in the .prm files).
+foreach(_study orientation_study orientation_study_isotropic
+    orientation_study_ellipse)
   set_tests_properties(scenes/${_study}.${SUTURE_BUILD_SUFFIX}
     PROPERTIES FIXTURES_SETUP scene_${_study})
 endforeach()
@@ -784,3 +786,9 @@ add_test(NAME scenes/orientation_study_isotropic_checks
     columns 2 same)
 set_tests_properties(scenes/orientation_study_isotropic_checks PROPERTIES
   FIXTURES_REQUIRED scene_orientation_study_isotropic)
+suture_scene_run_dir(_ori_ell orientation_study_ellipse)
+add_test(NAME scenes/orientation_study_ellipse_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_orientation.py ${_ori_ell}
+    columns 2 tolerance 1e-6 mirror 30 -30)
+set_tests_properties(scenes/orientation_study_ellipse_checks PROPERTIES
+  FIXTURES_REQUIRED scene_orientation_study_ellipse)

@@ -3,10 +3,12 @@
 
   check_orientation.py <study dir> <check> [<check> ...]
 
-  mirror A B     the runs at angles A and B agree in every column to 1e-9
-                 (relative to the column's largest magnitude): a symmetry
-                 of the scene maps the one fibre direction onto the other
-  same           every angle agrees with the first in every column to 1e-9
+  tolerance T    the relative tolerance of the checks after it (1e-9)
+  mirror A B     the runs at angles A and B agree in every column to the
+                 tolerance (relative to the column's largest magnitude): a
+                 symmetry of the scene maps the one fibre direction onto
+                 the other
+  same           every angle agrees with the first in every column
   increasing A B C ...
                  the final stitch-force sum rises strictly along the angles
   columns N      the table has N rows, one per angle, every value finite
@@ -33,11 +35,12 @@ def main():
     columns = [k for k in rows[0] if k != "angle"]
     scale = {c: max(abs(r[c]) for r in by_angle.values()) for c in columns}
     failures = []
+    tolerance = [1e-9]
 
     def agree(a, b, what):
         for c in columns:
             d = abs(by_angle[a][c] - by_angle[b][c])
-            if d > 1e-9 * max(scale[c], 1e-300):
+            if d > tolerance[0] * max(scale[c], 1e-300):
                 failures.append("%s: %s at %g (%.12g) and %g (%.12g) differ "
                                 "by %.3g of the largest" % (
                                     what, c, a, by_angle[a][c], b,
@@ -47,7 +50,10 @@ def main():
     i = 0
     while i < len(args):
         check = args[i]
-        if check == "mirror":
+        if check == "tolerance":
+            tolerance[0] = float(args[i + 1])
+            i += 2
+        elif check == "mirror":
             agree(float(args[i + 1]), float(args[i + 2]), "mirror")
             i += 3
         elif check == "same":
@@ -58,8 +64,8 @@ def main():
         elif check == "increasing":
             angles = []
             i += 1
-            while i < len(args) and args[i] not in ("mirror", "same",
-                                                    "increasing", "columns"):
+            while i < len(args) and args[i] not in (
+                    "tolerance", "mirror", "same", "increasing", "columns"):
                 angles.append(float(args[i]))
                 i += 1
             sums = [by_angle[a]["tension_sum"] for a in angles]
