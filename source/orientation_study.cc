@@ -122,16 +122,191 @@ namespace Suture
         std::cerr << "Solve failed (angle " << number(run.angle)
                   << "): " << run.failure << std::endl;
     }
+    /** The study's report as text and as CSV. */
+    std::pair<std::string, std::string>
+    report(const Parameters::AllParameters &parameters,
+           const std::vector<AngleRun>     &runs)
+    {
+      const auto        &study       = parameters.orientation_study;
+      const unsigned int loading     = parameters.scene.load_increments;
+      const bool         two_d       = parameters.geometry.dimension == 2;
+      const char        *force       = two_d ? "N/m" : "N";
+      const char        *energy_unit = two_d ? "J/m" : "J";
+      const auto        &m           = parameters.material;
+      std::ostringstream out;
+      out << "Wound-orientation study: " << runs.size()
+          << " angles of the fibres to the wound's long axis (at "
+          << number(study.wound_axis) << " degrees in the plane normal to ("
+          << m.fibre_plane_normal << ")); families at the angle";
+      for (const double a : m.fibre_angles)
+        out << (a < 0 ? " - " : " + ") << number(std::abs(a));
+      out << " degrees; k1 = " << number(m.fibre_k1)
+          << " Pa, k2 = " << number(m.fibre_k2) << ", dispersion "
+          << number(m.fibre_dispersion) << std::endl;
+      out << "Stress: the largest first principal Cauchy stress farther than "
+          << number(1e3 * study.exclusion_radius)
+          << " mm from the apex and the tied sites."
+          << (study.skin_surface.empty() ?
+                std::string() :
+                " Surface: the largest and smallest displacement u_n of '" +
+                  study.skin_surface + "' along the plane's normal.")
+          << std::endl;
+      // the gap before any load is the same at every angle
+      for (const AngleRun &run : runs)
+        if (loading > 0 && !run.history.gap.empty())
+          {
+            const std::vector<double> &g    = run.history.gap.front();
+            double                     mean = 0;
+            for (const double x : g)
+              mean += x / g.size();
+            out << "Gape: the stitch sites' mean and widest gap at the end of "
+                   "the loading phase (before it: "
+                << std::setprecision(6) << 1e3 * mean << " and "
+                << 1e3 * *std::max_element(g.begin(), g.end()) << " mm)."
+                << std::endl;
+            break;
+          }
+      std::vector<std::string> head = {"angle [deg]",
+                                       std::string("final sum [") + force + "]",
+                                       std::string("largest peak [") + force +
+                                         "]",
+                                       std::string("energy [") + energy_unit +
+                                         "]",
+                                       "stress [Pa]"};
+      if (!study.skin_surface.empty())
+        {
+          head.push_back("surface max u_n [mm]");
+          head.push_back("min u_n [mm]");
+        }
+      if (loading > 0)
+        {
+          head.push_back("gape mean [mm]");
+          head.push_back("gape max [mm]");
+        }
+      std::ostringstream csv;
+      csv << "angle,tension_sum,peak_max,energy,max_principal_stress";
+      if (!study.skin_surface.empty())
+        csv << ",surface_un_max,surface_un_min";
+      if (loading > 0)
+        csv << ",gape_mean,gape_max";
+      if (!runs.empty())
+        for (const unsigned int k : runs.front().history.sites)
+          csv << ",final_" << k << ",peak_" << k;
+      csv << '\n' << std::setprecision(10);
+      for (const std::string &h : head)
+        out << std::setw(std::max<std::size_t>(h.size(), 12) + 2) << h;
+      out << std::endl;
+
+      for (const AngleRun &run : runs)
+        {
+          const auto &h = run.history;
+          out << std::setw(13) << number(run.angle);
+          if (!run.failure.empty())
+            {
+              out << "  FAILED: " << run.failure << std::endl;
+              continue;
+            }
+          double largest_peak = 0;
+          for (unsigned int j = 0; j < h.sites.size(); ++j)
+            if (std::abs(run.peak(j)) > std::abs(largest_peak))
+              largest_peak = run.peak(j);
+          std::vector<double> row = {run.final_state.quantity("tension_sum"),
+                                     largest_peak,
+                                     run.final_state.quantity("energy"),
+                                     run.final_state.quantity(
+                                       "max_principal_stress")};
+          if (!study.skin_surface.empty())
+            {
+              row.push_back(1e3 * run.un_max);
+              row.push_back(1e3 * run.un_min);
+            }
+          if (loading > 0 && h.gap.size() > loading)
+            {
+              const std::vector<double> &g    = h.gap[loading];
+              double                     mean = 0;
+              for (const double x : g)
+                mean += x / g.size();
+              row.push_back(1e3 * mean);
+              row.push_back(1e3 * *std::max_element(g.begin(), g.end()));
+            }
+          csv << number(run.angle);
+          for (unsigned int c = 0; c < row.size(); ++c)
+            {
+              out << std::setw(std::max<std::size_t>(head[c + 1].size(), 12) +
+                               2)
+                  << std::setprecision(6) << row[c];
+              csv << ',' << row[c];
+            }
+          for (unsigned int j = 0; j < h.sites.size(); ++j)
+            csv << ',' << h.tension.back()[j] << ',' << run.peak(j);
+          csv << '\n';
+          out << std::endl;
+        }
+
+      // per stitch
+      if (!runs.empty())
+        for (const bool final : {true, false})
+          {
+            out << (final ? "Final" : "Peak") << " tension per stitch ["
+                << force << "]"
+                << (final ? "" : " (largest magnitude while tied)") << ":"
+                << std::endl
+                << std::setw(13) << "angle [deg]";
+            for (const unsigned int k : runs.front().history.sites)
+              out << std::setw(12) << k;
+            out << std::endl;
+            for (const AngleRun &run : runs)
+              if (run.failure.empty())
+                {
+                  out << std::setw(13) << number(run.angle);
+                  for (unsigned int j = 0; j < run.history.sites.size(); ++j)
+                    out << std::setw(12) << std::setprecision(6)
+                        << (final ? run.history.tension.back()[j] :
+                                    run.peak(j));
+                  out << std::endl;
+                }
+          }
+
+      // the spread across the angles
+      const AngleRun *low = nullptr, *high = nullptr;
+      for (const AngleRun &run : runs)
+        if (run.failure.empty())
+          {
+            const double s = run.final_state.quantity("tension_sum");
+            if (low == nullptr || s < low->final_state.quantity("tension_sum"))
+              low = &run;
+            if (high == nullptr ||
+                s > high->final_state.quantity("tension_sum"))
+              high = &run;
+          }
+      if (low != nullptr && runs.size() > 1)
+        {
+          const double a = low->final_state.quantity("tension_sum");
+          const double b = high->final_state.quantity("tension_sum");
+          if (b - a <= 1e-6 * std::abs(b))
+            out << "The final stitch-force sum is the same at every angle "
+                   "(within 1e-6, solver tolerance)."
+                << std::endl;
+          else
+            out << "The final stitch-force sum is lowest at "
+                << number(low->angle) << " degrees (" << std::setprecision(6)
+                << a << ' ' << force << ") and highest at "
+                << number(high->angle) << " degrees (" << b << ' ' << force
+                << "), " << std::setprecision(4) << b / a << " times as much."
+                << std::endl;
+        }
+
+      return {out.str(), csv.str()};
+    }
   } // namespace
 
   void
   run_orientation_study(const Parameters::AllParameters &parameters,
                         ParameterHandler                &prm)
   {
-    namespace fs                       = std::filesystem;
-    const auto        &study           = parameters.orientation_study;
-    const std::string  study_directory = parameters.output.run_directory();
-    const unsigned int loading         = parameters.scene.load_increments;
+    namespace fs                      = std::filesystem;
+    const auto       &study           = parameters.orientation_study;
+    const std::string study_directory = parameters.output.run_directory();
     // a file scene's mesh must name the skin surface: refused before
     // anything is written
     if (parameters.mesh.generator == Parameters::MeshGenerator::file)
@@ -179,182 +354,19 @@ namespace Suture
         runs.push_back(run);
       }
 
-    // the report
-    const bool         two_d       = parameters.geometry.dimension == 2;
-    const char        *force       = two_d ? "N/m" : "N";
-    const char        *energy_unit = two_d ? "J/m" : "J";
-    const auto        &m           = parameters.material;
-    std::ostringstream out;
-    out << "Wound-orientation study: " << runs.size()
-        << " angles of the fibres to the wound's long axis (at "
-        << number(study.wound_axis) << " degrees in the plane normal to ("
-        << m.fibre_plane_normal << ")); families at the angle";
-    for (const double a : m.fibre_angles)
-      out << (a < 0 ? " - " : " + ") << number(std::abs(a));
-    out << " degrees; k1 = " << number(m.fibre_k1)
-        << " Pa, k2 = " << number(m.fibre_k2) << ", dispersion "
-        << number(m.fibre_dispersion) << std::endl;
-    out << "Stress: the largest first principal Cauchy stress farther than "
-        << number(1e3 * study.exclusion_radius)
-        << " mm from the apex and the tied sites."
-        << (study.skin_surface.empty() ?
-              std::string() :
-              " Surface: the largest and smallest displacement u_n of '" +
-                study.skin_surface + "' along the plane's normal.")
-        << std::endl;
-    // the gap before any load is the same at every angle
-    for (const AngleRun &run : runs)
-      if (loading > 0 && !run.history.gap.empty())
-        {
-          const std::vector<double> &g    = run.history.gap.front();
-          double                     mean = 0;
-          for (const double x : g)
-            mean += x / g.size();
-          out << "Gape: the stitch sites' mean and widest gap at the end of "
-                 "the loading phase (before it: "
-              << std::setprecision(6) << 1e3 * mean << " and "
-              << 1e3 * *std::max_element(g.begin(), g.end()) << " mm)."
-              << std::endl;
-          break;
-        }
-    std::vector<std::string> head = {"angle [deg]",
-                                     std::string("final sum [") + force + "]",
-                                     std::string("largest peak [") + force +
-                                       "]",
-                                     std::string("energy [") + energy_unit +
-                                       "]",
-                                     "stress [Pa]"};
-    if (!study.skin_surface.empty())
-      {
-        head.push_back("surface max u_n [mm]");
-        head.push_back("min u_n [mm]");
-      }
-    if (loading > 0)
-      {
-        head.push_back("gape mean [mm]");
-        head.push_back("gape max [mm]");
-      }
-    std::ostringstream csv;
-    csv << "angle,tension_sum,peak_max,energy,max_principal_stress";
-    if (!study.skin_surface.empty())
-      csv << ",surface_un_max,surface_un_min";
-    if (loading > 0)
-      csv << ",gape_mean,gape_max";
-    if (!runs.empty())
-      for (const unsigned int k : runs.front().history.sites)
-        csv << ",final_" << k << ",peak_" << k;
-    csv << '\n' << std::setprecision(10);
-    for (const std::string &h : head)
-      out << std::setw(std::max<std::size_t>(h.size(), 12) + 2) << h;
-    out << std::endl;
-
-    for (const AngleRun &run : runs)
-      {
-        const auto &h = run.history;
-        out << std::setw(13) << number(run.angle);
-        if (!run.failure.empty())
-          {
-            out << "  FAILED: " << run.failure << std::endl;
-            continue;
-          }
-        double largest_peak = 0;
-        for (unsigned int j = 0; j < h.sites.size(); ++j)
-          if (std::abs(run.peak(j)) > std::abs(largest_peak))
-            largest_peak = run.peak(j);
-        std::vector<double> row = {run.final_state.quantity("tension_sum"),
-                                   largest_peak,
-                                   run.final_state.quantity("energy"),
-                                   run.final_state.quantity(
-                                     "max_principal_stress")};
-        if (!study.skin_surface.empty())
-          {
-            row.push_back(1e3 * run.un_max);
-            row.push_back(1e3 * run.un_min);
-          }
-        if (loading > 0 && h.gap.size() > loading)
-          {
-            const std::vector<double> &g    = h.gap[loading];
-            double                     mean = 0;
-            for (const double x : g)
-              mean += x / g.size();
-            row.push_back(1e3 * mean);
-            row.push_back(1e3 * *std::max_element(g.begin(), g.end()));
-          }
-        csv << number(run.angle);
-        for (unsigned int c = 0; c < row.size(); ++c)
-          {
-            out << std::setw(std::max<std::size_t>(head[c + 1].size(), 12) + 2)
-                << std::setprecision(6) << row[c];
-            csv << ',' << row[c];
-          }
-        for (unsigned int j = 0; j < h.sites.size(); ++j)
-          csv << ',' << h.tension.back()[j] << ',' << run.peak(j);
-        csv << '\n';
-        out << std::endl;
-      }
-
-    // per stitch
-    if (!runs.empty())
-      for (const bool final : {true, false})
-        {
-          out << (final ? "Final" : "Peak") << " tension per stitch [" << force
-              << "]" << (final ? "" : " (largest magnitude while tied)") << ":"
-              << std::endl
-              << std::setw(13) << "angle [deg]";
-          for (const unsigned int k : runs.front().history.sites)
-            out << std::setw(12) << k;
-          out << std::endl;
-          for (const AngleRun &run : runs)
-            if (run.failure.empty())
-              {
-                out << std::setw(13) << number(run.angle);
-                for (unsigned int j = 0; j < run.history.sites.size(); ++j)
-                  out << std::setw(12) << std::setprecision(6)
-                      << (final ? run.history.tension.back()[j] : run.peak(j));
-                out << std::endl;
-              }
-        }
-
-    // the spread across the angles
-    const AngleRun *low = nullptr, *high = nullptr;
-    for (const AngleRun &run : runs)
-      if (run.failure.empty())
-        {
-          const double s = run.final_state.quantity("tension_sum");
-          if (low == nullptr || s < low->final_state.quantity("tension_sum"))
-            low = &run;
-          if (high == nullptr || s > high->final_state.quantity("tension_sum"))
-            high = &run;
-        }
-    if (low != nullptr && runs.size() > 1)
-      {
-        const double a = low->final_state.quantity("tension_sum");
-        const double b = high->final_state.quantity("tension_sum");
-        if (b - a <= 1e-6 * std::abs(b))
-          out << "The final stitch-force sum is the same at every angle "
-                 "(within 1e-6, solver tolerance)."
-              << std::endl;
-        else
-          out << "The final stitch-force sum is lowest at "
-              << number(low->angle) << " degrees (" << std::setprecision(6) << a
-              << ' ' << force << ") and highest at " << number(high->angle)
-              << " degrees (" << b << ' ' << force << "), "
-              << std::setprecision(4) << b / a << " times as much."
-              << std::endl;
-      }
-
+    const auto [text, table] = report(parameters, runs);
     const fs::path report = fs::path(study_directory) / "orientation_study.txt";
     for (const auto &[file, text] :
-         {std::pair{report, out.str()},
+         {std::pair{report, text},
           std::pair{fs::path(study_directory) / "orientation_study.csv",
-                    csv.str()}})
+                    table}})
       {
         std::ofstream f(rank_file(file));
         f << text;
         AssertThrow(f, ExcIO());
       }
     if (parameters.output.verbosity != Parameters::Verbosity::quiet)
-      std::cout << out.str()
+      std::cout << text
                 << (parameters.output.test_mode ?
                       std::string() :
                       "Written to " + report.string() + "\n");
