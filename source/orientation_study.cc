@@ -173,6 +173,11 @@ namespace Suture
                                        std::string("energy [") + energy_unit +
                                          "]",
                                        "stress [Pa]"};
+      // the error bars of 'Error estimate/Stitch forces'
+      const bool estimated = parameters.error_estimate.stitch_forces;
+      if (estimated)
+        head.insert(head.begin() + 2,
+                    std::string("estimated error [") + force + "]");
       if (!study.skin_surface.empty())
         {
           head.push_back("surface max u_n [mm]");
@@ -184,14 +189,16 @@ namespace Suture
           head.push_back("gape max [mm]");
         }
       std::ostringstream csv;
-      csv << "angle,tension_sum,peak_max,energy,max_principal_stress";
+      csv << "angle,tension_sum" << (estimated ? ",tension_sum_error" : "")
+          << ",peak_max,energy,max_principal_stress";
       if (!study.skin_surface.empty())
         csv << ",surface_un_max,surface_un_min";
       if (loading > 0)
         csv << ",gape_mean,gape_max";
       if (!runs.empty())
         for (const unsigned int k : runs.front().history.sites)
-          csv << ",final_" << k << ",peak_" << k;
+          csv << ",final_" << k << ",peak_" << k
+              << (estimated ? ",error_" + std::to_string(k) : "");
       csv << '\n' << std::setprecision(10);
       for (const std::string &h : head)
         out << std::setw(std::max<std::size_t>(h.size(), 12) + 2) << h;
@@ -215,6 +222,9 @@ namespace Suture
                                      run.final_state.quantity("energy"),
                                      run.final_state.quantity(
                                        "max_principal_stress")};
+          if (estimated)
+            row.insert(row.begin() + 1,
+                       run.final_state.estimated_error("tension_sum"));
           if (!study.skin_surface.empty())
             {
               row.push_back(1e3 * run.un_max);
@@ -238,19 +248,37 @@ namespace Suture
               csv << ',' << row[c];
             }
           for (unsigned int j = 0; j < h.sites.size(); ++j)
-            csv << ',' << h.tension.back()[j] << ',' << run.peak(j);
+            {
+              csv << ',' << h.tension.back()[j] << ',' << run.peak(j);
+              if (estimated)
+                csv << ','
+                    << run.final_state.estimated_error(
+                         "tension_" + std::to_string(h.sites[j]));
+            }
           csv << '\n';
           out << std::endl;
         }
 
       // per stitch
+      enum Table
+      {
+        final,
+        estimated_error,
+        peak
+      };
+      std::vector<Table> tables = {final, peak};
+      if (estimated)
+        tables.insert(tables.begin() + 1, estimated_error);
       if (!runs.empty())
-        for (const bool final : {true, false})
+        for (const Table table : tables)
           {
-            out << (final ? "Final" : "Peak") << " tension per stitch ["
-                << force << "]"
-                << (final ? "" : " (largest magnitude while tied)") << ":"
-                << std::endl
+            out << (table == final           ? "Final tension" :
+                    table == estimated_error ? "Estimated error of the "
+                                               "final tension" :
+                                               "Peak tension")
+                << " per stitch [" << force << "]"
+                << (table == peak ? " (largest magnitude while tied)" : "")
+                << ":" << std::endl
                 << std::setw(13) << "angle [deg]";
             for (const unsigned int k : runs.front().history.sites)
               out << std::setw(12) << k;
@@ -261,8 +289,13 @@ namespace Suture
                   out << std::setw(13) << number(run.angle);
                   for (unsigned int j = 0; j < run.history.sites.size(); ++j)
                     out << std::setw(12) << std::setprecision(6)
-                        << (final ? run.history.tension.back()[j] :
-                                    run.peak(j));
+                        << (table == final ?
+                              run.history.tension.back()[j] :
+                            table == peak ?
+                              run.peak(j) :
+                              run.final_state.estimated_error(
+                                "tension_" +
+                                std::to_string(run.history.sites[j])));
                   out << std::endl;
                 }
           }

@@ -21,9 +21,11 @@ namespace Suture
    * and their sum, the strain energy, the largest first principal Cauchy
    * stress away from the stitches and the apex, the skin surface's largest
    * and smallest displacement along the fibre plane's normal (each run's
-   * profile in its surface_profile.csv), and with a loading phase (pre-tension)
-   * the wound's gape at its end.  @p prm is adjusted per angle so that each
-   * run's parameters.prm records what it ran.  An angle whose run fails is
+   * profile in its surface_profile.csv), with a loading phase
+   * (pre-tension) the wound's gape at its end, and with 'Error
+   * estimate/Stitch forces' the estimated error of the sum and of every
+   * final tension.  @p prm is adjusted per angle so that each run's
+   * parameters.prm records what it ran.  An angle whose run fails is
    * reported and the others still run; then SolveFailure is thrown.
    */
   void

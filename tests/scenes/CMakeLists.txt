@@ -783,7 +783,7 @@ set_tests_properties(scenes/orientation_study_checks PROPERTIES
 suture_scene_run_dir(_ori_iso orientation_study_isotropic)
 add_test(NAME scenes/orientation_study_isotropic_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_orientation.py ${_ori_iso}
-    columns 2 same)
+    columns 2 has tension_sum_error has error_4 same)
 set_tests_properties(scenes/orientation_study_isotropic_checks PROPERTIES
   FIXTURES_REQUIRED scene_orientation_study_isotropic)
 suture_scene_run_dir(_ori_ell orientation_study_ellipse)

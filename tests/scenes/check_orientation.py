@@ -12,6 +12,7 @@
   increasing A B C ...
                  the final stitch-force sum rises strictly along the angles
   columns N      the table has N rows, one per angle, every value finite
+  has NAME       the table has the column NAME
 
 Every angle's own table (angle_<a>/increments.txt) must end in
 equilibrium: support reactions and each stitch's two flank forces balance
@@ -65,13 +66,18 @@ def main():
             angles = []
             i += 1
             while i < len(args) and args[i] not in (
-                    "tolerance", "mirror", "same", "increasing", "columns"):
+                    "tolerance", "mirror", "same", "increasing", "columns",
+                    "has"):
                 angles.append(float(args[i]))
                 i += 1
             sums = [by_angle[a]["tension_sum"] for a in angles]
             if any(b <= a for a, b in zip(sums, sums[1:])):
                 failures.append("the force sum does not rise along angles "
                                 "%s: %s" % (angles, sums))
+        elif check == "has":
+            if args[i + 1] not in columns:
+                failures.append("no column %s" % args[i + 1])
+            i += 2
         elif check == "columns":
             n = int(args[i + 1])
             if len(rows) != n:
