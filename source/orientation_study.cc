@@ -4,6 +4,7 @@
 #include <suture/newton.h>
 #include <suture/orientation_study.h>
 #include <suture/output.h>
+#include <suture/parameter_checks.h>
 #include <suture/run_folder.h>
 #include <suture/solid.h>
 
@@ -25,10 +26,8 @@ namespace Suture
     /** What the study keeps of one angle's run. */
     struct AngleRun
     {
-      double              angle;
-      std::string         label;
-      std::vector<double> families;
-      RunHistory          history;
+      double     angle;
+      RunHistory history;
       /** the final state's energy, stress and stitch-force sum */
       StudySample final_state;
       /** the skin surface's largest and smallest displacement along the
@@ -50,19 +49,16 @@ namespace Suture
       }
     };
 
-    std::string
-    number(const double x)
-    {
-      std::ostringstream o;
-      o << x;
-      return o.str();
-    }
+    using Parameters::to_string;
 
-    /** a folder name for an angle: angle_30, angle_-15, angle_22.5 */
-    std::string
-    label_of(const double angle)
+    /** the mean and the largest of the stitch sites' gaps @p g [mm] */
+    std::pair<double, double>
+    mean_and_widest(const std::vector<double> &g)
     {
-      return "angle_" + number(angle);
+      double mean = 0;
+      for (const double x : g)
+        mean += x / g.size();
+      return {1e3 * mean, 1e3 * *std::max_element(g.begin(), g.end())};
     }
 
     /** the profile as CSV with a units row (rank 0) */
@@ -119,7 +115,7 @@ namespace Suture
       });
       if (!run.failure.empty() &&
           dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-        std::cerr << "Solve failed (angle " << number(run.angle)
+        std::cerr << "Solve failed (angle " << to_string(run.angle)
                   << "): " << run.failure << std::endl;
     }
     /** The study's report as text and as CSV. */
@@ -136,15 +132,15 @@ namespace Suture
       std::ostringstream out;
       out << "Wound-orientation study: " << runs.size()
           << " angles of the fibres to the wound's long axis (at "
-          << number(study.wound_axis) << " degrees in the plane normal to ("
+          << to_string(study.wound_axis) << " degrees in the plane normal to ("
           << m.fibre_plane_normal << ")); families at the angle";
       for (const double a : m.fibre_angles)
-        out << (a < 0 ? " - " : " + ") << number(std::abs(a));
-      out << " degrees; k1 = " << number(m.fibre_k1)
-          << " Pa, k2 = " << number(m.fibre_k2) << ", dispersion "
-          << number(m.fibre_dispersion) << std::endl;
+        out << (a < 0 ? " - " : " + ") << to_string(std::abs(a));
+      out << " degrees; k1 = " << to_string(m.fibre_k1)
+          << " Pa, k2 = " << to_string(m.fibre_k2) << ", dispersion "
+          << to_string(m.fibre_dispersion) << std::endl;
       out << "Stress: the largest first principal Cauchy stress farther than "
-          << number(1e3 * study.exclusion_radius)
+          << to_string(1e3 * study.exclusion_radius)
           << " mm from the apex and the tied sites."
           << (study.skin_surface.empty() ?
                 std::string() :
@@ -155,14 +151,11 @@ namespace Suture
       for (const AngleRun &run : runs)
         if (loading > 0 && !run.history.gap.empty())
           {
-            const std::vector<double> &g    = run.history.gap.front();
-            double                     mean = 0;
-            for (const double x : g)
-              mean += x / g.size();
+            const auto [mean, widest] =
+              mean_and_widest(run.history.gap.front());
             out << "Gape: the stitch sites' mean and widest gap at the end of "
                    "the loading phase (before it: "
-                << std::setprecision(6) << 1e3 * mean << " and "
-                << 1e3 * *std::max_element(g.begin(), g.end()) << " mm)."
+                << std::setprecision(6) << mean << " and " << widest << " mm)."
                 << std::endl;
             break;
           }
@@ -207,7 +200,7 @@ namespace Suture
       for (const AngleRun &run : runs)
         {
           const auto &h = run.history;
-          out << std::setw(13) << number(run.angle);
+          out << std::setw(13) << to_string(run.angle);
           if (!run.failure.empty())
             {
               out << "  FAILED: " << run.failure << std::endl;
@@ -232,14 +225,11 @@ namespace Suture
             }
           if (loading > 0 && h.gap.size() > loading)
             {
-              const std::vector<double> &g    = h.gap[loading];
-              double                     mean = 0;
-              for (const double x : g)
-                mean += x / g.size();
-              row.push_back(1e3 * mean);
-              row.push_back(1e3 * *std::max_element(g.begin(), g.end()));
+              const auto [mean, widest] = mean_and_widest(h.gap[loading]);
+              row.push_back(mean);
+              row.push_back(widest);
             }
-          csv << number(run.angle);
+          csv << to_string(run.angle);
           for (unsigned int c = 0; c < row.size(); ++c)
             {
               out << std::setw(std::max<std::size_t>(head[c + 1].size(), 12) +
@@ -286,7 +276,7 @@ namespace Suture
             for (const AngleRun &run : runs)
               if (run.failure.empty())
                 {
-                  out << std::setw(13) << number(run.angle);
+                  out << std::setw(13) << to_string(run.angle);
                   for (unsigned int j = 0; j < run.history.sites.size(); ++j)
                     out << std::setw(12) << std::setprecision(6)
                         << (table == final ?
@@ -322,9 +312,9 @@ namespace Suture
                 << std::endl;
           else
             out << "The final stitch-force sum is lowest at "
-                << number(low->angle) << " degrees (" << std::setprecision(6)
+                << to_string(low->angle) << " degrees (" << std::setprecision(6)
                 << a << ' ' << force << ") and highest at "
-                << number(high->angle) << " degrees (" << b << ' ' << force
+                << to_string(high->angle) << " degrees (" << b << ' ' << force
                 << "), " << std::setprecision(4) << b / a << " times as much."
                 << std::endl;
         }
@@ -362,25 +352,25 @@ namespace Suture
       {
         AngleRun run;
         run.angle = angle;
-        run.label = label_of(angle);
         std::string families;
         for (const double a : parameters.material.fibre_angles)
-          {
-            // in [-180, 180], as 'Fibre angles' takes them
-            run.families.push_back(
-              std::remainder(study.wound_axis + angle + a, 360.));
-            families +=
-              (families.empty() ? "" : ", ") + number(run.families.back());
-          }
+          // in [-180, 180], as 'Fibre angles' takes them
+          families +=
+            (families.empty() ? "" : ", ") +
+            to_string(std::remainder(study.wound_axis + angle + a, 360.));
         Parameters::set_entry(prm, "Material", "Fibre angles", families);
         Parameters::set_entry(prm, "Output", "Directory", study_directory);
-        Parameters::set_entry(prm, "Output", "Run name", run.label);
+        // angle_30, angle_-15, angle_22.5
+        Parameters::set_entry(prm,
+                              "Output",
+                              "Run name",
+                              "angle_" + to_string(angle));
         Parameters::set_entry(prm, "Orientation study", "Angles", "");
         const Parameters::AllParameters p =
           Parameters::parse(prm, parameters.input_directory);
 
         if (parameters.output.verbosity != Parameters::Verbosity::quiet)
-          std::cout << "=== Orientation study: fibres at " << number(angle)
+          std::cout << "=== Orientation study: fibres at " << to_string(angle)
                     << " degrees to the wound's long axis (families at "
                     << families << " degrees)" << std::endl;
         run_angle(p, prm, p.output.run_directory(), run);

@@ -1391,10 +1391,8 @@ namespace Suture
                "(or empty for none)");
       if (angles.empty())
         return;
-      std::ostringstream first;
-      first << angles[0];
       const auto refuse = [&](const std::string &why) {
-        reject("Orientation study", "Angles", first.str(), why);
+        reject("Orientation study", "Angles", to_string(angles[0]), why);
       };
       if (!all.sequence_study.orders.empty() ||
           !all.refinement_study.discretisations.empty() ||
