@@ -466,8 +466,13 @@ namespace Suture
                              const bool                       with_residual,
                              MatrixType                      &tangent,
                              VectorType                      &rhs,
-                             VectorType &internal_force) const
+                             VectorType                      &internal_force,
+                             const std::vector<VectorType>   *lifts,
+                             std::vector<VectorType>         *loads) const
   {
+    Assert(lifts == nullptr || (with_tangent && loads != nullptr &&
+                                loads->size() == lifts->size()),
+           dealii::ExcInternalError());
     using AD1 = Sacado::Fad::DFad<double>;
     ContactSummary<dim> summary;
 
@@ -651,6 +656,15 @@ namespace Suture
             matrix, local_rhs, dofs, tangent, rhs);
         else
           constraints.distribute_local_to_global(local_rhs, dofs, rhs);
+        for (unsigned int l = 0; lifts != nullptr && l < lifts->size(); ++l)
+          {
+            Vector<double> lift(dofs.size()), load(dofs.size());
+            for (unsigned int k = 0; k < dofs.size(); ++k)
+              lift[k] = (*lifts)[l](dofs[k]);
+            matrix.vmult(load, lift);
+            load *= -1;
+            constraints.distribute_local_to_global(load, dofs, (*loads)[l]);
+          }
 
         summary.energy += 0.5 * k_w * gap * gap;
         summary.max_penetration = std::max(summary.max_penetration, -gap);
@@ -679,7 +693,9 @@ namespace Suture
     const bool,                                            \
     LA::Matrix &,                                          \
     LA::Vector &,                                          \
-    LA::Vector &) const;
+    LA::Vector &,                                          \
+    const std::vector<LA::Vector> *,                       \
+    std::vector<LA::Vector> *) const;
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)
   SUTURE_INSTANTIATE(2, DistributedAlgebra)

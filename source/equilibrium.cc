@@ -721,7 +721,9 @@ namespace Suture
                                                         with_residual,
                                                         tangent,
                                                         rhs,
-                                                        internal_force);
+                                                        internal_force,
+                                                        lifts,
+                                                        loads);
         // summed over the ranks below with the cells' energy
         if (Utilities::MPI::this_mpi_process(get_communicator()) == 0)
           summary.energy += c.energy;

@@ -44,15 +44,41 @@ namespace Suture
 
   template <int dim, class LA>
   void
+  ReactionErrorEstimator<dim, LA>::set_contact(ContactFactory make)
+  {
+    make_contact = std::move(make);
+  }
+
+  template <int dim, class LA>
+  void
+  ReactionErrorEstimator<dim, LA>::enable_contact(const bool on)
+  {
+    Assert(!on || make_contact, ExcInternalError());
+    contact_on = on;
+  }
+
+  template <int dim, class LA>
+  IndexSet
+  ReactionErrorEstimator<dim, LA>::contact_dofs() const
+  {
+    return contact ? contact->surface_dof_set() :
+                     IndexSet(dof_handler.n_dofs());
+  }
+
+  template <int dim, class LA>
+  void
   ReactionErrorEstimator<dim, LA>::reinit()
   {
     Timer timer;
+    contact.reset();
     dof_handler.distribute_dofs(fe);
     vertex_dofs.distribute_dofs(FE_Q<dim>(1));
     hanging.clear();
     hanging.reinit(DoFTools::extract_locally_relevant_dofs(dof_handler));
     DoFTools::make_hanging_node_constraints(dof_handler, hanging);
     hanging.close();
+    if (make_contact)
+      contact = make_contact(dof_handler);
     last_cost            = EstimateCost();
     last_cost.dofs       = dof_handler.n_dofs();
     last_cost.setup_time = timer.wall_time();
@@ -147,6 +173,8 @@ namespace Suture
     system.set_small_strain(small_strain);
     system.set_body_force(body_force);
     system.set_regions(laws);
+    system.set_contact(contact.get());
+    system.enable_contact(contact_on);
     system.reinit(constraints, nullptr, &relevant);
     std::vector<VectorType> loads;
     system.assemble_with_lifts(u, constraints, ghosted, loads);
@@ -211,6 +239,21 @@ namespace Suture
       }
     influence = vector_of_space(true);
     influence = sum;
+
+    // the contact forces at u_h alone, for the indicators
+    contact_force = VectorType();
+    if (contact_on)
+      {
+        VectorType u_read = vector_of_space(true),
+                   force  = vector_of_space(false),
+                   unused = vector_of_space(false);
+        u_read            = u;
+        contact->assemble(
+          u_read, constraints, false, false, system.tangent, unused, force);
+        force.compress(VectorOperation::add);
+        contact_force = vector_of_space(true);
+        contact_force = force;
+      }
     return estimates;
   }
 
@@ -250,7 +293,12 @@ namespace Suture
     Vector<double>                   w(fe.n_dofs_per_cell()),
       w_primal(fe_primal.n_dofs_per_cell()), difference(fe.n_dofs_per_cell());
     std::vector<types::global_dof_index> vertex_indices(
-      vertex_dofs.get_fe().n_dofs_per_cell());
+      vertex_dofs.get_fe().n_dofs_per_cell()),
+      enriched_indices(fe.n_dofs_per_cell());
+    // the contact forces' DoFs, each counted once (by its owner)
+    const IndexSet   &owned_enriched = dof_handler.locally_owned_dofs();
+    std::vector<bool> counted(contact_force.size() > 0 ? dof_handler.n_dofs() :
+                                                         0);
 
     // eta_i and n_i at the vertices, summed over the cells (and ranks)
     const IndexSet &owned = vertex_dofs.locally_owned_dofs();
@@ -321,6 +369,24 @@ namespace Suture
                   eta_i += r * values.JxW(q);
                 }
               cell_eta[i] = eta_i;
+            }
+          // the contact forces against the nodal interpolant of
+          // phi_i (w - I_h w)
+          if (!counted.empty())
+            {
+              cell->get_dof_indices(enriched_indices);
+              for (unsigned int j = 0; j < enriched_indices.size(); ++j)
+                {
+                  const types::global_dof_index g = enriched_indices[j];
+                  if (counted[g] || !owned_enriched.is_element(g) ||
+                      contact_force(g) == 0)
+                    continue;
+                  counted[g] = true;
+                  for (unsigned int i = 0; i < vertex_indices.size(); ++i)
+                    cell_eta[i] += contact_force(g) * difference(j) *
+                                   vertex_dofs.get_fe().shape_value(
+                                     i, fe.unit_support_point(j));
+                }
             }
           eta.add(vertex_indices, cell_eta);
           count.add(vertex_indices, ones);

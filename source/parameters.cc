@@ -2536,12 +2536,6 @@ namespace Suture
                "only (the mixed formulation's pressure space depends on the "
                "degree, so its residual in the enriched space is not the "
                "primal one)");
-      if (all.contact.mode != ContactMode::off)
-        reject(section,
-               entry,
-               value,
-               "is available with 'Contact/Mode = off' only (the dual "
-               "problem of the contact terms is not implemented)");
       if (all.solver.mode != SolutionMode::newton)
         reject(section,
                entry,

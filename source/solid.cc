@@ -388,6 +388,29 @@ namespace Suture
   }
 
   template <int dim, class LA>
+  std::unique_ptr<ContactPair<dim>>
+  Solid<dim, LA>::make_contact(const DoFHandler<dim> &dofs) const
+  {
+    const auto  &m = parameters.material;
+    const double E1 =
+      m.youngs_modulus / (1 - m.poissons_ratio * m.poissons_ratio);
+    // the wound faces of the first wound stand for those of every one
+    std::vector<types::boundary_id> first{parameters.contact.slave},
+      second{parameters.contact.master};
+    for (unsigned int w = 1; w < stitches.all_wounds().size(); ++w)
+      for (auto *ids : {&first, &second})
+        if (const int side = BoundaryIds::wound_side(ids->front()); side != 0)
+          ids->push_back(BoundaryIds::wound_face(w, side == 2));
+    return std::make_unique<ContactPair<dim>>(mapping,
+                                              dofs,
+                                              first,
+                                              second,
+                                              parameters.contact.penalty_factor,
+                                              E1,
+                                              dofs.get_fe().degree + 1);
+  }
+
+  template <int dim, class LA>
   void
   Solid<dim, LA>::setup_system()
   {
@@ -399,27 +422,7 @@ namespace Suture
 
     stitches.make_ties(mapping, dof_handler);
     if (parameters.contact.mode != Parameters::ContactMode::off)
-      {
-        const auto  &m = parameters.material;
-        const double E1 =
-          m.youngs_modulus / (1 - m.poissons_ratio * m.poissons_ratio);
-        // the wound faces of the first wound stand for those of every one
-        std::vector<types::boundary_id> first{parameters.contact.slave},
-          second{parameters.contact.master};
-        for (unsigned int w = 1; w < stitches.all_wounds().size(); ++w)
-          for (auto *ids : {&first, &second})
-            if (const int side = BoundaryIds::wound_side(ids->front());
-                side != 0)
-              ids->push_back(BoundaryIds::wound_face(w, side == 2));
-        contact =
-          std::make_unique<ContactPair<dim>>(mapping,
-                                             dof_handler,
-                                             first,
-                                             second,
-                                             parameters.contact.penalty_factor,
-                                             E1,
-                                             fe.degree + 1);
-      }
+      contact = make_contact(dof_handler);
     const auto remote = make_relevant_dofs();
     make_constraints(remote);
 
@@ -478,13 +481,18 @@ namespace Suture
     nodes =
       std::make_unique<NodalGeometry<dim>>(mapping, dof_handler, directions);
     if (parameters.error_estimate.needed(parameters) && estimator == nullptr)
-      estimator = std::make_unique<ReactionErrorEstimator<dim, LA>>(
-        dof_handler,
-        *material,
-        parameters.material.small_strain,
-        parameters.linear_solver,
-        loads ? loads->body_force() : nullptr,
-        region_laws());
+      {
+        estimator = std::make_unique<ReactionErrorEstimator<dim, LA>>(
+          dof_handler,
+          *material,
+          parameters.material.small_strain,
+          parameters.linear_solver,
+          loads ? loads->body_force() : nullptr,
+          region_laws());
+        if (contact)
+          estimator->set_contact(
+            [this](const DoFHandler<dim> &dofs) { return make_contact(dofs); });
+      }
     // a follower pressure's tangent is not symmetric: LU (UMFPACK, KLU)
     Parameters::LinearSolver solver_settings = parameters.linear_solver;
     if (system->has_follower_loads())

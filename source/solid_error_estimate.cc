@@ -25,6 +25,7 @@ namespace Suture
     TimerOutput::Scope t(timer, "error estimate");
 
     estimator->reinit();
+    estimator->enable_contact(contact_active);
     const DoFHandler<dim> &enriched = estimator->enriched();
     const double t_end = stitches.load().time(stitches.load().n_increments());
 
@@ -37,6 +38,8 @@ namespace Suture
         for (const auto &[j, w] : line.partners)
           relevant2.add_index(j);
       }
+    // and every DoF of the contact surfaces
+    relevant2.add_indices(estimator->contact_dofs());
     relevant2.compress();
 
     // homogeneous: hanging nodes, supports, the inserted stitches' ties

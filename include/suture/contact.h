@@ -114,7 +114,10 @@ namespace Suture
      * @p constraints, like a cell) their negative to @p rhs if
      * @p with_residual and their Jacobian to @p tangent if @p with_tangent.
      * Each rank adds the points of its own cells (the vectors and the matrix
-     * are compressed by the caller); the summary is over all ranks.
+     * are compressed by the caller); the summary is over all ranks.  With
+     * @p lifts (ghosted like @p u; only with the tangent), each point's
+     * -K l_k is added to (*@p loads)[k] too, as
+     * EquilibriumSystem::assemble_with_lifts() does for the cells.
      */
     template <class MatrixType, class VectorType>
     ContactSummary<dim>
@@ -124,7 +127,9 @@ namespace Suture
              const bool                               with_residual,
              MatrixType                              &tangent,
              VectorType                              &rhs,
-             VectorType                              &internal_force) const;
+             VectorType                              &internal_force,
+             const std::vector<VectorType>           *lifts = nullptr,
+             std::vector<VectorType>                 *loads = nullptr) const;
 
     /** Every DoF of both surfaces: the ghosts a rank needs. */
     dealii::IndexSet

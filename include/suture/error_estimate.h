@@ -8,12 +8,14 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <suture/contact.h>
 #include <suture/linear_algebra.h>
 #include <suture/linear_solver.h>
 #include <suture/material.h>
 #include <suture/parameters.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -46,6 +48,16 @@
  * All goals share the enriched tangent at u_h: one assembly, one
  * factorisation (or one AMG hierarchy), a back substitution for du and
  * one per goal, and one more residual assembly.
+ *
+ * With contact (contact.h) the residual carries the penalty's forces, and
+ * the tangent their Hessian: the enriched space gets a contact pair of its
+ * own, on the same surfaces with the same penalty (the same faces, so the
+ * same eps = alpha E' / 2h), sampled at p + 2 Gauss points per face.  The
+ * problem whose error is estimated is then the penalised one on this mesh;
+ * the penalty's own error (the penetration, a reported fraction of an
+ * element) is a model error, not a discretisation error.  The penalty
+ * energy is convex in the gap on the active set and its Hessian symmetric,
+ * so the dual problem has the same tangent as the Newton step.
  */
 namespace Suture
 {
@@ -118,6 +130,27 @@ namespace Suture
       const std::vector<const Material<dim> *> *laws       = nullptr);
     ~ReactionErrorEstimator();
 
+    /** How the run's contact pair is built on a DoFHandler (its surfaces,
+     * penalty and modulus; the number of Gauss points per face from the
+     * DoFHandler's degree). */
+    using ContactFactory = std::function<std::unique_ptr<ContactPair<dim>>(
+      const dealii::DoFHandler<dim> &)>;
+
+    /** Contact between the run's surfaces: after this, reinit() builds a
+     * contact pair on the enriched space with @p make, and estimate()
+     * includes it while enable_contact(true) (contact 'auto' starts
+     * without it, like the run). */
+    void
+    set_contact(ContactFactory make);
+    void
+    enable_contact(const bool on);
+
+    /** Every DoF of the enriched space's contact surfaces (empty without
+     * contact): the constraints and the DoFs a rank reads in estimate()
+     * must hold them. */
+    dealii::IndexSet
+    contact_dofs() const;
+
     /** Distribute the enriched DoFs on the current mesh (after every mesh
      * change, before the constraints are made on enriched()). */
     void
@@ -159,7 +192,10 @@ namespace Suture
      * partition of unity phi_i (Richter & Wick, J. Comput. Appl. Math.
      * 279, 2015: no face terms, and the vertex values sum to the
      * estimate), and a cell gets sum_i |eta_i| / n_i over its vertices,
-     * n_i the cells that share vertex i.
+     * n_i the cells that share vertex i.  The contact forces, nodal forces
+     * F_j of the enriched surface DoFs, test the nodal interpolant of
+     * phi_i (w - I_h w): F_j phi_i(x_j) (w - I_h w)_j, which keeps the sum
+     * over the vertices.
      */
     dealii::Vector<float>
     cell_indicators(const VectorType &u_h) const;
@@ -179,6 +215,13 @@ namespace Suture
     const dealii::FESystem<dim>               fe;
     dealii::DoFHandler<dim>                   dof_handler;
     dealii::AffineConstraints<double>         hanging;
+    /** contact on the enriched space (nullptr: none) and whether it is on */
+    ContactFactory                    make_contact;
+    std::unique_ptr<ContactPair<dim>> contact;
+    bool                              contact_on = false;
+    /** the contact forces at u_h in the enriched space (ghosted; empty
+     * without contact): their share of the indicators */
+    VectorType contact_force;
     /** the Q1 space whose vertex functions localise the indicators */
     dealii::DoFHandler<dim> vertex_dofs;
     /** the summed influence function of the last estimate (ghosted) */

@@ -341,6 +341,11 @@ namespace Suture
     /** The law per material id, or nullptr with one law. */
     const std::vector<const Material<dim> *> *
     region_laws() const;
+    /** The contact between the wound faces ('Contact') on @p dofs: the
+     * run's space, or the error estimate's enriched one, sampled at
+     * degree + 1 Gauss points per face. */
+    std::unique_ptr<ContactPair<dim>>
+    make_contact(const dealii::DoFHandler<dim> &dofs) const;
     /** The scene's loads on the named boundaries (after the mesh). */
     void
     make_scene_loads();

@@ -178,8 +178,8 @@ suture_input_test(xml_file ${_dir}/malformed.xml
   "malformed.xml" "read in deal.II's text format" "not as xml")
 suture_input_test(direct_limit ${_dir}/direct_limit.prm
   "Linear solver/Direct solver limit" "1.5e5" "'auto' or a whole number of DoFs")
-suture_input_test(error_estimate_contact ${_dir}/error_estimate_contact.prm
-  "Error estimate/Stitch forces" "true" "'Contact/Mode = off' only")
+suture_input_test(error_estimate_mixed ${_dir}/error_estimate_mixed.prm
+  "Error estimate/Stitch forces" "true" "'Material/Formulation = displacement' only")
 
 # A scene of one's own (Mesh/Generator = file, issue #20): a group the
 # parameters name that the file lacks, a triangle mesh, a stitch point off

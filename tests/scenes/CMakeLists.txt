@@ -191,6 +191,38 @@ set_tests_properties(scenes/error_estimate_goal_oriented_checks PROPERTIES
   FIXTURES_REQUIRED scene_error_estimate_goal_oriented)
 set_tests_properties(scenes/error_estimate_bite_mpi_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_bite;scene_error_estimate_bite_mpi")
+# With contact between the flanks (full closure, Q2 on the coarse mesh):
+# the corrected values against the penalised problem solved in Q3 on the
+# same mesh, which the second-order estimate approximates -- the sum at
+# least 5 times closer than Q_h (measured 9.8), every stitch in its
+# asymptotic range at least 2 times (measured 2.8 .. 410); the enriched run
+# is in equilibrium and its flanks do press (contact force above 100 N/m,
+# measured 129).  On 2 ranks the estimate is the same.
+foreach(_scene error_estimate_contact error_estimate_contact_enriched)
+  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX}
+    PROPERTIES FIXTURES_SETUP scene_${_scene})
+endforeach()
+suture_scene_run_dir(_contact_estimate error_estimate_contact)
+suture_scene_run_dir(_contact_enriched error_estimate_contact_enriched)
+add_test(NAME scenes/error_estimate_contact_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
+    ${_contact_estimate} --enriched ${_contact_enriched}
+    --closer 5 --closer-each 2)
+add_test(NAME scenes/error_estimate_contact_enriched_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_contact_enriched}
+    ${_equilibrium} "final('contact_force') > 100")
+set_tests_properties(scenes/error_estimate_contact_checks PROPERTIES
+  FIXTURES_REQUIRED "scene_error_estimate_contact;scene_error_estimate_contact_enriched")
+set_tests_properties(scenes/error_estimate_contact_enriched_checks PROPERTIES
+  FIXTURES_REQUIRED scene_error_estimate_contact_enriched)
+set_tests_properties(scenes/error_estimate_contact.mpirun=2.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_error_estimate_contact_mpi)
+add_test(NAME scenes/error_estimate_contact_mpi_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
+    ${_scene_dir}/error_estimate_contact.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/error_estimate_contact
+    --same-as ${_contact_estimate} --enriched ${_contact_enriched} --closer 5)
+set_tests_properties(scenes/error_estimate_contact_mpi_checks PROPERTIES
+  FIXTURES_REQUIRED "scene_error_estimate_contact;scene_error_estimate_contact_mpi;scene_error_estimate_contact_enriched")
 
 set_tests_properties(scenes/half_domain_bite.${SUTURE_BUILD_SUFFIX} PROPERTIES
   FIXTURES_SETUP scene_half_domain_bite)

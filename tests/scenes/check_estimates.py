@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Check the stitch forces' error estimate of a run (stitch_errors.csv).
 
-  check_estimates.py <run dir> --reference Q [--effectivity LO HI]
-                     [--max-error E] [--same-as <run dir>]
-                     [--pairs a:b,c:d] [--closer F]
+  check_estimates.py <run dir> (--reference Q | --enriched <run dir>)
+                     [--effectivity LO HI] [--max-error E]
+                     [--same-as <run dir>] [--pairs a:b,c:d] [--closer F]
+                     [--closer-each G]
 
 The effectivity of the sum's estimate, estimated error / (Q - sum), must
 lie in [LO, HI]; with --max-error the sum must lie within E of Q; with
@@ -11,7 +12,12 @@ lie in [LO, HI]; with --max-error the sum must lie within E of Q; with
 run to 1e-6 of the largest (the mirrored half against the whole section);
 with --pairs site a's tension and estimated error must equal site b's to
 1e-6 of the largest (two identical wounds); with --closer the corrected sum
-must lie F times closer to Q than the sum.
+must lie F times closer to Q than the sum.  With --enriched, Q is the
+final sum of the other run, the same scene solved one degree higher on the
+same mesh (its increments.csv): the problem whose solution the second-order
+estimate approximates; with --closer-each, every stitch whose estimate is
+in its asymptotic range (second- and first-order values within half of
+each other) must lie G times closer to that run's tension than Q_h.
 Prints what it compares; exits 1 if a check fails.
 """
 import argparse
@@ -27,7 +33,9 @@ def read(run):
 
 ap = argparse.ArgumentParser()
 ap.add_argument("run")
-ap.add_argument("--reference", type=float, required=True)
+ap.add_argument("--reference", type=float)
+ap.add_argument("--enriched")
+ap.add_argument("--closer-each", type=float)
 ap.add_argument("--effectivity", type=float, nargs=2)
 ap.add_argument("--pairs")
 ap.add_argument("--closer", type=float)
@@ -37,6 +45,33 @@ a = ap.parse_args()
 
 run = read(a.run)
 ok = True
+if (a.reference is None) == (a.enriched is None):
+    sys.exit("give one of --reference and --enriched")
+if a.enriched:
+    with open(os.path.join(a.enriched, "increments.csv")) as f:
+        rows = list(csv.DictReader(f))
+    final = rows[-1]
+    enriched = {k[len("tension_"):]: float(v) for k, v in final.items()
+                if k.startswith("tension_")}
+    a.reference = sum(enriched.values())
+    print("the enriched run's sum: %.6g" % a.reference)
+if a.closer_each is not None:
+    for site, row in sorted(run.items()):
+        if site == "sum":
+            continue
+        error, first = float(row["estimated_error"]), float(row["first_order_error"])
+        if abs(error - first) > 0.5 * abs(error):
+            print("stitch %s: not in its asymptotic range, not compared" % site)
+            continue
+        before = abs(enriched[site] - float(row["tension"]))
+        left = abs(enriched[site] - float(row["corrected"]))
+        good = left * a.closer_each <= before
+        print("stitch %s: corrected %s is %.3g from %.6g, the tension %.3g: "
+              "%.1f times closer, at least %g: %s"
+              % (site, row["corrected"], left, enriched[site], before,
+                 before / left if left > 0 else float("inf"), a.closer_each,
+                 "yes" if good else "NO"))
+        ok = ok and good
 if a.same_as:
     other = read(a.same_as)
     for column in ("tension", "estimated_error"):
