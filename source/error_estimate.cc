@@ -58,6 +58,14 @@ namespace Suture
   }
 
   template <int dim, class LA>
+  void
+  ReactionErrorEstimator<dim, LA>::set_goal_weights(
+    const std::vector<double> &weights)
+  {
+    goal_weights = weights;
+  }
+
+  template <int dim, class LA>
   IndexSet
   ReactionErrorEstimator<dim, LA>::contact_dofs() const
   {
@@ -235,7 +243,8 @@ namespace Suture
         estimates[k].value = values[k];
         estimates[k].error = (system.internal_force * w) - values[k];
         estimates[k].first_order_error = (force_at_u_h * w) - values[k];
-        sum += w;
+        AssertIndexRange(goal_weights.size(), lifts.size() + 1);
+        sum.add(goal_weights.empty() ? 1.0 : goal_weights.at(k), w);
       }
     influence = vector_of_space(true);
     influence = sum;

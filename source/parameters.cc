@@ -1119,6 +1119,13 @@ namespace Suture
                           "matter to the stitch forces (the bite ends, the "
                           "apex), whatever their stress jumps. It has the "
                           "conditions of 'Error estimate/Stitch forces'.");
+        prm.declare_entry("Goal",
+                          "sum",
+                          Patterns::Anything(),
+                          "What 'Indicator = goal_oriented' refines for: "
+                          "'sum', the stitch-force sum, or 'stitch k', the "
+                          "tension of stitch k alone (one of the inserted "
+                          "sites): the cells that decide that one force.");
         prm.declare_entry("Refine fraction",
                           "0.3",
                           Patterns::Double(0, 1),
@@ -1161,22 +1168,37 @@ namespace Suture
     {
       prm.enter_subsection("Adaptivity");
       {
-        const std::string m = prm.get("Refinement");
-        mode                = m == "none" ? AdaptiveRefinement::none :
-                              m == "between_increments" ?
-                                            AdaptiveRefinement::between_increments :
-                                            AdaptiveRefinement::final_state;
-        const std::string i = prm.get("Indicator");
-        indicator           = i == "kelly" ? RefinementIndicator::kelly :
-                              i == "stitch_weighted" ?
-                                             RefinementIndicator::stitch_weighted :
-                                             RefinementIndicator::goal_oriented;
-        refine_fraction     = prm.get_double("Refine fraction");
-        coarsen_fraction    = prm.get_double("Coarsen fraction");
-        max_level           = prm.get_integer("Max level");
-        max_cells           = prm.get_integer("Max cells");
-        cycles              = prm.get_integer("Cycles");
-        compare_fresh_solve = prm.get_bool("Compare with a fresh solve");
+        const std::string m    = prm.get("Refinement");
+        mode                   = m == "none" ? AdaptiveRefinement::none :
+                                 m == "between_increments" ?
+                                               AdaptiveRefinement::between_increments :
+                                               AdaptiveRefinement::final_state;
+        const std::string i    = prm.get("Indicator");
+        indicator              = i == "kelly" ? RefinementIndicator::kelly :
+                                 i == "stitch_weighted" ?
+                                                RefinementIndicator::stitch_weighted :
+                                                RefinementIndicator::goal_oriented;
+        refine_fraction        = prm.get_double("Refine fraction");
+        coarsen_fraction       = prm.get_double("Coarsen fraction");
+        max_level              = prm.get_integer("Max level");
+        max_cells              = prm.get_integer("Max cells");
+        cycles                 = prm.get_integer("Cycles");
+        compare_fresh_solve    = prm.get_bool("Compare with a fresh solve");
+        const std::string goal = Utilities::trim(prm.get("Goal"));
+        goal_stitch            = 0;
+        if (goal != "sum")
+          {
+            std::istringstream in(goal);
+            std::string        word, rest;
+            int                k = 0;
+            if (!(in >> word >> k) || word != "stitch" || k < 1 || in >> rest)
+              reject("Adaptivity",
+                     "Goal",
+                     "'" + goal + "'",
+                     "must be 'sum' or 'stitch k', k a stitch site (1 = the "
+                     "lowest)");
+            goal_stitch = k;
+          }
       }
       prm.leave_subsection();
     }
@@ -1184,6 +1206,32 @@ namespace Suture
     void
     Adaptivity::validate(const AllParameters &all) const
     {
+      if (goal_stitch != 0)
+        {
+          const std::string value =
+            "'stitch " + std::to_string(goal_stitch) + "'";
+          if (mode == AdaptiveRefinement::none ||
+              indicator != RefinementIndicator::goal_oriented)
+            reject("Adaptivity",
+                   "Goal",
+                   value,
+                   "is the goal of 'Indicator = goal_oriented' with a "
+                   "'Refinement'; set them, or leave 'Goal = sum'");
+          std::vector<unsigned int> sites = all.stitches.sequence();
+          std::sort(sites.begin(), sites.end());
+          if (!std::binary_search(sites.begin(), sites.end(), goal_stitch))
+            {
+              std::ostringstream inserted;
+              for (unsigned int k = 0; k < sites.size(); ++k)
+                inserted << (k > 0 ? ", " : "") << sites[k];
+              reject("Adaptivity",
+                     "Goal",
+                     value,
+                     "names a stitch that is not inserted; the inserted "
+                     "sites are " +
+                       inserted.str());
+            }
+        }
       if (mode != AdaptiveRefinement::none &&
           all.solver.mode != SolutionMode::newton)
         reject("Adaptivity",

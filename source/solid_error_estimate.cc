@@ -76,6 +76,19 @@ namespace Suture
         lifts.push_back(lift);
         values.push_back(s.tension);
       }
+    // the indicators' goal: the sum, or the stitch 'Adaptivity/Goal' names
+    if (const unsigned int goal = parameters.adaptivity.goal_stitch; goal != 0)
+      {
+        std::vector<double> weights(forces.size(), 0.0);
+        for (unsigned int k = 0; k < forces.size(); ++k)
+          weights[k] = forces[k].site == goal ? 1.0 : 0.0;
+        if (std::find(weights.begin(), weights.end(), 1.0) == weights.end())
+          throw InputError("parameter 'Adaptivity/Goal' = 'stitch " +
+                           std::to_string(goal) +
+                           "' names no stitch of this scene whose force is "
+                           "measured");
+        estimator->set_goal_weights(weights);
+      }
     estimates = estimator->estimate(
       ghosted_solution(), constraints, relevant2, lifts, values);
     estimated_state = state;

@@ -184,7 +184,8 @@ namespace Suture
              const VectorType                        *boundary_data = nullptr);
 
     /**
-     * After estimate(): the refinement indicators of the goals' sum, per
+     * After estimate(): the refinement indicators of the goals' sum (or of
+     * the goal set_goal_weights() chose), per
      * active cell (this rank's cells; 0 elsewhere), at the primal state
      * @p u_h (distributed: ghosted).  The first-order residual
      * R(u_h)(phi_i (w - I_h w)) of the summed influence function w, I_h w
@@ -199,6 +200,11 @@ namespace Suture
      */
     dealii::Vector<float>
     cell_indicators(const VectorType &u_h) const;
+
+    /** The goal of cell_indicators(): the weight of each goal of
+     * estimate() (empty: all 1, their sum; a single 1: that goal alone). */
+    void
+    set_goal_weights(const std::vector<double> &weights);
 
     /** The cost of the last estimate(). */
     const EstimateCost &
@@ -224,7 +230,10 @@ namespace Suture
     VectorType contact_force;
     /** the Q1 space whose vertex functions localise the indicators */
     dealii::DoFHandler<dim> vertex_dofs;
-    /** the summed influence function of the last estimate (ghosted) */
+    /** the goals' weights in the indicators' goal (empty: all 1) */
+    std::vector<double> goal_weights;
+    /** the weighted sum of the last estimate's influence functions, the
+     * indicators' goal (ghosted) */
     VectorType   influence;
     LinearSolver linear_solver;
     EstimateCost last_cost;

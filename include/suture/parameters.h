@@ -701,6 +701,9 @@ namespace Suture
       /** after the run, solve the whole sequence again from u = 0 on the
        * final mesh and compare (a check of the transfer) */
       bool compare_fresh_solve;
+      /** 'Goal' of goal_oriented: 0 the stitch-force sum, k the tension of
+       * stitch k */
+      unsigned int goal_stitch = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

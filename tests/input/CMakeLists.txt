@@ -178,6 +178,8 @@ suture_input_test(xml_file ${_dir}/malformed.xml
   "malformed.xml" "read in deal.II's text format" "not as xml")
 suture_input_test(direct_limit ${_dir}/direct_limit.prm
   "Linear solver/Direct solver limit" "1.5e5" "'auto' or a whole number of DoFs")
+suture_input_test(goal_not_inserted ${_dir}/goal_not_inserted.prm
+  "Adaptivity/Goal" "'stitch 9'" "not inserted" "1, 2, 3, 4, 5, 6, 7")
 suture_input_test(error_estimate_mixed ${_dir}/error_estimate_mixed.prm
   "Error estimate/Stitch forces" "true" "'Material/Formulation = displacement' only")
 

@@ -189,6 +189,18 @@ add_test(NAME scenes/error_estimate_goal_oriented_checks
     --reference 78.693 --effectivity 0.5 0.8 --max-error 0.15)
 set_tests_properties(scenes/error_estimate_goal_oriented_checks PROPERTIES
   FIXTURES_REQUIRED scene_error_estimate_goal_oriented)
+# Goal-oriented refinement for stitch 7 alone ('Adaptivity/Goal'), 9
+# cycles: its tension within 0.005 N/m of its limit 37.2532 +- 0.002
+# (measured 0.0025 off at 17,466 DoFs; uniform level 2, 51,410 DoFs, is 0.62
+# off; the limit's derivation is in the .prm).
+set_tests_properties(scenes/error_estimate_goal_stitch.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_error_estimate_goal_stitch)
+suture_scene_run_dir(_goal_stitch error_estimate_goal_stitch)
+add_test(NAME scenes/error_estimate_goal_stitch_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_goal_stitch}
+    "abs(final('tension_7') - 37.2532) <= 0.005")
+set_tests_properties(scenes/error_estimate_goal_stitch_checks PROPERTIES
+  FIXTURES_REQUIRED scene_error_estimate_goal_stitch)
 set_tests_properties(scenes/error_estimate_bite_mpi_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_bite;scene_error_estimate_bite_mpi")
 # With contact between the flanks (full closure, Q2 on the coarse mesh):
