@@ -243,8 +243,9 @@ namespace Suture
         estimates[k].value = values[k];
         estimates[k].error = (system.internal_force * w) - values[k];
         estimates[k].first_order_error = (force_at_u_h * w) - values[k];
-        AssertIndexRange(goal_weights.size(), lifts.size() + 1);
-        sum.add(goal_weights.empty() ? 1.0 : goal_weights.at(k), w);
+        Assert(goal_weights.empty() || goal_weights.size() == lifts.size(),
+               ExcDimensionMismatch(goal_weights.size(), lifts.size()));
+        sum.add(goal_weights.empty() ? 1.0 : goal_weights[k], w);
       }
     influence = vector_of_space(true);
     influence = sum;
