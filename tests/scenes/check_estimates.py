@@ -47,6 +47,8 @@ run = read(a.run)
 ok = True
 if (a.reference is None) == (a.enriched is None):
     sys.exit("give one of --reference and --enriched")
+if a.closer_each is not None and a.enriched is None:
+    sys.exit("--closer-each compares with the tensions of --enriched")
 if a.enriched:
     with open(os.path.join(a.enriched, "increments.csv")) as f:
         rows = list(csv.DictReader(f))
