@@ -13,7 +13,11 @@ deal_ii_initialize_cached_variables()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # paths under the source tree hashed relative to it, and the working
+  # directory not hashed: a fresh clone elsewhere (CI) reuses the cache
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+    "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}"
+    "CCACHE_NOHASHDIR=true" "${CCACHE_PROGRAM}")
 endif()
 
 project(suture LANGUAGES CXX)
