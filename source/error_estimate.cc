@@ -100,6 +100,20 @@ namespace Suture
   }
 
   template <int dim, class LA>
+  const GoalEstimate &
+  ReactionErrorEstimator<dim, LA>::energy() const
+  {
+    return energy_estimate;
+  }
+
+  template <int dim, class LA>
+  const std::vector<GoalEstimate> &
+  ReactionErrorEstimator<dim, LA>::functionals() const
+  {
+    return functional_estimates;
+  }
+
+  template <int dim, class LA>
   const EstimateCost &
   ReactionErrorEstimator<dim, LA>::cost() const
   {
@@ -109,12 +123,13 @@ namespace Suture
   template <int dim, class LA>
   std::vector<GoalEstimate>
   ReactionErrorEstimator<dim, LA>::estimate(
-    const VectorType                &u_h,
-    const AffineConstraints<double> &constraints,
-    const IndexSet                  &relevant,
-    const std::vector<VectorType>   &lifts,
-    const std::vector<double>       &values,
-    const VectorType                *boundary_data)
+    const VectorType                   &u_h,
+    const AffineConstraints<double>    &constraints,
+    const IndexSet                     &relevant,
+    const std::vector<VectorType>      &lifts,
+    const std::vector<double>          &values,
+    const VectorType                   *boundary_data,
+    const std::vector<StateFunctional> &functionals)
   {
     AssertDimension(lifts.size(), values.size());
     Timer           timer;
@@ -185,7 +200,8 @@ namespace Suture
     system.enable_contact(contact_on);
     system.reinit(constraints, nullptr, &relevant);
     std::vector<VectorType> loads;
-    system.assemble_with_lifts(u, constraints, ghosted, loads);
+    const StateSummary      at_u_h =
+      system.assemble_with_lifts(u, constraints, ghosted, loads);
     last_cost.assembly_time = timer.wall_time();
 
     // one factorisation; back substitutions for the enriched Newton
@@ -249,6 +265,38 @@ namespace Suture
       }
     influence = vector_of_space(true);
     influence = sum;
+
+    // the energy and the functionals along the step du = u_h+du - u_h
+    VectorType step = corrected_state;
+    step -= u;
+    // (an inverted u_h + du has no energy: then the trapezoidal rule with
+    // f(u_{p+1}) . du ~ 0, the enriched residual on an admissible step)
+    // the potential energy: its derivative, the residual, vanishes on the
+    // enriched problem's admissible fields at its solution, so that the
+    // step's error enters at fourth order (the strain energy alone has the
+    // dead loads' derivative)
+    energy_estimate.value             = at_u_h.energy + at_u_h.load_potential;
+    energy_estimate.first_order_error = 0.5 * (force_at_u_h * step);
+    if (!summary.inverted())
+      energy_estimate.first_order_error += 0.5 * (system.internal_force * step);
+    energy_estimate.error =
+      summary.inverted() ?
+        energy_estimate.first_order_error :
+        summary.energy + summary.load_potential - energy_estimate.value;
+    functional_estimates.assign(functionals.size(), GoalEstimate());
+    if (!functionals.empty())
+      {
+        VectorType at_u = vector_of_space(true), at_step = at_u;
+        at_u    = u;
+        at_step = corrected_state;
+        for (unsigned int k = 0; k < functionals.size(); ++k)
+          {
+            GoalEstimate &e = functional_estimates[k];
+            e.value         = functionals[k](dof_handler, at_u);
+            e.error         = functionals[k](dof_handler, at_step) - e.value;
+            e.first_order_error = e.error;
+          }
+      }
 
     // the contact forces at u_h alone, for the indicators
     contact_force = VectorType();

@@ -2546,6 +2546,22 @@ namespace Suture
           "tension with the corrected value. Reliable (effectivity 0.9 .. "
           "1.1 measured) where the mesh resolves the bite ends; on a mesh "
           "that does not, it captures about half of the error.");
+        prm.declare_entry(
+          "Energy",
+          "false",
+          Patterns::Bool(),
+          "Estimate the discretisation error of the strain energy (with "
+          "contact: of the strain and the penalty energy, the table's "
+          "'energy') at the final state (and at every sample of a study): "
+          "its change along the Newton step of the problem one degree "
+          "higher on the same mesh, on the stitch forces' factorisation.");
+        prm.declare_entry(
+          "Probe displacements",
+          "false",
+          Patterns::Bool(),
+          "Estimate the discretisation error of every displacement "
+          "component at the 'Output/Probe points' at the final state, as "
+          "'Energy' does the energy's.");
       }
       prm.leave_subsection();
     }
@@ -2554,14 +2570,16 @@ namespace Suture
     ErrorEstimate::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Error estimate");
-      stitch_forces = prm.get_bool("Stitch forces");
+      stitch_forces       = prm.get_bool("Stitch forces");
+      energy              = prm.get_bool("Energy");
+      probe_displacements = prm.get_bool("Probe displacements");
       prm.leave_subsection();
     }
 
     bool
     ErrorEstimate::needed(const AllParameters &all) const
     {
-      return stitch_forces ||
+      return stitch_forces || energy || probe_displacements ||
              (all.adaptivity.mode != AdaptiveRefinement::none &&
               all.adaptivity.indicator == RefinementIndicator::goal_oriented);
     }
@@ -2571,11 +2589,19 @@ namespace Suture
     {
       if (!needed(all))
         return;
+      if (probe_displacements && all.output.probe_points.empty())
+        reject("Error estimate",
+               "Probe displacements",
+               "true",
+               "needs at least one point in 'Output/Probe points'");
       // the entry that asked for the estimate
-      const std::string section =
-                          stitch_forces ? "Error estimate" : "Adaptivity",
-                        entry = stitch_forces ? "Stitch forces" : "Indicator",
-                        value = stitch_forces ? "true" : "goal_oriented";
+      const bool        asked = stitch_forces || energy || probe_displacements;
+      const std::string section = asked ? "Error estimate" : "Adaptivity",
+                        entry   = !asked        ? "Indicator" :
+                                  stitch_forces ? "Stitch forces" :
+                                  energy        ? "Energy" :
+                                                  "Probe displacements",
+                        value   = asked ? "true" : "goal_oriented";
       if (all.material.formulation == Formulation::mixed)
         reject(section,
                entry,

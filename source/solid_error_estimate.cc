@@ -89,15 +89,60 @@ namespace Suture
                            "measured");
         estimator->set_goal_weights(weights);
       }
-    estimates = estimator->estimate(
-      ghosted_solution(), constraints, relevant2, lifts, values);
+    // the probes' displacement components
+    std::vector<typename ReactionErrorEstimator<dim, LA>::StateFunctional>
+      functionals;
+    if (parameters.error_estimate.probe_displacements)
+      for (std::size_t k = 0; k < parameters.output.probe_points.size(); ++k)
+        for (unsigned int d = 0; d < dim; ++d)
+          functionals.emplace_back(
+            [this, k, d](const DoFHandler<dim> &dofs, const VectorType &u) {
+              return probe_displacement(k, u, &dofs)[d];
+            });
+    estimates       = estimator->estimate(ghosted_solution(),
+                                    constraints,
+                                    relevant2,
+                                    lifts,
+                                    values,
+                                    nullptr,
+                                    functionals);
     estimated_state = state;
     return estimates;
   }
 
+  template <int dim, class LA>
+  std::vector<std::pair<std::string, GoalEstimate>>
+  Solid<dim, LA>::functional_errors() const
+  {
+    Assert(estimator != nullptr, ExcInternalError());
+    std::vector<std::pair<std::string, GoalEstimate>> errors;
+    if (parameters.error_estimate.energy)
+      {
+        // of the whole section, as the table's energy: which it is without
+        // dead loads, else the potential energy (error_estimate.h)
+        GoalEstimate e          = estimator->energy();
+        const double to_section = half_domain ? 2 : 1;
+        e.value *= to_section;
+        e.error *= to_section;
+        e.first_order_error *= to_section;
+        errors.emplace_back(last_step.state.load_potential == 0 ?
+                              "energy" :
+                              "potential_energy",
+                            e);
+      }
+    const char *axis = "xyz";
+    for (unsigned int j = 0; j < estimator->functionals().size(); ++j)
+      errors.emplace_back("probe_" + std::to_string(j / dim + 1) + "_u" +
+                            axis[j % dim],
+                          estimator->functionals()[j]);
+    return errors;
+  }
+
 #define SUTURE_INSTANTIATE(dim, LA)                                        \
   template const std::vector<GoalEstimate> &Solid<dim, LA>::stitch_errors( \
-    const std::vector<StitchForce<dim>> &);
+    const std::vector<StitchForce<dim>> &);                                \
+  template std::vector<std::pair<std::string, GoalEstimate>>               \
+  Solid<dim, LA>::functional_errors() const;
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)
   SUTURE_INSTANTIATE(2, DistributedAlgebra)

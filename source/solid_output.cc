@@ -178,16 +178,18 @@ namespace Suture
 
   template <int dim, class LA>
   Vector<double>
-  Solid<dim, LA>::probe_displacement(const std::size_t k,
-                                     const VectorType &u) const
+  Solid<dim, LA>::probe_displacement(const std::size_t      k,
+                                     const VectorType      &u,
+                                     const DoFHandler<dim> *dofs) const
   {
     Point<dim> p;
     for (unsigned int d = 0; d < dim; ++d)
       p[d] = parameters.output.probe_points[k][d];
     // a component below 1e-12 of the probe's displacement is round-off
     // where a symmetry holds it at 0: it is written as 0
-    Vector<double> up    = point_displacement(mapping, dof_handler, u, p);
-    const double   floor = 1e-12 * up.l2_norm();
+    Vector<double> up =
+      point_displacement(mapping, dofs ? *dofs : dof_handler, u, p);
+    const double floor = 1e-12 * up.l2_norm();
     for (double &c : up)
       if (std::abs(c) < floor)
         c = 0;
@@ -548,11 +550,55 @@ namespace Suture
                 << " s, linear solves " << solve_time << " s)"
                 << std::setprecision(6) << std::endl;
       }
+    // the other goals' estimates ('Error estimate/Energy', 'Probe
+    // displacements'), by their table columns' names
+    const std::vector<std::pair<std::string, GoalEstimate>> goals =
+      errors != nullptr ? functional_errors() :
+                          std::vector<std::pair<std::string, GoalEstimate>>();
+    const auto goal = [&](const std::string &name) -> const GoalEstimate * {
+      for (const auto &[n, e] : goals)
+        if (n == name)
+          return &e;
+      return nullptr;
+    };
+    if (!goals.empty() && writing_rank())
+      {
+        std::ofstream out(
+          (std::filesystem::path(run_directory) / "functional_errors.csv")
+            .string());
+        out << "quantity,value,estimated_error,corrected,first_order_error"
+            << std::endl
+            << std::setprecision(12);
+        for (const auto &[n, e] : goals)
+          out << n << ',' << e.value << ',' << e.error << ',' << e.corrected()
+              << ',' << e.first_order_error << std::endl;
+      }
     const Vector<double> &all = localized_solution();
     pcout << "  strain energy " << std::setprecision(6) << section_energy()
           << (dim == 2 ? " J/m" : " J")
-          << (half_domain ? " (of the whole section: twice the half's)" : "")
-          << std::endl;
+          << (half_domain ? " (of the whole section: twice the half's)" : "");
+    if (const GoalEstimate *e = goal("energy"))
+      {
+        pcout << ", estimated error " << std::showpos << std::setprecision(3)
+              << e->error << std::noshowpos << (dim == 2 ? " J/m" : " J")
+              << " (corrected " << std::setprecision(6)
+              << section_energy() + e->error << ")";
+      }
+    pcout << std::endl;
+    if (const GoalEstimate *e = goal("potential_energy"))
+      pcout << "  potential energy (the strain energy and the dead loads' "
+               "potential) "
+            << std::setprecision(6) << e->value << (dim == 2 ? " J/m" : " J")
+            << ", estimated error " << std::showpos << std::setprecision(3)
+            << e->error << std::noshowpos << " (corrected "
+            << std::setprecision(6) << e->corrected() << ")" << std::endl;
+    for (const char *name : {"energy", "potential_energy"})
+      if (const GoalEstimate *e = goal(name); e && !e->asymptotic())
+        wout << "Warning: the error estimate of the energy is not in its "
+                "asymptotic range: its change along the enriched step ("
+             << e->error << ") and the trapezoidal rule of that change ("
+             << e->first_order_error
+             << ") differ by more than half. Refine the mesh." << std::endl;
     if (loads)
       {
         const std::string unit = dim == 2 ? " N/m" : " N";
@@ -579,7 +625,15 @@ namespace Suture
         pcout << ") moved by (";
         for (unsigned int d = 0; d < dim; ++d)
           pcout << (d > 0 ? ", " : "") << up[d];
-        pcout << ") m" << std::endl;
+        pcout << ") m";
+        const char *axis = "xyz";
+        for (unsigned int d = 0; d < dim; ++d)
+          if (const GoalEstimate *e =
+                goal("probe_" + std::to_string(k + 1) + "_u" + axis[d]))
+            pcout << (d == 0 ? ", estimated error (" : ", ")
+                  << std::setprecision(3) << e->error
+                  << (d + 1 == dim ? ") m" : "") << std::setprecision(6);
+        pcout << std::endl;
       }
     if (has_wound())
       {
@@ -900,6 +954,10 @@ namespace Suture
             sum += errors[j].error;
           }
         s.estimated_errors.emplace_back("tension_sum", sum);
+        // of the sample's quantities, the energy
+        for (const auto &[name, e] : functional_errors())
+          if (name == "energy")
+            s.estimated_errors.emplace_back(name, e.error);
       }
     s.quantities.emplace_back("energy", section_energy());
     for (const double x : v_scene() ? sample_surface_x : std::vector<double>())

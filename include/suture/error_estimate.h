@@ -68,9 +68,13 @@ namespace Suture
     double value = 0;
     /** eta ~ Q(u) - Q_h(u_h) */
     double error = 0;
-    /** the first-order estimate R(u_h)(w) - Q_h, for comparison: where it
-     * differs much from eta, the state is not in the estimate's
-     * asymptotic range */
+    /** the first-order estimate R(u_h)(w) - Q_h of a reaction, for
+     * comparison: where it differs much from eta, the state is not in the
+     * estimate's asymptotic range.  Of the potential energy: the
+     * trapezoidal rule (r(u_h) + r(u_h + du)) . du / 2 of its change along
+     * the enriched step, r its derivative (internal minus dead loads),
+     * which differs from eta by the step's cubic terms.  Of a
+     * functional linear in the state (a point displacement): eta itself */
     double first_order_error = 0;
 
     /** whether eta and the first-order estimate agree to half of eta: if
@@ -130,6 +134,13 @@ namespace Suture
       const std::vector<const Material<dim> *> *laws       = nullptr);
     ~ReactionErrorEstimator();
 
+    /** A functional J of the state (a point displacement): its value at
+     * a field of the enriched space given on it (distributed: ghosted).
+     * Collective. */
+    using StateFunctional =
+      std::function<double(const dealii::DoFHandler<dim> &,
+                           const VectorType &)>;
+
     /** How the run's contact pair is built on a DoFHandler (its surfaces,
      * penalty and modulus; the number of Gauss points per face from the
      * DoFHandler's degree). */
@@ -174,6 +185,13 @@ namespace Suture
      * u_h, at the constrained DoFs (Dirichlet data that Q_p interpolates
      * only approximately; the ties and supports of the scenes are met
      * exactly in both spaces).
+     *
+     * Besides the reactions, the estimate of the energy (energy()) and of
+     * every functional of @p functionals (functionals()): J(u_h + du) -
+     * J(u_h), the change along the enriched Newton step du, which is
+     * second-order close to J(u_{p+1}) - J(u_h) (for the energy, whose
+     * derivative vanishes on admissible fields at equilibrium, of fourth
+     * order); no dual solve is needed.
      */
     std::vector<GoalEstimate>
     estimate(const VectorType                        &u_h,
@@ -181,7 +199,19 @@ namespace Suture
              const dealii::IndexSet                  &relevant,
              const std::vector<VectorType>           &lifts,
              const std::vector<double>               &values,
-             const VectorType                        *boundary_data = nullptr);
+             const VectorType                        *boundary_data = nullptr,
+             const std::vector<StateFunctional>      &functionals   = {});
+
+    /** After estimate(): the estimate of the potential energy, the strain
+     * energy (with contact: and the penalty's, StateSummary::energy) and
+     * the dead loads' potential (StateSummary::load_potential; 0 without
+     * dead loads), its value the enriched quadrature's at u_h. */
+    const GoalEstimate &
+    energy() const;
+
+    /** After estimate(): the estimates of its @p functionals, in order. */
+    const std::vector<GoalEstimate> &
+    functionals() const;
 
     /**
      * After estimate(): the refinement indicators of the goals' sum (or of
@@ -237,6 +267,9 @@ namespace Suture
     VectorType   influence;
     LinearSolver linear_solver;
     EstimateCost last_cost;
+    /** the last estimate's energy and functionals */
+    GoalEstimate              energy_estimate;
+    std::vector<GoalEstimate> functional_estimates;
   };
 } // namespace Suture
 

@@ -843,6 +843,10 @@ namespace Suture
     {
       /** estimate the discretisation error of every stitch tension */
       bool stitch_forces = false;
+      /** ... of the strain energy (with contact: and the penalty's) */
+      bool energy = false;
+      /** ... of every 'Output/Probe points' displacement component */
+      bool probe_displacements = false;
 
       /** whether the run needs the estimator: the estimate asked for, or
        * the goal-oriented refinement indicator */

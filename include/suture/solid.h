@@ -205,6 +205,11 @@ namespace Suture
      */
     const std::vector<GoalEstimate> &
     stitch_errors(const std::vector<StitchForce<dim>> &forces);
+    /** After stitch_errors(): the estimates of the other goals, each with
+     * its table column's name: 'energy' (of the whole section) with
+     * 'Error estimate/Energy', probe_k_ux, .. with 'Probe displacements'. */
+    std::vector<std::pair<std::string, GoalEstimate>>
+    functional_errors() const;
     /** hanging nodes (with @p remote lines) and supports */
     void
     make_constraints(
@@ -359,9 +364,11 @@ namespace Suture
     std::vector<unsigned int>
     tied_sites() const;
     /** The displacement at 'Output/Probe points' point @p k of the ghosted
-     * @p u (collective). */
+     * @p u of @p dofs (nullptr: the run's space; collective). */
     dealii::Vector<double>
-    probe_displacement(const std::size_t k, const VectorType &u) const;
+    probe_displacement(const std::size_t              k,
+                       const VectorType              &u,
+                       const dealii::DoFHandler<dim> *dofs = nullptr) const;
     /** Forces below this are round-off: 1e-9 of the larger of the applied
      * load and the reactions of the last converged step. */
     double

@@ -9,7 +9,14 @@
 //    cells per side: Q_h converges at the rate 2p = 4 of a reaction
 //    functional (+- 0.3), the effectivity on the three finest meshes lies
 //    in [0.8, 1.25], and the corrected value Q_h + eta is at least 10 times
-//    closer to Q than Q_h on the finest.
+//    closer to Q than Q_h on the finest.  On the same meshes the goals
+//    that need no dual problem: the potential energy int W(F) - b0 . u
+//    (exact: a 40-point Gauss rule per side of the closed-form field) and
+//    the displacement at (0.3, 0.6), inside a cell of every mesh.  Their
+//    effectivity lies in [0.8, 1.25] (the energy's from 4 cells on, the
+//    point's from 8: its error is O(h^3) against the enriched one's
+//    O(h^4)), and the energy's change along the enriched step agrees with
+//    its trapezoidal rule to 10%.
 //  - a bite (singular, linear): small strain on the unit square, rollers
 //    on the left (x) and bottom (y) edges, whose corners are mirror planes
 //    and not singular, the top segment 3/8 <= x <= 5/8 pulled up by 0.01
@@ -46,6 +53,7 @@
 #include <suture/manufactured.h>
 #include <suture/material.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -92,9 +100,38 @@ namespace
     return Q;
   }
 
+  /** The potential energy of the exact field over the unit square:
+   * int W(F) - b0 . u. */
+  double
+  manufactured_energy(const Material<2> &material)
+  {
+    const ManufacturedDisplacement u;
+    const QIterated<2>             quadrature(QGauss<1>(10), 4);
+    double                         energy = 0;
+    for (unsigned int q = 0; q < quadrature.size(); ++q)
+      {
+        const Point<2> &X = quadrature.point(q);
+        energy += (material
+                     .evaluate(Physics::Elasticity::StandardTensors<2>::I +
+                               u.gradient(X))
+                     .energy -
+                   u.body_force(material, X) * u.value(X)) *
+                  quadrature.weight(q);
+      }
+    return energy;
+  }
+
+  /** The point of the displacement goals: inside a cell of every mesh */
+  const Point<2> probe(0.3, 0.6);
+
   struct Sample
   {
     double Q_h, eta;
+    /** the other goals, the potential energy and the displacement
+     * components at the probe: value, estimate, and the energy's
+     * trapezoidal estimate */
+    double                energy_h = 0, energy_eta = 0, energy_trapezoid = 0;
+    std::array<double, 2> u_h{}, u_eta{};
   };
 
   /** Q_h and eta of the manufactured reaction at 2^r cells per side. */
@@ -125,8 +162,9 @@ namespace
     system.set_body_force(&b0);
     const AffineConstraints<double> c = clamped(dof_handler);
     system.reinit(c);
-    system.assemble(u, c, false);
-    Vector<double> weight(dof_handler.n_dofs());
+    const StateSummary at_u_h   = system.assemble(u, c, false);
+    const double       energy_h = at_u_h.energy + at_u_h.load_potential;
+    Vector<double>     weight(dof_handler.n_dofs());
     VectorTools::interpolate(mapping, dof_handler, Weight(), weight);
     const double Q_h = system.internal_force * weight;
 
@@ -145,9 +183,32 @@ namespace
     exact.close();
     for (const auto &line : exact.get_lines())
       data(line.index) = line.inhomogeneity - u_enriched(line.index);
+    // the displacement at the probe, of any of the spaces
+    const auto at_probe = [&](const DoFHandler<2>  &dofs,
+                              const Vector<double> &v,
+                              const unsigned int    component) {
+      Vector<double> value(2);
+      VectorTools::point_value(mapping, dofs, v, probe, value);
+      return value[component];
+    };
+    std::vector<ReactionErrorEstimator<2>::StateFunctional> functionals;
+    for (const unsigned int d : {0u, 1u})
+      functionals.emplace_back(
+        [&at_probe, d](const DoFHandler<2> &dofs, const Vector<double> &v) {
+          return at_probe(dofs, v, d);
+        });
     const auto e = estimator.estimate(
-      u, clamped(enriched), IndexSet(), {lift}, {Q_h}, &data);
-    return {Q_h, e[0].error};
+      u, clamped(enriched), IndexSet(), {lift}, {Q_h}, &data, functionals);
+    Sample s{Q_h, e[0].error};
+    s.energy_h         = energy_h;
+    s.energy_eta       = estimator.energy().error;
+    s.energy_trapezoid = estimator.energy().first_order_error;
+    for (const unsigned int d : {0u, 1u})
+      {
+        s.u_h[d]   = at_probe(dof_handler, u, d);
+        s.u_eta[d] = estimator.functionals()[d].error;
+      }
+    return s;
   }
 
   /** The bite's Q_h (and eta, if @p estimate) at 2^r cells per side, the
@@ -263,9 +324,11 @@ main()
   std::vector<double> error, effectivity;
   double              corrected_error = 0;
   log << "manufactured: Q = " << Q << std::endl;
+  std::vector<Sample> samples;
   for (unsigned int r = 1; r <= 4; ++r)
     {
-      const Sample s = manufactured(*material, r);
+      samples.push_back(manufactured(*material, r));
+      const Sample &s = samples.back();
       error.push_back(Q - s.Q_h);
       effectivity.push_back(s.eta / (Q - s.Q_h));
       corrected_error = std::abs(Q - s.Q_h - s.eta);
@@ -283,12 +346,55 @@ main()
       effectivity_ok =
         effectivity_ok && effectivity[k] >= 0.8 && effectivity[k] <= 1.25;
     }
-  std::cout << "manufactured: Q_h converges at rate 4 +- 0.3: " << yes(rate_ok)
-            << std::endl
-            << "manufactured: effectivity in [0.8, 1.25] on 4 .. 16 cells: "
-            << yes(effectivity_ok) << std::endl
-            << "manufactured: corrected value 10 times closer on 16 cells: "
-            << yes(corrected_error * 10 <= std::abs(error.back())) << std::endl;
+  // the energy and the displacement at the probe, on the same meshes
+  const double       energy  = manufactured_energy(*material);
+  const Tensor<1, 2> u_probe = ManufacturedDisplacement().value(probe);
+  log << "manufactured: potential energy " << energy << ", u at the probe "
+      << u_probe << std::endl;
+  bool energy_ok = true, trapezoid_ok = true, probe_ok = true;
+  for (unsigned int r = 1; r <= 4; ++r)
+    {
+      const Sample &s   = samples[r - 1];
+      const double  eff = s.energy_eta / (energy - s.energy_h);
+      log << "  " << (1u << r) << " cells per side: potential energy "
+          << s.energy_h << ", error " << energy - s.energy_h << ", eta "
+          << s.energy_eta << " (trapezoidal " << s.energy_trapezoid
+          << "), effectivity " << eff;
+      if (r >= 2)
+        {
+          energy_ok = energy_ok && eff >= 0.8 && eff <= 1.25;
+          trapezoid_ok =
+            trapezoid_ok && std::abs(s.energy_trapezoid - s.energy_eta) <=
+                              0.1 * std::abs(s.energy_eta);
+        }
+      for (const unsigned int d : {0u, 1u})
+        {
+          const double eff_u = s.u_eta[d] / (u_probe[d] - s.u_h[d]);
+          log << "; u_"
+              << "xy"[d] << " " << s.u_h[d] << ", error "
+              << u_probe[d] - s.u_h[d] << ", eta " << s.u_eta[d]
+              << ", effectivity " << eff_u;
+          if (r >= 3)
+            probe_ok = probe_ok && eff_u >= 0.8 && eff_u <= 1.25;
+        }
+      log << std::endl;
+    }
+  std::cout
+    << "manufactured: Q_h converges at rate 4 +- 0.3: " << yes(rate_ok)
+    << std::endl
+    << "manufactured: effectivity in [0.8, 1.25] on 4 .. 16 cells: "
+    << yes(effectivity_ok) << std::endl
+    << "manufactured: corrected value 10 times closer on 16 cells: "
+    << yes(corrected_error * 10 <= std::abs(error.back())) << std::endl
+    << "manufactured: the potential energy's effectivity in [0.8, 1.25] on 4 .. 16 "
+       "cells: "
+    << yes(energy_ok) << std::endl
+    << "manufactured: the energy's change and its trapezoidal rule "
+       "agree to 10% on 4 .. 16 cells: "
+    << yes(trapezoid_ok) << std::endl
+    << "manufactured: the probe displacements' effectivity in [0.8, "
+       "1.25] on 8 .. 16 cells: "
+    << yes(probe_ok) << std::endl;
 
   // the bite: Richardson reference from graded meshes 2 and 3 levels finer
   const double Q5        = bite(*material, 5, false, 10).Q_h;
