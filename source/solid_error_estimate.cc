@@ -120,8 +120,17 @@ namespace Suture
       {
         // of the whole section, as the table's energy: which it is without
         // dead loads, else the potential energy (error_estimate.h)
+        // The value is the run's (its quadrature), and the estimate reaches
+        // from it to the enriched step's value, which approximates the
+        // enriched solution's: the quadratures' difference, of higher
+        // order, is part of the run's error.
         GoalEstimate e          = estimator->energy();
         const double to_section = half_domain ? 2 : 1;
+        const double run_value =
+          last_step.state.energy + last_step.state.load_potential;
+        e.error += e.value - run_value;
+        e.first_order_error += e.value - run_value;
+        e.value = run_value;
         e.value *= to_section;
         e.error *= to_section;
         e.first_order_error *= to_section;

@@ -267,3 +267,6 @@ suture_input_test(file_stitch_other_wound ${_dir}/file_stitch_other_wound.prm
 suture_input_test(file_partner_off_face ${_dir}/file_partner_off_face.prm
   "Scene/Partner points" "point 2 (0.0167, 0.0085)"
   "is not on the wound face 'right face 1'")
+suture_input_test(probe_estimate_without_probes
+  ${_dir}/probe_estimate_without_probes.prm
+  "Error estimate/Probe displacements" "true" "Output/Probe points")

@@ -207,7 +207,9 @@ set_tests_properties(scenes/error_estimate_bite_mpi_checks PROPERTIES
 # the corrected values against the penalised problem solved in Q3 on the
 # same mesh, which the second-order estimate approximates -- the sum at
 # least 5 times closer than Q_h (measured 9.8), every stitch in its
-# asymptotic range at least 2 times (measured 2.8 .. 410); the enriched run
+# asymptotic range at least 2 times (measured 2.8 .. 410), and the
+# corrected energy and probe displacements at least 5 times (measured
+# 86 for the energy, 12 .. 49 for the probes); the enriched run
 # is in equilibrium and its flanks do press (contact force above 100 N/m,
 # measured 129).  On 2 ranks the estimate is the same.
 foreach(_scene error_estimate_contact error_estimate_contact_enriched)
@@ -219,7 +221,7 @@ suture_scene_run_dir(_contact_enriched error_estimate_contact_enriched)
 add_test(NAME scenes/error_estimate_contact_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
     ${_contact_estimate} --enriched ${_contact_enriched}
-    --closer 5 --closer-each 2)
+    --closer 5 --closer-each 2 --functionals-closer 5)
 add_test(NAME scenes/error_estimate_contact_enriched_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_contact_enriched}
     ${_equilibrium} "final('contact_force') > 100")
@@ -232,7 +234,8 @@ set_tests_properties(scenes/error_estimate_contact.mpirun=2.${SUTURE_BUILD_SUFFI
 add_test(NAME scenes/error_estimate_contact_mpi_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
     ${_scene_dir}/error_estimate_contact.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/error_estimate_contact
-    --same-as ${_contact_estimate} --enriched ${_contact_enriched} --closer 5)
+    --same-as ${_contact_estimate} --enriched ${_contact_enriched} --closer 5
+    --functionals-closer 5)
 set_tests_properties(scenes/error_estimate_contact_mpi_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_contact;scene_error_estimate_contact_mpi;scene_error_estimate_contact_enriched")
 

@@ -4,7 +4,7 @@
   check_estimates.py <run dir> (--reference Q | --enriched <run dir>)
                      [--effectivity LO HI] [--max-error E]
                      [--same-as <run dir>] [--pairs a:b,c:d] [--closer F]
-                     [--closer-each G]
+                     [--closer-each G] [--functionals-closer H]
 
 The effectivity of the sum's estimate, estimated error / (Q - sum), must
 lie in [LO, HI]; with --max-error the sum must lie within E of Q; with
@@ -17,7 +17,12 @@ final sum of the other run, the same scene solved one degree higher on the
 same mesh (its increments.csv): the problem whose solution the second-order
 estimate approximates; with --closer-each, every stitch whose estimate is
 in its asymptotic range (second- and first-order values within half of
-each other) must lie G times closer to that run's tension than Q_h.
+each other) must lie G times closer to that run's tension than Q_h; with
+--functionals-closer, the corrected energy and probe displacements of
+functional_errors.csv must lie H times closer to that run's final values
+(its columns energy, probe_k_ux, ..) than the run's own (a component that
+both runs hold at 0, a symmetry's, passes).  --same-as compares
+functional_errors.csv too, where both runs have one.
 Prints what it compares; exits 1 if a check fails.
 """
 import argparse
@@ -41,7 +46,17 @@ ap.add_argument("--pairs")
 ap.add_argument("--closer", type=float)
 ap.add_argument("--max-error", type=float)
 ap.add_argument("--same-as")
+ap.add_argument("--functionals-closer", type=float)
 a = ap.parse_args()
+
+
+def read_functionals(run):
+    path = os.path.join(run, "functional_errors.csv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return {row["quantity"]: row for row in csv.DictReader(f)}
+
 
 run = read(a.run)
 ok = True
@@ -49,6 +64,8 @@ if (a.reference is None) == (a.enriched is None):
     sys.exit("give one of --reference and --enriched")
 if a.closer_each is not None and a.enriched is None:
     sys.exit("--closer-each compares with the tensions of --enriched")
+if a.functionals_closer is not None and a.enriched is None:
+    sys.exit("--functionals-closer compares with the values of --enriched")
 if a.enriched:
     with open(os.path.join(a.enriched, "increments.csv")) as f:
         rows = list(csv.DictReader(f))
@@ -74,8 +91,35 @@ if a.closer_each is not None:
                  before / left if left > 0 else float("inf"), a.closer_each,
                  "yes" if good else "NO"))
         ok = ok and good
+if a.functionals_closer is not None:
+    functionals = read_functionals(a.run)
+    if not functionals:
+        print("no functional_errors.csv in %s: NO" % a.run)
+        ok = False
+    for name, row in sorted((functionals or {}).items()):
+        target = float(final[name])
+        before = abs(target - float(row["value"]))
+        left = abs(target - float(row["corrected"]))
+        good = left * a.functionals_closer <= before
+        print("%s: corrected %s is %.3g from %.9g, the run's %.3g: %s times "
+              "closer, at least %g: %s"
+              % (name, row["corrected"], left, target, before,
+                 "%.1f" % (before / left) if left > 0 else "inf",
+                 a.functionals_closer, "yes" if good else "NO"))
+        ok = ok and good
 if a.same_as:
     other = read(a.same_as)
+    mine, theirs = read_functionals(a.run), read_functionals(a.same_as)
+    if mine is not None and theirs is not None:
+        # to 1e-6 of each quantity's value
+        for column in ("value", "estimated_error"):
+            worst = max((abs(float(r[column]) - float(theirs[n][column])) -
+                         1e-6 * abs(float(r["value"])) - 1e-18
+                         for n, r in mine.items() if n in theirs), default=0)
+            good = sorted(mine) == sorted(theirs) and worst <= 0
+            print("functionals' %s: against %s within 1e-6 of the value: %s"
+                  % (column, a.same_as, "yes" if good else "NO"))
+            ok = ok and good
     for column in ("tension", "estimated_error"):
         largest = max(abs(float(r[column])) for r in run.values())
         worst = max(abs(float(run[s][column]) - float(other.get(s, run[s])[column]))
