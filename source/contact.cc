@@ -519,6 +519,19 @@ namespace Suture
             const double reach = p.h + 0.5 * std::sqrt(diagonal2);
             if (outside2 > reach * reach)
               continue;
+            // Converged when the step is below the round-off of xi: the
+            // coordinates' own round-off, eps max|x|, over the face's size
+            // (1e-13 for a 40 um face 5 cm from the origin; a fixed 1e-14
+            // was out of reach there, so that a point in contact dropped
+            // out of it between Newton iterations, at random).  The AD step
+            // below, one more Newton step, makes xi exact to its square.
+            double largest = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              largest = std::max(largest, std::abs(xs[c]));
+            const double xi_tolerance =
+              std::max(1e-14,
+                       1e3 * std::numeric_limits<double>::epsilon() * largest /
+                         std::sqrt(diagonal2));
             Parameters<double, dim> xi;
             xi.fill(0.5);
             bool converged = false, inside = true;
@@ -534,7 +547,7 @@ namespace Suture
                 for (int k = 0; k < dim - 1; ++k)
                   {
                     xi[k] += step[k];
-                    converged = converged && std::abs(step[k]) < 1e-14;
+                    converged = converged && std::abs(step[k]) < xi_tolerance;
                     inside    = inside && xi[k] > -0.5 && xi[k] < 1.5;
                   }
               }

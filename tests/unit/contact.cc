@@ -28,6 +28,13 @@
 //  - the penetration is the one of the penalty law, -g = |P_yy| h /
 //    (alpha E') with E' = E / (1 - nu^2) and h the face length (in 3D the
 //    root of the face area) (matching meshes, to 1e-6).
+// The 2D Q2 matching case runs once more with the blocks scaled to 120 um
+// (40 um faces) and moved to 5 cm from the origin, as the faces of a
+// refined wound are: there the closest-point projection cannot converge
+// to a step of 1e-14 in the face coordinate (the coordinates' round-off
+// alone is 1e-13 of it), and with that tolerance points in contact dropped
+// out of it, so that the stress is not uniform and Newton does not
+// converge.
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -38,6 +45,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_pattern.h>
@@ -122,7 +130,10 @@ namespace
 
   template <int dim>
   void
-  patch_test(const unsigned int degree, const unsigned int upper_cells)
+  patch_test(const unsigned int degree,
+             const unsigned int upper_cells,
+             const double       scale  = 1,
+             const double       offset = 0)
   {
     constexpr unsigned int    up = dim - 1;
     Triangulation<dim>        lower, upper, tria;
@@ -143,20 +154,29 @@ namespace
                                               bottom_upper,
                                               top_upper);
     GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
+    // the blocks of size scale, their corner at (offset, offset)
+    Point<dim> corner;
+    for (unsigned int d = 0; d < dim; ++d)
+      corner[d] = offset;
+    GridTools::scale(scale, tria);
+    GridTools::shift(corner, tria);
+    const auto unit = [&](const Point<dim> &x) {
+      return Point<dim>((x - corner) / scale);
+    };
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary())
           {
-            const Point<dim> c = face->center();
+            const Point<dim> c = unit(face->center());
             face->set_boundary_id(
-              c[up] < 1e-12            ? support :
-              c[up] > 2 - 1e-6         ? loaded :
-              c[0] < 1e-12             ? roller :
-              dim == 3 && c[1] < 1e-12 ? roller_y :
-              std::abs(c[up] - 1) < 1e-6 ?
-                                         (cell->center()[up] < 1 ? lower_face :
-                                                                   upper_face) :
-                                         free_side);
+              c[up] < 1e-12              ? support :
+              c[up] > 2 - 1e-6           ? loaded :
+              c[0] < 1e-12               ? roller :
+              dim == 3 && c[1] < 1e-12   ? roller_y :
+              std::abs(c[up] - 1) < 1e-6 ? (unit(cell->center())[up] < 1 ?
+                                              lower_face :
+                                              upper_face) :
+                                           free_side);
           }
 
     const FESystem<dim> fe(FE_Q<dim>(degree), dim);
@@ -189,7 +209,7 @@ namespace
       c.close();
       return c;
     };
-    const AffineConstraints<double> step       = constraints(-strain * 2),
+    const AffineConstraints<double> step = constraints(-strain * 2 * scale),
                                     correction = constraints(0);
 
     const double     E1 = E / (1 - nu * nu);
@@ -200,9 +220,12 @@ namespace
     system.reinit(step);
     LinearSolver       linear_solver;
     Parameters::Solver p;
-    p.mode                        = Parameters::SolutionMode::newton;
-    p.residual_tolerance_relative = 1e-10;
-    p.residual_tolerance_absolute = 1e-9;
+    p.mode = Parameters::SolutionMode::newton;
+    // far from the origin the gaps' round-off (eps 5 cm against 40 um
+    // faces) bounds the forces' accuracy to about 1e-8 of them
+    const bool far                = offset != 0;
+    p.residual_tolerance_relative = far ? 1e-7 : 1e-10;
+    p.residual_tolerance_absolute = 1e-9 * scale;
     p.update_tolerance            = 1e-10;
     p.max_newton_iterations       = 20;
     p.max_increment_cuts          = 0;
@@ -246,7 +269,7 @@ namespace
     DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
     for (const auto i : DoFTools::extract_dofs(
            dof_handler, fe.component_mask(FEValuesExtractors::Scalar(up))))
-      if (std::abs(X[i][up]) < 1e-12)
+      if (std::abs(unit(X[i])[up]) < 1e-12)
         R_bottom += system.internal_force[i];
     // the pressure on the unit width (area) of the interface
     const double on_lower = s.contact_on_first[up],
@@ -256,11 +279,28 @@ namespace
       std::abs(on_lower);
 
     const bool   matching = upper_cells == 3;
-    const double h        = 1. / 3;
+    const double h        = scale / 3;
     const double law =
       std::abs(s.max_penetration - std::abs(Pyy) * h / (alpha * E1)) /
       s.max_penetration;
 
+    if (far)
+      {
+        std::cout << "Q" << degree
+                  << " matching meshes, 40 um faces at 5 cm from the origin:"
+                  << std::endl
+                  << "  Newton converged to 1e-7 in at most 8 solves: "
+                  << yes(report.converged && report.iterations <= 8)
+                  << std::endl
+                  << "  uniform stress in both blocks to 1e-6: "
+                  << yes(on_lower < 0 && Pyy < 0 && deviation < 1e-6)
+                  << std::endl
+                  << "  contact force = support reaction (1e-6): "
+                  << yes(balance < 1e-6) << std::endl
+                  << "  penetration = |P_yy| h / (alpha E') (1e-6): "
+                  << yes(law < 1e-6) << std::endl;
+        return;
+      }
     std::cout << (dim == 3 ? "3D " : "") << "Q" << degree
               << (matching ? " matching" : " non-matching") << " meshes (3 and "
               << upper_cells << " cells across):" << std::endl
@@ -290,6 +330,10 @@ main(int argc, char **argv)
   for (const unsigned int degree : {1u, 2u})
     for (const unsigned int upper_cells : {3u, 5u})
       patch_test<2>(degree, upper_cells);
+  // small faces far from the origin: the closest-point projection must
+  // converge to the round-off of its coordinates there (1e-13 in xi, not
+  // 1e-14), else points in contact drop out of it
+  patch_test<2>(2, 3, 1.2e-4, 0.05);
   for (const unsigned int degree : {1u, 2u})
     for (const unsigned int upper_cells : {3u, 5u})
       patch_test<3>(degree, upper_cells);
