@@ -484,6 +484,12 @@ namespace Suture
           xs[c] = p.X[c];
         for (unsigned int k = 0; k < p.dofs.size(); ++k)
           xs[p.component[k]] += p.phi[k] * u[p.dofs[k]];
+        // the round-off of its coordinates, eps max|x| (the projection's
+        // tolerance below)
+        double round_off = 0;
+        for (unsigned int c = 0; c < dim; ++c)
+          round_off = std::max(round_off, std::abs(xs[c]));
+        round_off *= std::numeric_limits<double>::epsilon();
         // its closest-point projection onto each face of the other surface
         // (Newton on the projection equation), the nearest one kept
         const Face             *nearest = nullptr;
@@ -520,18 +526,13 @@ namespace Suture
             if (outside2 > reach * reach)
               continue;
             // Converged when the step is below the round-off of xi: the
-            // coordinates' own round-off, eps max|x|, over the face's size
-            // (1e-13 for a 40 um face 5 cm from the origin; a fixed 1e-14
-            // was out of reach there, so that a point in contact dropped
-            // out of it between Newton iterations, at random).  The AD step
-            // below, one more Newton step, makes xi exact to its square.
-            double largest = 0;
-            for (unsigned int c = 0; c < dim; ++c)
-              largest = std::max(largest, std::abs(xs[c]));
+            // coordinates' own round-off over the face's size (1e-13 for a
+            // 40 um face 5 cm from the origin; a fixed 1e-14 was out of
+            // reach there, so that a point in contact dropped out of it
+            // between Newton iterations, at random).  The AD step below,
+            // one more Newton step, makes xi exact to its square.
             const double xi_tolerance =
-              std::max(1e-14,
-                       1e3 * std::numeric_limits<double>::epsilon() * largest /
-                         std::sqrt(diagonal2));
+              std::max(1e-14, 1e3 * round_off / std::sqrt(diagonal2));
             Parameters<double, dim> xi;
             xi.fill(0.5);
             bool converged = false, inside = true;

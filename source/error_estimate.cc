@@ -266,15 +266,15 @@ namespace Suture
     influence = vector_of_space(true);
     influence = sum;
 
-    // the energy and the functionals along the step du = u_h+du - u_h
-    VectorType step = corrected_state;
-    step -= u;
-    // (an inverted u_h + du has no energy: then the trapezoidal rule with
-    // f(u_{p+1}) . du ~ 0, the enriched residual on an admissible step)
-    // the potential energy: its derivative, the residual, vanishes on the
+    // the energy and the functionals along the step du = u_h+du - u_h.
+    // The potential energy: its derivative, the residual, vanishes on the
     // enriched problem's admissible fields at its solution, so that the
     // step's error enters at fourth order (the strain energy alone has the
-    // dead loads' derivative)
+    // dead loads' derivative).  An inverted u_h + du has no energy: then
+    // the trapezoidal rule with f(u_{p+1}) . du ~ 0, the enriched residual
+    // on an admissible step.
+    VectorType step = corrected_state;
+    step -= u;
     energy_estimate.value             = at_u_h.energy + at_u_h.load_potential;
     energy_estimate.first_order_error = 0.5 * (force_at_u_h * step);
     if (!summary.inverted())

@@ -2550,11 +2550,13 @@ namespace Suture
           "Energy",
           "false",
           Patterns::Bool(),
-          "Estimate the discretisation error of the strain energy (with "
-          "contact: of the strain and the penalty energy, the table's "
-          "'energy') at the final state (and at every sample of a study): "
-          "its change along the Newton step of the problem one degree "
-          "higher on the same mesh, on the stitch forces' factorisation.");
+          "Estimate the discretisation error of the energy at the final "
+          "state (and at every sample of a study): the strain energy, with "
+          "contact the penalty's too (the table's 'energy'), and with dead "
+          "loads their potential (the potential energy, printed on a line "
+          "of its own). Its change along the Newton step of the problem "
+          "one degree higher on the same mesh, on the stitch forces' "
+          "factorisation.");
         prm.declare_entry(
           "Probe displacements",
           "false",

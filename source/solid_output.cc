@@ -578,12 +578,9 @@ namespace Suture
           << (dim == 2 ? " J/m" : " J")
           << (half_domain ? " (of the whole section: twice the half's)" : "");
     if (const GoalEstimate *e = goal("energy"))
-      {
-        pcout << ", estimated error " << std::showpos << std::setprecision(3)
-              << e->error << std::noshowpos << (dim == 2 ? " J/m" : " J")
-              << " (corrected " << std::setprecision(6)
-              << section_energy() + e->error << ")";
-      }
+      pcout << ", estimated error " << std::showpos << std::setprecision(3)
+            << e->error << std::noshowpos << (dim == 2 ? " J/m" : " J")
+            << " (corrected " << std::setprecision(6) << e->corrected() << ")";
     pcout << std::endl;
     if (const GoalEstimate *e = goal("potential_energy"))
       pcout << "  potential energy (the strain energy and the dead loads' "

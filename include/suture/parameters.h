@@ -843,7 +843,8 @@ namespace Suture
     {
       /** estimate the discretisation error of every stitch tension */
       bool stitch_forces = false;
-      /** ... of the strain energy (with contact: and the penalty's) */
+      /** ... of the potential energy: the strain energy (with contact:
+       * and the penalty's) and the dead loads' potential */
       bool energy = false;
       /** ... of every 'Output/Probe points' displacement component */
       bool probe_displacements = false;
