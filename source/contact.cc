@@ -193,14 +193,13 @@ namespace Suture
     }
 
     /**
-     * The outward unit normal sign n / |n| of the face at r: n = R x_0 in
-     * 2D (R the rotation by +90 degrees), x_0 x x_1 in 3D.
+     * The face's normal n at r, not normalised: n = R x_0 in 2D (R the
+     * rotation by +90 degrees), x_0 x x_1 in 3D.
      */
     template <typename T, int dim>
     Coordinates<T, dim>
-    unit_normal(const double sign, const SurfaceDerivatives<T, dim> &r)
+    normal_direction(const SurfaceDerivatives<T, dim> &r)
     {
-      using std::sqrt;
       Coordinates<T, dim> n;
       if constexpr (dim == 2)
         {
@@ -211,7 +210,17 @@ namespace Suture
         for (int c = 0; c < dim; ++c)
           n[c] = r.d[0][(c + 1) % 3] * r.d[1][(c + 2) % 3] -
                  r.d[0][(c + 2) % 3] * r.d[1][(c + 1) % 3];
-      T n2 = 0.;
+      return n;
+    }
+
+    /** The outward unit normal sign n / |n| of the face at r. */
+    template <typename T, int dim>
+    Coordinates<T, dim>
+    unit_normal(const double sign, const SurfaceDerivatives<T, dim> &r)
+    {
+      using std::sqrt;
+      Coordinates<T, dim> n  = normal_direction<T, dim>(r);
+      T                   n2 = 0.;
       for (int c = 0; c < dim; ++c)
         n2 += n[c] * n[c];
       const T scale = sign / sqrt(n2);
@@ -494,7 +503,7 @@ namespace Suture
         // (Newton on the projection equation), the nearest one kept
         const Face             *nearest = nullptr;
         double                  gap     = 0;
-        Parameters<double, dim> xi_nearest;
+        Parameters<double, dim> xi_nearest{};
         for (const Face &face : faces)
           {
             if (face.surface == p.surface)
@@ -557,10 +566,22 @@ namespace Suture
                   return t < -1e-12 || t > 1 + 1e-12;
                 }))
               continue;
-            const double g = signed_gap<double, dim>(
-              face.sign,
-              xs,
-              face_surface<double, dim>(face.grid, face.index, x, xi));
+            const SurfaceDerivatives<double, dim> r =
+              face_surface<double, dim>(face.grid, face.index, x, xi);
+            // A face folded onto itself has no normal at the fold: its
+            // tangent vanishes there (the tip of a crease pressed onto the
+            // other flank, which refinement to a micrometre at a bite end
+            // resolves).  The nearest point of such a face is the fold
+            // itself; the point is then left to the faces beside it.
+            const Coordinates<double, dim> n = normal_direction<double, dim>(r);
+            double                         n2 = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              n2 += n[c] * n[c];
+            const double degenerate =
+              1e-8 * std::pow(diagonal2, 0.5 * (dim - 1));
+            if (!(n2 > degenerate * degenerate))
+              continue;
+            const double g = signed_gap<double, dim>(face.sign, xs, r);
             if (nearest == nullptr || std::abs(g) < std::abs(gap))
               {
                 nearest    = &face;
@@ -568,9 +589,13 @@ namespace Suture
                 xi_nearest = xi;
               }
           }
-        // in contact: inside the other body, but not deeper than a face (a
-        // point far behind the surface belongs to another part)
-        if (nearest == nullptr || !(gap < 0) || -gap > p.h)
+        // in contact: inside the other body by more than the gap's
+        // round-off, but not deeper than a face (a point far behind the
+        // surface belongs to another part).  A point that only touches
+        // (the flanks pressed onto each other on the mirror line, gaps of
+        // a few eps |x|) carries no force; counted, it made the number of
+        // points in contact depend on the machine's round-off.
+        if (nearest == nullptr || !(gap < -10 * round_off) || -gap > p.h)
           continue;
 
         // local DoFs: the point's face's, then the other face's nodes' (a
@@ -626,6 +651,12 @@ namespace Suture
           face_surface<AD1, dim>(nearest->grid, nearest->index, x, xi);
         const Coordinates<AD1, dim> normal =
           unit_normal<AD1, dim>(nearest->sign, r);
+        // one Newton step from a converged projection stays on a face with
+        // a normal there; a fold reached only by round-off is left out
+        if (std::any_of(normal.begin(), normal.end(), [](const AD1 &n_c) {
+              return !std::isfinite(n_c.val());
+            }))
+          continue;
         std::vector<AD1> grad_g(n_v);
         for (unsigned int c = 0; c < dim; ++c)
           {

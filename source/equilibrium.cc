@@ -511,7 +511,10 @@ namespace Suture
         {
           const Tensor<2, dim> F = Std::I + s.grad_u[q];
           const double         J = determinant(F);
-          summary.min_det_F      = std::min(summary.min_det_F, J);
+          // a state that is not finite counts as inverted: std::min would
+          // drop a NaN
+          summary.min_det_F =
+            std::isnan(J) ? J : std::min(summary.min_det_F, J);
           if (!(J > 0))
             continue;
           double p = 0; // mixed: the projected pressure p~ here
@@ -668,7 +671,9 @@ namespace Suture
     Vector<double> cell_rhs(n_dofs), cell_lift(n_dofs);
     const auto     copier = [&](const AssemblyCopy &c) {
       summary.energy += c.summary.energy;
-      summary.min_det_F = std::min(summary.min_det_F, c.summary.min_det_F);
+      summary.min_det_F = std::isnan(c.summary.min_det_F) ?
+                                c.summary.min_det_F :
+                                std::min(summary.min_det_F, c.summary.min_det_F);
       summary.min_stretch =
         std::min(summary.min_stretch, c.summary.min_stretch);
       summary.max_stretch =

@@ -35,6 +35,15 @@
 // alone is 1e-13 of it), and with that tolerance points in contact dropped
 // out of it, so that the stress is not uniform and Newton does not
 // converge.
+// Last, a face folded onto itself, as refinement to a micrometre at a bite
+// end resolves a crease pressed onto the other flank: the upper block's
+// first lower face is bent back so that it runs from x = 0 to 1/3 and back
+// to 0, with no tangent, and so no normal, at its tip, and the second one
+// is stretched evenly over x = 0 .. 2/3.  The lower block's points below
+// the fold must find that second face: every one of them is in
+// contact, as without the fold, and the forces and the tangent are finite
+// (a NaN normal at the tip once made the whole residual NaN, or dropped the
+// points whose nearest candidate it was).
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -320,6 +329,86 @@ namespace
       std::cout << "  penetration = |P_yy| h / (alpha E') (1e-6): "
                 << yes(law < 1e-6) << std::endl;
   }
+
+  void
+  folded_face()
+  {
+    constexpr int      dim = 2;
+    Triangulation<dim> lower, upper, tria;
+    GridGenerator::subdivided_hyper_rectangle(lower,
+                                              {3, 2},
+                                              Point<dim>(),
+                                              Point<dim>(1, 1));
+    GridGenerator::subdivided_hyper_rectangle(upper,
+                                              {3, 2},
+                                              Point<dim>(0, 1 + 1e-9),
+                                              Point<dim>(1, 2 + 1e-9));
+    GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary() && std::abs(face->center()[1] - 1) < 1e-6)
+          face->set_boundary_id(cell->center()[1] < 1 ? lower_face :
+                                                        upper_face);
+    const FESystem<dim> fe(FE_Q<dim>(2), dim);
+    DoFHandler<dim>     dof_handler(tria);
+    dof_handler.distribute_dofs(fe);
+    const MappingQ1<dim>                          mapping;
+    std::map<types::global_dof_index, Point<dim>> X;
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+    const ContactPair<dim> contact(
+      mapping, dof_handler, lower_face, upper_face, alpha, E, 3);
+
+    // the lower block's top 1e-3 into the upper one; with the fold, the
+    // upper face's nodes at x = 1/6, 1/3 and 1/2 moved to 1/3, 0 and 1/3:
+    // its first face runs from 0 to 1/3 and back, the second one evenly
+    // from 0 to 2/3
+    const auto state = [&](const bool fold) {
+      Vector<double>                       u(dof_handler.n_dofs());
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            {
+              const unsigned int c = fe.system_to_component_index(i).first;
+              const Point<dim>  &x = X.at(dofs[i]);
+              if (c == 1 && std::abs(x[1] - 1) < 1e-12)
+                u(dofs[i]) = 1e-3;
+              if (fold && c == 0 && std::abs(x[1] - 1 - 1e-9) < 1e-12)
+                {
+                  if (std::abs(x[0] - 1. / 6) < 1e-12)
+                    u(dofs[i]) = 1. / 6;
+                  else if (std::abs(x[0] - 1. / 3) < 1e-12)
+                    u(dofs[i]) = -x[0];
+                  else if (std::abs(x[0] - 0.5) < 1e-12)
+                    u(dofs[i]) = -1. / 6;
+                }
+            }
+        }
+      return u;
+    };
+    const AffineConstraints<double> none;
+    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
+    contact.add_couplings(dsp, none);
+    SparsityPattern sparsity;
+    sparsity.copy_from(dsp);
+    unsigned int points[2];
+    bool         finite = true;
+    for (const bool fold : {false, true})
+      {
+        SparseMatrix<double> K(sparsity);
+        Vector<double>       rhs(dof_handler.n_dofs()), f(dof_handler.n_dofs());
+        const auto           summary =
+          contact.assemble(state(fold), none, true, true, K, rhs, f);
+        points[fold] = summary.active_points;
+        finite       = finite && std::isfinite(f.l2_norm()) &&
+                 std::isfinite(K.frobenius_norm());
+      }
+    std::cout << "2D Q2, a face folded onto itself:" << std::endl
+              << "  points in contact " << points[1] << ", without the fold "
+              << points[0] << ": " << yes(points[1] == points[0]) << std::endl
+              << "  forces and tangent finite: " << yes(finite) << std::endl;
+  }
 } // namespace
 
 int
@@ -337,4 +426,5 @@ main(int argc, char **argv)
   for (const unsigned int degree : {1u, 2u})
     for (const unsigned int upper_cells : {3u, 5u})
       patch_test<3>(degree, upper_cells);
+  folded_face();
 }
