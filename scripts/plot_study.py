@@ -12,6 +12,11 @@ DoFs (right), one curve per discretisation, with the tolerances of the
 study's report as horizontal lines and, shaded, the band below the
 reference's own relative uncertainty (errors there are not resolved).  Runs whose error is 0 (the reference
 itself, when it could not be extrapolated) are left out of the log axes.
+Where the study ran with 'Error estimate/Stitch forces = true' (a column
+estimated_error_<quantity>), each discretisation gets a second, dotted curve
+in its colour: the relative error the program estimated for itself,
+|estimated error| / |quantity|, which needs no reference.  The script prints
+one line per curve drawn (label, points, last wall time and error).
 Needs Debian's python3-matplotlib (system python3).
 """
 import argparse
@@ -46,15 +51,25 @@ def reference_uncertainty(folder, quantity):
 
 
 def curves(rows, quantity):
-    """{discretisation: [(wall, dofs, error)]} in the order of the rows."""
+    """{discretisation: [(wall, dofs, error, estimated)]} in the order of
+    the rows; estimated is the relative estimated error, None without one."""
     out = {}
     key = "error_" + quantity
     for r in rows:
         if key not in r:
             sys.exit(f"plot_study.py: no column '{key}' in the table")
+        estimated = r.get("estimated_error_" + quantity)
+        value = float(r[quantity])
+        relative = None
+        if estimated not in (None, "") and value != 0:
+            relative = abs(float(estimated)) / abs(value)
         out.setdefault(r["discretisation"], []).append(
-            (float(r["wall_time"]), int(r["dofs"]), float(r[key])))
+            (float(r["wall_time"]), int(r["dofs"]), float(r[key]), relative))
     return out
+
+
+def finite_positive(x):
+    return x is not None and x == x and 0 < x < float("inf")
 
 
 def main():
@@ -66,14 +81,29 @@ def main():
     data = curves(read_study(a.folder), a.quantity)
     fig, axes = plt.subplots(1, 2, figsize=SIZE)
     for label, points in data.items():
+        uniform = "uniform" in label
+        colour = None
         pts = [p for p in points if p[2] > 0]
-        if not pts:
-            continue
-        style = "-o" if "uniform" in label else "--s"
-        axes[0].loglog([p[0] for p in pts], [p[2] for p in pts], style,
-                       label=label)
-        axes[1].loglog([p[1] for p in pts], [p[2] for p in pts], style,
-                       label=label)
+        if pts:
+            style = "-o" if uniform else "--s"
+            line, = axes[0].loglog([p[0] for p in pts], [p[2] for p in pts],
+                                   style, label=label)
+            axes[1].loglog([p[1] for p in pts], [p[2] for p in pts], style,
+                           color=line.get_color(), label=label)
+            colour = line.get_color()
+            print(f"curve {label}: {len(pts)} points, last at "
+                  f"{pts[-1][0]:.3g} s, error {pts[-1][2]:.3g}")
+        est = [p for p in points if finite_positive(p[3])]
+        if est:
+            marker = "o" if uniform else "s"
+            kw = dict(ls=":", marker=marker, mfc="none", label=f"{label}, estimated")
+            if colour is not None:
+                kw["color"] = colour
+            line, = axes[0].loglog([p[0] for p in est], [p[3] for p in est], **kw)
+            kw["color"] = line.get_color()
+            axes[1].loglog([p[1] for p in est], [p[3] for p in est], **kw)
+            print(f"curve {label}, estimated: {len(est)} points, last at "
+                  f"{est[-1][0]:.3g} s, error {est[-1][3]:.3g}")
     band = reference_uncertainty(a.folder, a.quantity)
     for ax, xlabel in zip(axes, ("wall time so far [s]", "DoFs")):
         for t in TOLERANCES:

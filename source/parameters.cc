@@ -1210,13 +1210,23 @@ namespace Suture
         {
           const std::string value =
             "'stitch " + std::to_string(goal_stitch) + "'";
-          if (mode == AdaptiveRefinement::none ||
+          // a refinement study sets the refinement of its adaptive
+          // discretisations itself
+          const auto &studied = all.refinement_study.discretisations;
+          const bool  adaptive_study =
+            std::any_of(studied.begin(),
+                        studied.end(),
+                        [](const Discretisation &d) {
+                          return d.refinement == StudyRefinement::adaptive;
+                        });
+          if ((mode == AdaptiveRefinement::none && !adaptive_study) ||
               indicator != RefinementIndicator::goal_oriented)
             reject("Adaptivity",
                    "Goal",
                    value,
                    "is the goal of 'Indicator = goal_oriented' with a "
-                   "'Refinement'; set them, or leave 'Goal = sum'");
+                   "'Refinement' (or an adaptive discretisation of a "
+                   "'Refinement study'); set them, or leave 'Goal = sum'");
           std::vector<unsigned int> sites = all.stitches.sequence();
           std::sort(sites.begin(), sites.end());
           if (!std::binary_search(sites.begin(), sites.end(), goal_stitch))

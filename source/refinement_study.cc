@@ -73,6 +73,12 @@ namespace Suture
       set("Mesh", "Global refinements", std::to_string(level));
       set("Adaptivity", "Refinement", adaptive ? "final_state" : "none");
       set("Adaptivity", "Cycles", std::to_string(adaptive ? d.cycles : 1));
+      // the goal of a goal-oriented indicator steers the adaptive runs; a
+      // uniform run has none
+      const unsigned int goal = study.adaptivity.goal_stitch;
+      set("Adaptivity",
+          "Goal",
+          adaptive && goal != 0 ? "stitch " + std::to_string(goal) : "sum");
       set("Output", "Directory", directory);
       set("Output", "Run name", name);
       set("Refinement study", "Discretisations", "");

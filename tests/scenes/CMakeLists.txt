@@ -238,6 +238,21 @@ add_test(NAME scenes/error_estimate_contact_mpi_checks
     --functionals-closer 5)
 set_tests_properties(scenes/error_estimate_contact_mpi_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_contact;scene_error_estimate_contact_mpi;scene_error_estimate_contact_enriched")
+# A refinement study with the estimate and contact at full closure (the
+# coarse study mesh): the table's estimates are the runs', the flanks
+# press in every Q2 run, goal-oriented refinement with the contact share in
+# its indicator shrinks the estimate every cycle and beats Q2 uniform level
+# 1 with at most 0.6 of its DoFs (measured 0.53), and the study's plot
+# draws the estimated error (the derivation is in the .prm).
+set_tests_properties(scenes/error_estimate_study_contact.${SUTURE_BUILD_SUFFIX}
+  PROPERTIES FIXTURES_SETUP scene_error_estimate_study_contact)
+suture_scene_run_dir(_study_contact error_estimate_study_contact)
+add_test(NAME scenes/error_estimate_study_contact_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_study_estimate.py
+    ${_study_contact} ${CMAKE_SOURCE_DIR}/scripts/plot_study.py 0.6
+    --contact-force 100)
+set_tests_properties(scenes/error_estimate_study_contact_checks PROPERTIES
+  FIXTURES_REQUIRED scene_error_estimate_study_contact)
 
 set_tests_properties(scenes/half_domain_bite.${SUTURE_BUILD_SUFFIX} PROPERTIES
   FIXTURES_SETUP scene_half_domain_bite)
