@@ -180,6 +180,12 @@ suture_input_test(direct_limit ${_dir}/direct_limit.prm
   "Linear solver/Direct solver limit" "1.5e5" "'auto' or a whole number of DoFs")
 suture_input_test(goal_not_inserted ${_dir}/goal_not_inserted.prm
   "Adaptivity/Goal" "'stitch 9'" "not inserted" "1, 2, 3, 4, 5, 6, 7")
+suture_input_test(goal_uniform_study ${_dir}/goal_uniform_study.prm
+  "Adaptivity/Goal" "'stitch 1'" "adaptive discretisation of a 'Refinement study'")
+# accepted with an adaptive discretisation in the study
+add_test(NAME input/goal_in_study
+  COMMAND bash ${_dir}/expect_warning.sh $<TARGET_FILE:suture>
+    ${_dir}/goal_in_study.prm "parameters and mesh OK")
 suture_input_test(error_estimate_mixed ${_dir}/error_estimate_mixed.prm
   "Error estimate/Stitch forces" "true" "'Material/Formulation = displacement' only")
 
