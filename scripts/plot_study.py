@@ -21,6 +21,7 @@ Needs Debian's python3-matplotlib (system python3).
 """
 import argparse
 import csv
+import math
 import os
 import sys
 
@@ -69,7 +70,7 @@ def curves(rows, quantity):
 
 
 def finite_positive(x):
-    return x is not None and x == x and 0 < x < float("inf")
+    return x is not None and math.isfinite(x) and x > 0
 
 
 def main():

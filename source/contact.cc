@@ -213,14 +213,13 @@ namespace Suture
       return n;
     }
 
-    /** The outward unit normal sign n / |n| of the face at r. */
+    /** sign n / |n|: the outward unit normal of a normal direction n. */
     template <typename T, int dim>
     Coordinates<T, dim>
-    unit_normal(const double sign, const SurfaceDerivatives<T, dim> &r)
+    normalise(const double sign, Coordinates<T, dim> n)
     {
       using std::sqrt;
-      Coordinates<T, dim> n  = normal_direction<T, dim>(r);
-      T                   n2 = 0.;
+      T n2 = 0.;
       for (int c = 0; c < dim; ++c)
         n2 += n[c] * n[c];
       const T scale = sign / sqrt(n2);
@@ -229,16 +228,23 @@ namespace Suture
       return n;
     }
 
+    /** The outward unit normal sign n / |n| of the face at r. */
+    template <typename T, int dim>
+    Coordinates<T, dim>
+    unit_normal(const double sign, const SurfaceDerivatives<T, dim> &r)
+    {
+      return normalise<T, dim>(sign, normal_direction<T, dim>(r));
+    }
+
     /** The signed distance of @p xs from the face point r.x along the
-     * outward unit normal. */
+     * outward unit normal @p n there. */
     template <typename T, int dim>
     T
-    signed_gap(const double                      sign,
-               const Coordinates<T, dim>        &xs,
-               const SurfaceDerivatives<T, dim> &r)
+    signed_gap(const Coordinates<T, dim>        &xs,
+               const SurfaceDerivatives<T, dim> &r,
+               const Coordinates<T, dim>        &n)
     {
-      const Coordinates<T, dim> n   = unit_normal<T, dim>(sign, r);
-      T                         gap = 0.;
+      T gap = 0.;
       for (int c = 0; c < dim; ++c)
         gap += (xs[c] - r.x[c]) * n[c];
       return gap;
@@ -373,11 +379,11 @@ namespace Suture
             xo[c] = outside[c];
           Parameters<double, dim> centre;
           centre.fill(0.5);
+          const SurfaceDerivatives<double, dim> r =
+            face_surface<double, dim>(face.grid, face.index, X, centre);
           face.sign =
-            signed_gap<double, dim>(
-              1.,
-              xo,
-              face_surface<double, dim>(face.grid, face.index, X, centre)) > 0 ?
+            signed_gap<double, dim>(xo, r, unit_normal<double, dim>(1., r)) >
+                0 ?
               1. :
               -1.;
           faces.push_back(face);
@@ -581,7 +587,10 @@ namespace Suture
               1e-8 * std::pow(diagonal2, 0.5 * (dim - 1));
             if (!(n2 > degenerate * degenerate))
               continue;
-            const double g = signed_gap<double, dim>(face.sign, xs, r);
+            const double g =
+              signed_gap<double, dim>(xs,
+                                      r,
+                                      normalise<double, dim>(face.sign, n));
             if (nearest == nullptr || std::abs(g) < std::abs(gap))
               {
                 nearest    = &face;

@@ -24,6 +24,16 @@ namespace Suture
   namespace
   {
     /**
+     * min(a, b), NaN once either is: a state that is not finite counts as
+     * inverted (std::min drops a NaN in its second argument).
+     */
+    double
+    min_keeping_nan(const double a, const double b)
+    {
+      return std::isnan(b) ? b : std::min(a, b);
+    }
+
+    /**
      * Largest and smallest eigenvalue of a symmetric tensor, closed form
      * (robust at repeated eigenvalues, e.g. C = I).
      */
@@ -511,10 +521,7 @@ namespace Suture
         {
           const Tensor<2, dim> F = Std::I + s.grad_u[q];
           const double         J = determinant(F);
-          // a state that is not finite counts as inverted: std::min would
-          // drop a NaN
-          summary.min_det_F =
-            std::isnan(J) ? J : std::min(summary.min_det_F, J);
+          summary.min_det_F      = min_keeping_nan(summary.min_det_F, J);
           if (!(J > 0))
             continue;
           double p = 0; // mixed: the projected pressure p~ here
@@ -671,9 +678,8 @@ namespace Suture
     Vector<double> cell_rhs(n_dofs), cell_lift(n_dofs);
     const auto     copier = [&](const AssemblyCopy &c) {
       summary.energy += c.summary.energy;
-      summary.min_det_F = std::isnan(c.summary.min_det_F) ?
-                                c.summary.min_det_F :
-                                std::min(summary.min_det_F, c.summary.min_det_F);
+      summary.min_det_F =
+        min_keeping_nan(summary.min_det_F, c.summary.min_det_F);
       summary.min_stretch =
         std::min(summary.min_stretch, c.summary.min_stretch);
       summary.max_stretch =

@@ -10,14 +10,14 @@
     another quantity;
   - the adaptive runs' |estimated error| of the sum shrinks from cycle to
     cycle, and the last one's is below that of the finest uniform run of
-    the same degree with at most <dof ratio> times that run's DoFs: the goal-oriented indicator
-    sends the cells to where the sum's error is (a wrong or missing share
-    of the indicator refines cells that do not reduce it);
+    the same degree with at most <dof ratio> times that run's DoFs: the
+    goal-oriented indicator sends the cells to where the sum's error is (a
+    wrong or missing share of the indicator refines cells that do not
+    reduce it);
   - with --contact-force, the final state of every run of the adaptive
     discretisation's degree (its increments.txt: each uniform level, the
-    adaptive run's last cycle)
-    presses the flanks together with at least F N/m, so the contact terms
-    are exercised;
+    adaptive run's last cycle) presses the flanks together with at least F
+    N/m, so the contact terms are exercised;
   - <plot script> (scripts/plot_study.py) draws, for each discretisation,
     the error against the reference and a second curve of the estimated
     error with one point per run, and writes the PNG.
