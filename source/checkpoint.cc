@@ -160,8 +160,18 @@ namespace Suture
                        "it without --restart");
     }
 
+    /** The files deal.II and p4est write for a mesh saved as @p mesh. */
+    std::vector<std::string>
+    mesh_files(const std::string &mesh)
+    {
+      return {mesh,
+              mesh + "_fixed.data",
+              mesh + "_variable.data",
+              mesh + ".info"};
+    }
+
     /** Remove the mesh files of the distributed checkpoints in
-     * @p directory other than those of @p keep. */
+     * @p directory other than those of @p keep (only files a run wrote). */
     void
     remove_checkpoint_meshes(const std::string &directory,
                              const std::string &keep)
@@ -171,7 +181,7 @@ namespace Suture
         {
           const std::string name = entry.path().filename().string();
           if (name.rfind("checkpoint-", 0) == 0 && name.rfind(keep, 0) != 0)
-            fs::remove(entry.path());
+            remove_run_file(entry.path().string());
         }
     }
 
@@ -222,9 +232,36 @@ namespace Suture
     parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
       dof_handler);
     transfer.prepare_for_serialization(pointers);
-    triangulation.save((std::filesystem::path(run_directory) / mesh).string());
-    // every rank's part of the mesh files is written
+    const std::filesystem::path folder(run_directory);
+    // listed in the manifest before any rank writes them
+    if (writing_rank())
+      for (const std::string &name : mesh_files(mesh))
+        record_run_file((folder / name).string());
     MPI_Barrier(comm);
+    // a mesh that cannot be written (a full disk): its partial files go,
+    // and the last complete checkpoint stays the one the archive names
+    int saved = 1;
+    try
+      {
+        triangulation.save((folder / mesh).string());
+      }
+    catch (...)
+      {
+        saved = 0;
+      }
+    // every rank's part of the mesh files is written
+    if (Utilities::MPI::min(saved, comm) == 0)
+      {
+        if (writing_rank())
+          for (const std::string &name : mesh_files(mesh))
+            remove_run_file((folder / name).string());
+        throw WriteFailure("the checkpoint's mesh '" +
+                           (folder / mesh).string() +
+                           "*' cannot be written (the disk is full, a file "
+                           "size limit is reached, or an I/O error); its "
+                           "partial files were removed, and the last "
+                           "complete checkpoint is kept");
+      }
 
     if (writing_rank())
       {
@@ -244,21 +281,37 @@ namespace Suture
              << *table << series->records();
         }
         // the archive behind a header with its size and CRC-32
-        const std::string bytes = payload.str();
-        const std::string file  = checkpoint_file();
-        const std::string tmp   = file + ".tmp";
-        {
-          std::ofstream out(tmp, std::ios::binary);
-          out << magic << '\n'
-              << bytes.size() << ' ' << crc_of(bytes.data(), bytes.size())
-              << '\n'
-              << bytes;
-          AssertThrow(out, ExcIO());
-        }
-        std::filesystem::rename(tmp, file);
+        const std::string  bytes = payload.str();
+        const std::string  file  = checkpoint_file();
+        std::ostringstream archive;
+        archive << magic << '\n'
+                << bytes.size() << ' ' << crc_of(bytes.data(), bytes.size())
+                << '\n'
+                << bytes;
+        std::string failed;
+        try
+          {
+            write_run_file(file, archive.str());
+          }
+        catch (const WriteFailure &e)
+          {
+            // the new mesh is named by no archive: it goes, the last
+            // complete checkpoint stays
+            for (const std::string &name : mesh_files(mesh))
+              remove_run_file((folder / name).string());
+            failed = e.what();
+          }
+        failed = Utilities::MPI::broadcast(comm, failed, 0);
+        if (!failed.empty())
+          throw WriteFailure(failed + " (the last complete checkpoint is "
+                                      "kept)");
         // the archive names the new mesh: the older ones can go
         remove_checkpoint_meshes(run_directory, mesh);
       }
+    else if (const std::string failed =
+               Utilities::MPI::broadcast(comm, std::string(), 0);
+             !failed.empty())
+      throw WriteFailure(failed + " (the last complete checkpoint is kept)");
     MPI_Barrier(comm);
   }
 

@@ -1,9 +1,13 @@
 // The gmsh route of the coarse mesh (make_gmsh_mesh).  A .geo file is a
-// program: before gmsh runs it, the script (and every file it includes) is
-// read and refused if it uses a command that reaches outside the mesh
-// (a shell, a file written, renamed or deleted, the process ended); and the
-// program's system() refuses every shell command, so that no path of
-// gmsh's interpreter can start one.
+// program, and so is every file gmsh parses as one, whatever its name: a
+// file it includes, and a merged or opened file that is not a mesh or CAD
+// file by its contents (gmsh reads a ".msh" that does not begin with
+// $MeshFormat as a script).  Before gmsh sees any of them, each is read and
+// refused if it uses a command that reaches outside the mesh (a shell, a
+// file written, renamed or deleted, the process ended); a .msh is opened
+// only when it begins as a mesh file does; and the program's system()
+// refuses every shell command, so that no path of gmsh's interpreter can
+// start one.
 
 #include <deal.II/grid/grid_in.h>
 
@@ -68,19 +72,78 @@ namespace Suture
       return out;
     }
 
+    /** Whether @p file begins as a gmsh mesh file does ($MeshFormat, as
+     * gmsh checks before it reads a file as a mesh and not as a script). */
+    bool
+    is_gmsh_mesh_file(const std::filesystem::path &file)
+    {
+      std::ifstream in(file, std::ios::binary);
+      std::string   head(11, '\0');
+      in.read(head.data(), head.size());
+      return in && head == "$MeshFormat";
+    }
+
+    /** Whether @p ext names a CAD file, which gmsh reads by its extension
+     * with OpenCASCADE (never as a script). */
+    bool
+    is_cad_extension(const std::string &ext)
+    {
+      for (const char *cad :
+           {".step", ".stp", ".iges", ".igs", ".brep", ".stl"})
+        if (ext == cad)
+          return true;
+      return false;
+    }
+
+    void
+    check_gmsh_script(const std::filesystem::path &file,
+                      const std::string           &who,
+                      unsigned int                 depth = 0);
+
+    /**
+     * Refuse (InputError) a file that gmsh opens or merges, @p file: a
+     * .msh must be a mesh file by its contents; a CAD file is read as CAD;
+     * every other file is a script and checked as one.  @p who begins the
+     * message ("parameter 'entry' = value").
+     */
+    void
+    check_gmsh_input(const std::filesystem::path &file,
+                     const std::string           &who,
+                     unsigned int                 depth = 0)
+    {
+      const std::string ext = file.extension().string();
+      if (ext == ".msh")
+        {
+          if (!std::ifstream(file))
+            throw InputError(who + " is not allowed: '" + file.string() +
+                             "' cannot be read");
+          if (!is_gmsh_mesh_file(file))
+            throw InputError(
+              who + " is not allowed: '" + file.string() +
+              "' is named .msh but is not a gmsh mesh file (it does not "
+              "begin with $MeshFormat), and gmsh would run it as a script");
+        }
+      else if (!is_cad_extension(ext))
+        check_gmsh_script(file, who, depth);
+    }
+
     /**
      * Refuse (InputError) a gmsh script @p file that uses a command
      * reaching outside the mesh, or that includes a file other than by a
-     * literal name; the included files are checked too.
+     * literal name; the files it includes (scripts, whatever their names)
+     * and merges are checked too.
      */
     void
     check_gmsh_script(const std::filesystem::path &file,
-                      const std::string           &entry,
-                      unsigned int                 depth = 0)
+                      const std::string           &who,
+                      unsigned int                 depth)
     {
       const auto refuse = [&](const std::string &why) {
-        throw InputError("parameter '" + entry + "' = " + file.string() +
-                         " is not allowed: " + why);
+        throw InputError(who + " is not allowed: " +
+                         (depth > 0 ?
+                            "'" + file.string() + "', which it reads: " :
+                            std::string()) +
+                         why);
       };
       std::ifstream in(file);
       if (!in)
@@ -112,27 +175,29 @@ namespace Suture
       // includes and merged files (a CAD file, another script): by a
       // literal name only; the scripts among them checked in turn
       static const std::regex include(
-        "\\b(?:Include|Merge|MergeWithBoundingBox)\\s*(\"([^\"]*)\")?");
+        "\\b(Include|Merge|MergeWithBoundingBox)\\s*(\"([^\"]*)\")?");
       for (std::sregex_iterator i(code.begin(), code.end(), include), end;
            i != end;
            ++i)
         {
-          if (!(*i)[1].matched)
+          if (!(*i)[2].matched)
             refuse("an Include or Merge must name "
                    "its file literally (Include \"part.geo\")");
           if (depth >= 16)
             refuse("its Includes nest deeper than "
                    "16 files");
-          std::filesystem::path part((*i)[2].str());
+          std::filesystem::path part((*i)[3].str());
           if (part.is_relative())
             part = file.parent_path() / part;
           const std::string ext = part.extension().string();
-          if (ext == ".geo" || ext.empty())
-            check_gmsh_script(part, entry, depth + 1);
-          else if (!std::regex_match(ext,
-                                     std::regex("\\.(msh|step|stp|iges|igs|"
-                                                "brep|stl|pos)")))
-            refuse("it reads '" + (*i)[2].str() +
+          // an included file is parsed as a script whatever its name
+          if ((*i)[1].str() == "Include")
+            check_gmsh_script(part, who, depth + 1);
+          else if (ext == ".geo" || ext.empty() || ext == ".msh" ||
+                   is_cad_extension(ext))
+            check_gmsh_input(part, who, depth + 1);
+          else
+            refuse("it merges '" + (*i)[3].str() +
                    "', which is neither a .geo script nor a mesh "
                    "or CAD file (.msh, .step, .iges, .brep, .stl)");
         }
@@ -252,9 +317,12 @@ namespace Suture
                    Triangulation<dim>          &tria,
                    std::map<int, std::string>  *regions = nullptr)
     {
-      const bool is_mesh = std::filesystem::path(file).extension() == ".msh";
-      if (!is_mesh)
-        check_gmsh_script(file, entry);
+      const bool is_mesh    = std::filesystem::path(file).extension() == ".msh";
+      const std::string who = "parameter '" + entry + "' = " + file;
+      if (is_mesh)
+        check_gmsh_input(file, who);
+      else
+        check_gmsh_script(file, who);
       const std::filesystem::path msh =
         std::filesystem::temp_directory_path() /
         ("suture-" + std::to_string(::getpid()) + ".msh");

@@ -21,6 +21,7 @@ DEAL_II_ENABLE_EXTRA_DIAGNOSTICS
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -212,6 +213,14 @@ namespace Suture
                                const bool                  descent)
   {
     ++stats.direct_solves;
+    // fault injection for the test of a failed linear solve
+    // (scenes/singular_tangent): the LU factorisation of a zero matrix of
+    // K's pattern, which UMFPACK reports as singular
+    if (std::getenv("SUTURE_TEST_SINGULAR_TANGENT") != nullptr)
+      {
+        SparseMatrix<double> zero(K.get_sparsity_pattern());
+        direct.initialize(zero);
+      }
     if (cholesky != nullptr)
       {
         const unsigned int analyses = cholesky->analyses;

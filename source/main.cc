@@ -13,6 +13,7 @@
 #include <suture/verification.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -35,7 +36,8 @@ namespace
            "       suture --defaults     print every parameter with its "
            "default and documentation\n"
            "Exit codes: 0 done, 2 bad input (nothing written), 3 an "
-           "increment failed (the converged ones are written), 1 other "
+           "increment failed or a file could not be written (the converged "
+           "increments and every complete file are kept), 1 other "
            "errors.\n";
   }
 
@@ -107,6 +109,9 @@ main(int argc, char *argv[])
 {
   using namespace Suture;
   isolate_mpi_singleton();
+  // a file size limit makes a write fail (and the run say which file)
+  // instead of killing the process
+  std::signal(SIGXFSZ, SIG_IGN);
   // threads: the cores of the node shared among its MPI ranks (the
   // assembly runs on them; DEAL_II_NUM_THREADS=k caps them)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(
@@ -195,6 +200,8 @@ main(int argc, char *argv[])
                       << parameters.mesh.estimate_size(parameters).describe()
                       << std::endl;
           with_solid(parameters, prm, [](auto &solid) { solid.check(); });
+          // the folder the run would take, refused as the run would
+          check_run_directory(parameters.output.run_directory(), !restart);
           if (first_rank)
             std::cout << arg << ": parameters and mesh OK" << std::endl;
         }
@@ -219,6 +226,10 @@ main(int argc, char *argv[])
   catch (const SolveFailure &e)
     {
       return fail(3, std::string("Solve failed: ") + e.what(), errors);
+    }
+  catch (const WriteFailure &e)
+    {
+      return fail(3, std::string("Write failed: ") + e.what(), errors);
     }
   catch (const dealii::ExceptionBase &e)
     {

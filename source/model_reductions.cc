@@ -234,11 +234,7 @@ namespace Suture
       }
 
     const fs::path report = fs::path(folder) / "model_reductions.txt";
-    {
-      std::ofstream f(rank_file(report));
-      f << out.str();
-      AssertThrow(f, ExcIO());
-    }
+    write_report(report.string(), out.str());
     if (!quiet)
       std::cout << out.str()
                 << (test ? std::string() :

@@ -136,9 +136,8 @@ namespace Suture
       if (const auto end = line.find(". "); end != std::string::npos)
         line.resize(end + 1);
       if (singular)
-        line += " The tangent is singular: too few quadrature points "
-                "('Finite element/Quadrature order'), a missing support, or "
-                "a material without stiffness";
+        line += " The tangent is singular: a missing support, or a "
+                "material without stiffness";
       return line;
     }
 

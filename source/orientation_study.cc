@@ -67,8 +67,8 @@ namespace Suture
     write_profile(const std::vector<std::pair<Point<dim>, double>> &profile,
                   const std::string                                &file)
     {
-      std::ofstream f(rank_file(file));
-      const char   *names[] = {"x", "y", "z"};
+      std::ostringstream f;
+      const char        *names[] = {"x", "y", "z"};
       for (unsigned int d = 0; d < dim; ++d)
         f << names[d] << ',';
       f << "u_n\n";
@@ -81,7 +81,7 @@ namespace Suture
             f << x[d] << ',';
           f << un << '\n';
         }
-      AssertThrow(f, ExcIO());
+      write_report(file, f.str());
     }
 
     void
@@ -383,11 +383,7 @@ namespace Suture
          {std::pair{report, text},
           std::pair{fs::path(study_directory) / "orientation_study.csv",
                     table}})
-      {
-        std::ofstream f(rank_file(file));
-        f << text;
-        AssertThrow(f, ExcIO());
-      }
+      write_report(file.string(), text);
     if (parameters.output.verbosity != Parameters::Verbosity::quiet)
       std::cout << text
                 << (parameters.output.test_mode ?

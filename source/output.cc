@@ -27,23 +27,19 @@ namespace Suture
     return Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   }
 
-  std::string
-  rank_file(const std::string &path)
-  {
-    return writing_rank() ? path : "/dev/null";
-  }
-
   void
   write_resolved_parameters(const ParameterHandler &prm,
                             const std::string      &directory)
   {
     if (!writing_rank())
       return;
-    std::ofstream out(std::filesystem::path(directory) / "parameters.prm");
+    std::ostringstream out;
     out << "# Resolved parameters of this run: every entry with the value "
            "used.\n";
     prm.print_parameters(out, ParameterHandler::Text);
-    AssertThrow(out, ExcIO());
+    write_run_file(
+      (std::filesystem::path(directory) / "parameters.prm").string(),
+      out.str());
   }
 
   std::string
@@ -165,20 +161,6 @@ namespace Suture
       std::vector<std::string>                  names;
       std::vector<Range>                        ranges;
     };
-
-    /** @p content into @p file through a temporary file and a rename: a
-     * reader (or a killed run) never sees half a file. */
-    void
-    write_atomically(const std::string &file, const std::string &content)
-    {
-      const std::string tmp = file + ".tmp";
-      {
-        std::ofstream out(tmp, std::ios::binary);
-        out << content;
-        AssertThrow(out, ExcIO());
-      }
-      std::filesystem::rename(tmp, file);
-    }
   } // namespace
 
   // --------------------------------------------------------- OutputSeries
@@ -252,38 +234,76 @@ namespace Suture
     flags.cycle = increment;
     data_out.set_flags(flags);
 
-    std::ostringstream name;
+    // one .vtu per rank and the .pvtu that names them on more than one
+    // rank (the names of deal.II's write_vtu_with_pvtu_record), each
+    // listed in the run folder's manifest before any is written
+    const MPI_Comm     comm  = dof_handler.get_communicator();
+    const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
+    const std::string  stem  = base_name + (distributed ? "_" : "-") +
+                             Utilities::int_to_string(increment, 4);
+    const auto piece = [&](const unsigned int r) {
+      return distributed ?
+               stem + "." +
+                 Utilities::int_to_string(r,
+                                          Utilities::needed_digits(ranks - 1)) +
+                 ".vtu" :
+               stem + ".vtu";
+    };
+    const std::string name = distributed ? stem + ".pvtu" : piece(0);
+    if (writing_rank())
+      {
+        for (unsigned int r = 0; r < ranks; ++r)
+          record_run_file((fs::path(directory) / piece(r)).string());
+        record_run_file((fs::path(directory) / name).string());
+      }
+    {
+      std::ostringstream vtu;
+      data_out.write_vtu(vtu);
+      std::string failed;
+      try
+        {
+          write_run_file((fs::path(directory) /
+                          piece(Utilities::MPI::this_mpi_process(comm)))
+                           .string(),
+                         vtu.str());
+        }
+      catch (const WriteFailure &e)
+        {
+          failed = e.what();
+        }
+      // every rank's piece is complete before the record names it; a rank
+      // that could not write stops them all
+      const std::vector<std::string> all =
+        Utilities::MPI::all_gather(comm, failed);
+      for (const std::string &why : all)
+        if (!why.empty())
+          throw WriteFailure(why);
+    }
     if (distributed)
       {
-        // one .vtu per rank and the .pvtu that names them
-        const MPI_Comm comm = dof_handler.get_communicator();
-        name << data_out.write_vtu_with_pvtu_record(
-          directory + "/", base_name, increment, comm, 4, 0);
         if (Utilities::MPI::this_mpi_process(comm) != 0)
-          return name.str();
-      }
-    else
-      {
-        name << base_name << '-' << std::setw(4) << std::setfill('0')
-             << increment << ".vtu";
-        std::ofstream out(fs::path(directory) / name.str());
-        data_out.write_vtu(out);
-        AssertThrow(out, ExcIO());
+          return name;
+        std::vector<std::string> pieces;
+        for (unsigned int r = 0; r < ranks; ++r)
+          pieces.push_back(piece(r));
+        std::ostringstream pvtu;
+        data_out.write_pvtu_record(pvtu, pieces);
+        write_run_file((fs::path(directory) / name).string(), pvtu.str());
       }
 
     // replace an earlier record of this increment (a restart) or append
     bool replaced = false;
     for (auto &r : times_and_names)
-      if (r.second == name.str())
+      if (r.second == name)
         {
           r.first  = time;
           replaced = true;
         }
     if (!replaced)
-      times_and_names.emplace_back(time, name.str());
+      times_and_names.emplace_back(time, name);
 
     write_pvd();
-    return name.str();
+    return name;
   }
 
   const std::vector<std::pair<double, std::string>> &
@@ -297,7 +317,7 @@ namespace Suture
   {
     std::ostringstream record;
     DataOutBase::write_pvd_record(record, times_and_names);
-    write_atomically(
+    write_run_file(
       (std::filesystem::path(directory) / (base_name + ".pvd")).string(),
       record.str());
   }
@@ -325,7 +345,7 @@ namespace Suture
         if (std::none_of(records.begin(), records.end(), [&](const auto &r) {
               return increment_of(r.second) == increment_of(name);
             }))
-          fs::remove(entry.path());
+          remove_run_file(entry.path().string());
       }
   }
 
@@ -381,7 +401,7 @@ namespace Suture
   RunTable::write() const
   {
     const std::string formatted = text();
-    write_atomically(file_name, formatted);
+    write_run_file(file_name, formatted);
 
     // the CSV: the columns of the text table's "# k: name" lines, a units
     // row, then the rows
@@ -415,7 +435,7 @@ namespace Suture
           row += (row.empty() ? "" : ",") + value;
         csv << row << '\n';
       }
-    write_atomically(
+    write_run_file(
       std::filesystem::path(file_name).replace_extension(".csv").string(),
       csv.str());
   }

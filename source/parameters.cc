@@ -29,12 +29,59 @@ namespace Suture
     std::string
     one_line(const std::string &text)
     {
-      std::string s = std::regex_replace(text, std::regex("\\s+"), " ");
-      while (!s.empty() && s.back() == ' ')
-        s.pop_back();
-      while (!s.empty() && s.front() == ' ')
-        s.erase(s.begin());
-      return s;
+      return Utilities::trim(Parameters::squeeze(text));
+    }
+
+    /** The longest line a parameter file may hold. */
+    constexpr std::size_t max_line_length = 100000;
+
+    /**
+     * The first character of @p line (outside its comment) that shows as
+     * nothing or as a space but is neither (a UTF-8 byte-order mark, a
+     * no-break or zero-width space), named with its column, or empty.
+     */
+    std::string
+    invisible_character(const std::string &line)
+    {
+      static const std::vector<std::pair<std::string, std::string>> invisible =
+        {{"\xEF\xBB\xBF", "a UTF-8 byte-order mark (U+FEFF)"},
+         {"\xC2\xA0", "a no-break space (U+00A0)"},
+         {"\xE2\x80\xAF", "a narrow no-break space (U+202F)"},
+         {"\xE2\x80\x8B", "a zero-width space (U+200B)"},
+         {"\xE2\x80\x8C", "a zero-width non-joiner (U+200C)"},
+         {"\xE2\x80\x8D", "a zero-width joiner (U+200D)"},
+         {"\xE2\x81\xA0", "a word joiner (U+2060)"}};
+      const std::size_t end = line.find('#');
+      for (std::size_t i = 0, column = 1; i < line.size() && i < end; ++i)
+        {
+          for (const auto &[bytes, name] : invisible)
+            if (line.compare(i, bytes.size(), bytes) == 0)
+              return "column " + std::to_string(column) + ": " + name;
+          // a column per character: UTF-8 continuation bytes add none
+          if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80)
+            ++column;
+        }
+      return "";
+    }
+
+    /**
+     * If the code of a line (@p code, without its comment) is the keyword
+     * @p word followed by white space and more, that rest (trimmed) in
+     * @p rest.  A plain scan, not a regular expression: a line of any
+     * length.
+     */
+    bool
+    keyword_line(const std::string &code,
+                 const std::string &word,
+                 std::string       &rest)
+    {
+      const std::string line = Utilities::trim(code);
+      if (line.size() <= word.size() ||
+          line.compare(0, word.size(), word) != 0 ||
+          !std::isspace(static_cast<unsigned char>(line[word.size()])))
+        return false;
+      rest = Utilities::trim(line.substr(word.size()));
+      return !rest.empty();
     }
 
     /**
@@ -54,12 +101,22 @@ namespace Suture
       std::string   line;
       for (unsigned int n = 1; std::getline(in, line); ++n)
         {
-          std::smatch       m;
+          if (line.size() > max_line_length)
+            throw InputError(
+              "in parameter file '" + file.string() + "', line " +
+              std::to_string(n) + " holds " + std::to_string(line.size()) +
+              " characters, and a line may hold at most " +
+              std::to_string(max_line_length) + " (about 5,000 numbers)");
+          if (const std::string why = invisible_character(line); !why.empty())
+            throw InputError("in parameter file '" + file.string() +
+                             "', line " + std::to_string(n) + ", " + why +
+                             ", which looks like a space or like nothing but "
+                             "is not one to the parser: retype the line "
+                             "without it");
+          std::string       included;
           const std::string code = line.substr(0, line.find('#'));
-          if (!std::regex_match(code,
-                                m,
-                                std::regex("\\s*(?:include|INCLUDE)\\s+(.*\\S)"
-                                           "\\s*")))
+          if (!keyword_line(code, "include", included) &&
+              !keyword_line(code, "INCLUDE", included))
             {
               text += line + "\n";
               origin.emplace_back(file.string(), n);
@@ -67,8 +124,8 @@ namespace Suture
             }
           const std::string where = "in parameter file '" + file.string() +
                                     "', line " + std::to_string(n) +
-                                    ": include '" + m[1].str() + "': ";
-          std::filesystem::path target(m[1].str());
+                                    ": include '" + included + "': ";
+          std::filesystem::path target(included);
           if (target.is_relative())
             target = file.parent_path() / target;
           if (!std::filesystem::is_regular_file(target) ||
@@ -92,9 +149,10 @@ namespace Suture
     /**
      * Refuse an entry set twice in one file of the expanded parameter text
      * (naming both lines; a file may override an entry of a file it
-     * includes); returns the number of entries set.
+     * includes); returns every entry set with the line (of @p text) that
+     * sets the value it takes.
      */
-    std::size_t
+    std::map<std::string, unsigned int>
     check_entries(
       const std::string                                       &file,
       const std::string                                       &text,
@@ -104,27 +162,27 @@ namespace Suture
       std::string                         line;
       std::vector<std::string>            sections;
       std::map<std::string, unsigned int> first;
-      const std::regex subsection("\\s*subsection\\s+(.*\\S)\\s*");
-      const std::regex end("\\s*end\\s*");
-      const std::regex set("\\s*set\\s+(.*\\S)\\s*=.*");
-      const auto       at = [&](const unsigned int k) {
+      const auto                          at = [&](const unsigned int k) {
         return "line " + std::to_string(origin[k].second) + " of '" +
                origin[k].first + "'";
       };
       for (unsigned int k = 0; std::getline(in, line); ++k)
         {
           const std::string code = line.substr(0, line.find('#'));
-          std::smatch       m;
-          if (std::regex_match(code, m, subsection))
-            sections.push_back(m[1].str());
-          else if (std::regex_match(code, end) && !sections.empty())
+          std::string       rest;
+          if (keyword_line(code, "subsection", rest))
+            sections.push_back(rest);
+          else if (Utilities::trim(code) == "end" && !sections.empty())
             sections.pop_back();
-          else if (std::regex_match(code, m, set))
+          else if (keyword_line(code, "set", rest) &&
+                   rest.find('=') != std::string::npos &&
+                   !Utilities::trim(rest.substr(0, rest.find('='))).empty())
             {
               std::string entry;
               for (const std::string &name : sections)
                 entry += name + "/";
-              entry += std::regex_replace(m[1].str(), std::regex("\\s+"), " ");
+              entry += Parameters::squeeze(
+                Utilities::trim(rest.substr(0, rest.find('='))));
               // a file may override what it includes, not itself
               const auto [where, fresh] = first.emplace(entry, k);
               if (!fresh && origin[where->second].first != origin[k].first)
@@ -136,9 +194,53 @@ namespace Suture
                                  "; set it once");
             }
         }
-      return first.size();
+      return first;
     }
 
+    /**
+     * @p message of deal.II's parser, which names the lines of the expanded
+     * text as "Line <k> of file <@p file>" (with or without the closing
+     * '>'), with each such line replaced by the file and line it came from
+     * (@p origin).  A plain scan: a message of any length.
+     */
+    std::string
+    with_file_lines(
+      const std::string                                       &message,
+      const std::string                                       &file,
+      const std::vector<std::pair<std::string, unsigned int>> &origin)
+    {
+      std::string       out;
+      std::size_t       from    = 0;
+      const std::string of_file = "> of file <" + file;
+      for (std::size_t at;
+           (at = message.find("Line <", from)) != std::string::npos;)
+        {
+          const std::size_t digits = at + 6;
+          const std::size_t close  = message.find('>', digits);
+          const std::string number = close == std::string::npos ?
+                                       "" :
+                                       message.substr(digits, close - digits);
+          if (number.empty() || number.size() > 9 ||
+              number.find_first_not_of("0123456789") != std::string::npos ||
+              message.compare(close, of_file.size(), of_file) != 0)
+            {
+              out += message.substr(from, digits - from);
+              from = digits;
+              continue;
+            }
+          std::size_t end = close + of_file.size();
+          if (end < message.size() && message[end] == '>')
+            ++end;
+          const unsigned long k = std::stoul(number);
+          out += message.substr(from, at - from);
+          out += k >= 1 && k <= origin.size() ?
+                   "line " + std::to_string(origin[k - 1].second) + " of '" +
+                     origin[k - 1].first + "'" :
+                   message.substr(at, end - at);
+          from = end;
+        }
+      return out + message.substr(from);
+    }
   } // namespace
 
   namespace Parameters
@@ -365,14 +467,15 @@ namespace Suture
                           "Ratio of the largest element length along x (at "
                           "the side boundary) to the smallest (at the wound); "
                           "1 is uniform (builtin).");
-        prm.declare_entry("Gmsh geometry file",
-                          "v_wound.geo",
-                          Patterns::FileName(),
-                          "gmsh .geo file of the V-wound (Generator = gmsh); "
-                          "a relative path refers to the folder of this "
-                          "parameter file. Its physical curves carry the "
-                          "boundary ids, its DefineConstant[] values are "
-                          "overridden by the Geometry section.");
+        prm.declare_entry(
+          "Gmsh geometry file",
+          "v_wound.geo",
+          Patterns::FileName(),
+          "gmsh .geo file of the V-wound (Generator = gmsh); "
+          "a relative path refers to the folder of the "
+          "parameter file that sets it. Its physical curves carry the "
+          "boundary ids, its DefineConstant[] values are "
+          "overridden by the Geometry section.");
         prm.declare_entry("Mesh file",
                           "",
                           Patterns::FileName(),
@@ -386,7 +489,7 @@ namespace Suture
                           "physical surfaces name the boundaries and its "
                           "physical volumes the regions, and the skin "
                           "surface is z = 0. A relative path refers to the "
-                          "folder of this parameter file.");
+                          "folder of the parameter file that sets it.");
         prm.declare_entry("Gmsh size at wound",
                           "0.0015",
                           Patterns::Double(0.0, 10.0),
@@ -677,7 +780,7 @@ namespace Suture
                    gmsh_file,
                    "cannot read '" + geo +
                      "' (a relative path refers to "
-                     "the folder of the parameter file)");
+                     "the folder of the parameter file that sets it)");
           if (!(gmsh_size_far >= gmsh_size_at_wound))
             reject("Mesh",
                    "Gmsh size far",
@@ -706,7 +809,7 @@ namespace Suture
                    mesh_file,
                    "cannot read '" + file +
                      "' (a relative path refers to "
-                     "the folder of the parameter file)");
+                     "the folder of the parameter file that sets it)");
           if (all.geometry.domain == Domain::left_half)
             reject("Geometry",
                    "Domain",
@@ -737,7 +840,9 @@ namespace Suture
         prm.declare_entry("Quadrature order",
                           "0",
                           Patterns::Integer(0, 8),
-                          "Gauss points per direction; 0 chooses p + 1.");
+                          "Gauss points per direction; 0 chooses p + 1, "
+                          "and fewer than p + 1 are refused (the stiffness "
+                          "would be rank-deficient).");
       }
       prm.leave_subsection();
     }
@@ -749,6 +854,20 @@ namespace Suture
       {
         polynomial_degree = prm.get_integer("Polynomial degree");
         quadrature_order  = prm.get_integer("Quadrature order");
+        // Q_p's stiffness needs p + 1 Gauss points per direction: with
+        // fewer, each cell has more DoFs than strains to tie them
+        // (hourglass modes), the tangent is rank-deficient
+        if (quadrature_order > 0 && quadrature_order <= polynomial_degree)
+          reject("Finite element",
+                 "Quadrature order",
+                 to_string(quadrature_order),
+                 "must be 0 (p + 1) or at least p + 1 = " +
+                   to_string(polynomial_degree + 1) +
+                   " for 'Polynomial degree' = " +
+                   to_string(polynomial_degree) +
+                   ": fewer Gauss points leave the element's stiffness "
+                   "rank-deficient (zero-energy hourglass modes), which "
+                   "spoils the result or makes the tangent singular");
       }
       prm.leave_subsection();
     }
@@ -869,7 +988,7 @@ namespace Suture
                           "plane strain holds the section's u_z = 0.");
         prm.declare_entry("Young's modulus",
                           "1e6",
-                          Patterns::Double(0.0, 1e10),
+                          Patterns::Double(1.0, 1e10),
                           "E, small-strain Young's modulus of the tissue. "
                           "Units: Pa, from 1 Pa to 1e10 Pa (skin: 1e4 .. "
                           "1e8 Pa).");
@@ -1695,6 +1814,16 @@ namespace Suture
                    "must lie in [0, flank length / Number of sites = " +
                      to_string(spacing) +
                      " m) so that neighbouring bites do not overlap");
+          const double flank = std::hypot(g.notch_depth, w);
+          if (s.bite_width > 0 && s.bite_width < 1e-6 * flank)
+            reject("Stitches",
+                   "Bite width",
+                   to_string(s.bite_width),
+                   "must be 0 (single node pairs) or at least 1e-6 x the "
+                   "flank length = " +
+                     to_string(1e-6 * flank) +
+                     " m: no mesh face is that narrow, and Newton cannot "
+                     "converge on a bite it cannot resolve");
         }
       if (!(s.closure_fraction > 0))
         reject("Stitches",
@@ -1877,7 +2006,25 @@ namespace Suture
           prm.get_double("Relative residual tolerance");
         residual_tolerance_absolute =
           prm.get_double("Absolute residual tolerance");
-        update_tolerance       = prm.get_double("Update tolerance");
+        update_tolerance = prm.get_double("Update tolerance");
+        // double precision resolves a relative change of about 2.2e-16:
+        // a tolerance below a few of those is never met, Newton stagnates
+        const std::string precision =
+          "double precision resolves relative changes of about 2.2e-16, so "
+          "a smaller tolerance is never met and Newton stagnates";
+        if (update_tolerance < 1e-15)
+          reject("Solver",
+                 "Update tolerance",
+                 to_string(update_tolerance),
+                 "must be >= 1e-15: " + precision);
+        if (residual_tolerance_relative < 1e-15 &&
+            !(residual_tolerance_absolute > 0))
+          reject("Solver",
+                 "Relative residual tolerance",
+                 to_string(residual_tolerance_relative),
+                 "must be >= 1e-15 when 'Absolute residual tolerance' = " +
+                   to_string(residual_tolerance_absolute) +
+                   " (Newton stops at either): " + precision);
         max_newton_iterations  = prm.get_integer("Max Newton iterations");
         max_increment_cuts     = prm.get_integer("Max increment cuts");
         easy_step_iterations   = prm.get_integer("Easy step iterations");
@@ -2019,11 +2166,14 @@ namespace Suture
                "'" + run_name +
                  "' is the output folder itself or its parent, not a run "
                  "folder of its own; give the run a name such as v_wound");
-      if (!std::regex_match(run_name, std::regex("[A-Za-z0-9_.-]+")))
+      if (run_name.empty() || run_name.size() > 255 ||
+          run_name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                     "abcdefghijklmnopqrstuvwxyz"
+                                     "0123456789_.-") != std::string::npos)
         reject("Output",
                "Run name",
                "'" + run_name + "'",
-               "use letters, digits, '_', '-' and '.' only");
+               "use letters, digits, '_', '-' and '.' only (at most 255)");
       if (directory.empty())
         reject("Output", "Directory", "''", "must not be empty");
     }
@@ -2153,6 +2303,11 @@ namespace Suture
       const std::regex adaptive(
         R"(\s*[Qq]([1-4])\s+adaptive\s+([0-9]+)\s+cycles\s+([0-9]+)\s*)");
       Discretisation d;
+      if (spec.size() > 200)
+        reject(section,
+               name,
+               "a text of " + std::to_string(spec.size()) + " characters",
+               allowed);
       if (std::regex_match(spec, m, uniform))
         {
           d.refinement  = StudyRefinement::uniform;
@@ -2751,7 +2906,9 @@ namespace Suture
                          extension.substr(1) +
                          "; 'suture --defaults' prints every entry in it");
       expand_includes(filename, text, origin, stack);
-      const std::size_t n_entries = check_entries(filename, text, origin);
+      const std::map<std::string, unsigned int> set_at =
+        check_entries(filename, text, origin);
+      const std::size_t n_entries = set_at.size();
       try
         {
           std::istringstream input(text);
@@ -2764,22 +2921,30 @@ namespace Suture
           // deal.II counts the lines of the expanded text: name the file
           // and line they came from
           std::string message = one_line(info.str());
-          std::smatch m;
-          if (std::regex_search(message,
-                                m,
-                                std::regex("Line <([0-9]+)> of file <[^>]*>")))
-            {
-              const unsigned int k = std::stoul(m[1].str());
-              if (k >= 1 && k <= origin.size())
-                message = m.prefix().str() + "line " +
-                          std::to_string(origin[k - 1].second) + " of '" +
-                          origin[k - 1].first + "'" + m.suffix().str();
-            }
+          message             = with_file_lines(message, filename, origin);
           throw InputError("in parameter file '" + filename + "': " + message +
                            " Run 'suture --defaults' for every entry and "
                            "what it allows.");
         }
 
+      // a relative file name refers to the folder of the file that sets
+      // it, as an include does
+      for (const auto &[section, entry] :
+           {std::pair<std::string, std::string>{"Mesh", "Mesh file"},
+            {"Mesh", "Gmsh geometry file"}})
+        {
+          const auto it = set_at.find(section + "/" + entry);
+          if (it == set_at.end())
+            continue;
+          const std::filesystem::path from(origin[it->second].first);
+          prm.enter_subsection(section);
+          const std::filesystem::path value(prm.get(entry));
+          if (value.is_relative() && !value.empty() &&
+              from.string() != filename &&
+              from.parent_path() != stack.front().parent_path())
+            prm.set(entry, (from.parent_path() / value).string());
+          prm.leave_subsection();
+        }
       if (n_entries == 0 &&
           Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cerr << "Warning: parameter file '" << filename
@@ -2804,9 +2969,14 @@ namespace Suture
           // (e.g. 1e-400, below the smallest double)
           std::ostringstream info;
           e.print_info(info);
-          throw InputError(one_line(info.str()) +
-                           " Run 'suture --defaults' for every entry and "
-                           "what it allows.");
+          const std::string what = one_line(info.str());
+          throw InputError(
+            what +
+            (what.find("to a double") != std::string::npos ?
+               " A number must be 0 or lie between 2.2e-308 and 1.8e308 in "
+               "size (a double), and in the entry's range." :
+               "") +
+            " Run 'suture --defaults' for every entry and what it allows.");
         }
       p.validate();
       return p;

@@ -433,7 +433,7 @@ namespace Suture
       const auto    &extrapolated = ref.extrapolated;
       const fs::path csv = fs::path(study_directory) / "refinement_study.csv";
       {
-        std::ofstream f(rank_file(csv));
+        std::ostringstream f;
         f << "discretisation,degree,refinement,level,cycle,cells,dofs,"
              "newton_iterations,wall_time,assembly_time,solve_time,output_time";
         for (const std::string &n : names)
@@ -467,17 +467,18 @@ namespace Suture
                 f << ',' << v;
             f << std::endl;
           }
-        AssertThrow(f, ExcIO());
+        write_report(csv.string(), f.str());
       }
       {
-        std::ofstream f(rank_file(fs::path(study_directory) / "reference.csv"));
+        std::ostringstream f;
         f << "quantity,value,uncertainty,order,converged" << std::endl
           << std::setprecision(12);
         for (unsigned int i = 0; i < names.size(); ++i)
           f << names[i] << ',' << reference[i].value << ','
             << reference[i].uncertainty << ',' << reference[i].order << ','
             << (extrapolated && reference[i].converged ? 1 : 0) << std::endl;
-        AssertThrow(f, ExcIO());
+        write_report((fs::path(study_directory) / "reference.csv").string(),
+                     f.str());
       }
       return csv;
     }
@@ -526,11 +527,7 @@ namespace Suture
     report_tolerances(out, rs, rows, ref, test_mode);
     const fs::path csv    = write_tables(study_directory, rows, ref);
     const fs::path report = fs::path(study_directory) / "refinement_study.txt";
-    {
-      std::ofstream f(rank_file(report));
-      f << out.str();
-      AssertThrow(f, ExcIO());
-    }
+    write_report(report.string(), out.str());
     if (!quiet)
       std::cout << out.str()
                 << (test_mode ? std::string() :

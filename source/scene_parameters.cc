@@ -2,13 +2,16 @@
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/utilities.h>
+#include <deal.II/lac/vector.h>
 
 #include <suture/parameter_checks.h>
 #include <suture/parameters.h>
 
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
-#include <regex>
 #include <set>
 
 namespace Suture
@@ -199,14 +202,46 @@ namespace Suture
                 Utilities::trim(item.substr(colon + 1))};
       }
 
-      /** Parse @p expressions of x, y (z) and lambda as muparser does, or
-       * reject @p entry naming the reason. */
+      /** The first number written in @p expression that a double cannot
+       * hold (e.g. 1e400, which muparser would read as inf), or empty. */
+      std::string
+      overflowing_number(const std::string &expression)
+      {
+        for (std::size_t i = 0; i < expression.size(); ++i)
+          {
+            const char c = expression[i];
+            const bool in_name =
+              i > 0 &&
+              (std::isalnum(static_cast<unsigned char>(expression[i - 1])) ||
+               expression[i - 1] == '_' || expression[i - 1] == '.');
+            if (!std::isdigit(static_cast<unsigned char>(c)) || in_name)
+              continue;
+            char *end           = nullptr;
+            errno               = 0;
+            const double      x = std::strtod(expression.c_str() + i, &end);
+            const std::size_t n = end - (expression.c_str() + i);
+            if (errno == ERANGE && std::abs(x) > 1)
+              return expression.substr(i, n);
+            i += n > 0 ? n - 1 : 0;
+          }
+        return "";
+      }
+
+      /** Parse @p expressions of x, y (z) and lambda as muparser does and
+       * evaluate every one, or reject @p entry naming the reason. */
       template <int dim>
       void
       check_expressions(const std::string              &entry,
                         const std::string              &value,
                         const std::vector<std::string> &expressions)
       {
+        for (const std::string &e : expressions)
+          if (const std::string n = overflowing_number(e); !n.empty())
+            reject("Scene",
+                   entry,
+                   "'" + value + "'",
+                   "the number " + n +
+                     " is beyond the largest double (about 1.8e308)");
         // deal.II prints the parser's report to stderr before it throws;
         // the message below says it once
         struct Quiet
@@ -223,7 +258,9 @@ namespace Suture
             FunctionParser<dim> f(expressions.size());
             f.initialize(expression_variables(dim), expressions, {}, true);
             // the variables and functions are resolved at the first value
-            f.value(Point<dim>());
+            // of each component
+            Vector<double> v(expressions.size());
+            f.vector_value(Point<dim>(), v);
           }
         catch (const std::exception &e)
           {
@@ -233,7 +270,7 @@ namespace Suture
             if (info != std::string::npos)
               why = why.substr(info + 23);
             why = why.substr(0, why.find("Stacktrace:"));
-            why = std::regex_replace(why, std::regex("\\s+"), " ");
+            why = squeeze(why);
             reject("Scene",
                    entry,
                    "'" + value + "'",
@@ -270,8 +307,9 @@ namespace Suture
             Support s;
             s.group                = Utilities::trim(item.substr(0, colon));
             const std::string what = item.substr(colon + 1);
-            for (const std::string &c : Utilities::split_string_list(
-                   std::regex_replace(what, std::regex("[,\\s]+"), " "), ' '))
+            for (const std::string &c :
+                 Utilities::split_string_list(squeeze(what, ", \t\n\r\f\v"),
+                                              ' '))
               {
                 if (c.empty())
                   continue;
@@ -374,8 +412,8 @@ namespace Suture
         const std::string curve = prm.get("Load curve");
         for (const std::string &item : Utilities::split_string_list(curve, ';'))
           {
-            const std::vector<std::string> pair = Utilities::split_string_list(
-              std::regex_replace(item, std::regex("[,\\s]+"), " "), ' ');
+            const std::vector<std::string> pair =
+              Utilities::split_string_list(squeeze(item, ", \t\n\r\f\v"), ' ');
             try
               {
                 if (pair.size() != 2)
@@ -399,8 +437,8 @@ namespace Suture
           {
             const auto [group, rest] =
               named_item("Regions", all_regions, item, "name: law E nu");
-            const std::vector<std::string> words = Utilities::split_string_list(
-              std::regex_replace(rest, std::regex("[,\\s]+"), " "), ' ');
+            const std::vector<std::string> words =
+              Utilities::split_string_list(squeeze(rest, ", \t\n\r\f\v"), ' ');
             Region r;
             r.group = group;
             try

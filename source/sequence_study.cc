@@ -188,11 +188,7 @@ namespace Suture
       }
 
     const fs::path report = fs::path(study_directory) / "sequence_study.txt";
-    {
-      std::ofstream f(rank_file(report));
-      f << out.str();
-      AssertThrow(f, ExcIO());
-    }
+    write_report(report.string(), out.str());
     if (parameters.output.verbosity != Parameters::Verbosity::quiet)
       std::cout << out.str()
                 << (test_mode ? std::string() :

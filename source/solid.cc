@@ -1201,17 +1201,28 @@ namespace Suture
     std::vector<std::pair<double, std::string>> records;
     unsigned int                                first = 1;
     if (parameters.output.restart)
-      first = read_checkpoint(records) + 1;
+      {
+        // the folder's lock first: a live run may be writing the
+        // checkpoint that this one would read
+        if (!is_run_directory(run_directory))
+          throw InputError("--restart: there is no checkpoint '" +
+                           checkpoint_file() +
+                           "' of this run (its folder holds no run; "
+                           "'Output/Checkpoint every' = 0 when it ran, or it "
+                           "stopped before its first checkpoint); run it "
+                           "without --restart");
+        prepare_run_directory(run_directory, false);
+        first = read_checkpoint(records) + 1;
+      }
     else
       {
         make_grid();
         setup_system();
+        // Everything the run could reject is checked: now it may write.
+        // collective: no rank writes before the folder exists, and all
+        // stop if it cannot be made
+        prepare_run_directory(run_directory, true);
       }
-
-    // Everything the run could reject is checked: now it may write.
-    // collective: no rank writes before the folder exists, and all stop if
-    // it cannot be made
-    prepare_run_directory(run_directory, !parameters.output.restart);
     write_resolved_parameters(prm, run_directory);
     if (!test_mode)
       pcout << "Writing to " << run_directory << "/" << std::endl;

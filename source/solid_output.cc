@@ -142,9 +142,9 @@ namespace Suture
       (std::filesystem::path(run_directory) /
        ("stitch_forces-" + Utilities::int_to_string(increment, 4) + ".csv"))
         .string();
-    std::ofstream out(file);
-    const char   *unit    = dim == 2 ? "N/m" : "N";
-    const char   *axes[3] = {"x", "y", "z"};
+    std::ostringstream out;
+    const char        *unit    = dim == 2 ? "N/m" : "N";
+    const char        *axes[3] = {"x", "y", "z"};
     out << "site";
     for (const char *end : {"left", "right"})
       for (unsigned int d = 0; d < dim; ++d)
@@ -173,7 +173,7 @@ namespace Suture
           out << "," << f.on_left[d];
         out << "," << f.gap << "\n";
       }
-    AssertThrow(out, ExcIO());
+    write_run_file(file, out.str());
   }
 
   template <int dim, class LA>
@@ -517,9 +517,7 @@ namespace Suture
               << std::endl;
         if (writing_rank())
           {
-            std::ofstream out(
-              (std::filesystem::path(run_directory) / "stitch_errors.csv")
-                .string());
+            std::ostringstream out;
             out << "site,tension,estimated_error,corrected,first_order_error"
                 << std::endl
                 << std::setprecision(12);
@@ -529,6 +527,10 @@ namespace Suture
                   << ',' << (*errors)[j].first_order_error << std::endl;
             out << "sum," << sum.value << ',' << sum.error << ','
                 << sum.corrected() << ',' << sum.first_order_error << std::endl;
+            write_run_file((std::filesystem::path(run_directory) /
+                            "stitch_errors.csv")
+                             .string(),
+                           out.str());
           }
         if (!outside.empty())
           {
@@ -563,15 +565,17 @@ namespace Suture
     };
     if (!goals.empty() && writing_rank())
       {
-        std::ofstream out(
-          (std::filesystem::path(run_directory) / "functional_errors.csv")
-            .string());
+        std::ostringstream out;
         out << "quantity,value,estimated_error,corrected,first_order_error"
             << std::endl
             << std::setprecision(12);
         for (const auto &[n, e] : goals)
           out << n << ',' << e.value << ',' << e.error << ',' << e.corrected()
               << ',' << e.first_order_error << std::endl;
+        write_run_file((std::filesystem::path(run_directory) /
+                        "functional_errors.csv")
+                         .string(),
+                       out.str());
       }
     const Vector<double> &all = localized_solution();
     pcout << "  strain energy " << std::setprecision(6) << section_energy()

@@ -96,12 +96,14 @@ namespace Suture
             << " 0.15), H1 " << q1 << " (optimal " << degree
             << (ok1 ? ", within" : ", NOT within") << " 0.15)" << std::endl;
     {
-      std::ofstream f(
-        rank_file(std::filesystem::path(directory) / "convergence.txt"));
+      std::ostringstream f;
       f << "# relative errors |u - u_h| / |u| (L2) and |Grad(u - u_h)| / "
            "|Grad u| (H1)\n";
       table.write_text(f);
       f << "# " << verdict.str();
+      write_report(
+        (std::filesystem::path(directory) / "convergence.txt").string(),
+        f.str());
     }
     if (!quiet)
       {

@@ -381,6 +381,45 @@ namespace Suture
             fractions_of(p.scene.stitch_points, "Stitch points", Flank::left);
         const std::vector<double> right_fractions =
           fractions_of(p.scene.partner_points, "Partner points", Flank::right);
+        if (s.bite_width > 0 && s.bite_width < 1e-6 * shape.length(Flank::left))
+          {
+            std::ostringstream m;
+            m << "parameter 'Stitches/Bite width' = " << s.bite_width
+              << " is not allowed: it must be 0 (single node pairs) or at "
+                 "least 1e-6 x the length of the wound face '"
+              << left_name << "' = " << 1e-6 * shape.length(Flank::left)
+              << " m: no mesh face is that narrow, and Newton cannot "
+                 "converge on a bite it cannot resolve";
+            throw InputError(m.str());
+          }
+        // two sites at one point are one stitch tied twice: say so (before
+        // the bite width is measured against their spacing, 0)
+        for (unsigned int k = 0; k < fractions.size(); ++k)
+          for (unsigned int j = k + 1; j < fractions.size(); ++j)
+            if (std::abs(fractions[k] - fractions[j]) *
+                  shape.length(Flank::left) <=
+                tol)
+              {
+                std::ostringstream m;
+                const bool         points = !p.scene.stitch_points.empty();
+                const unsigned int first  = w * s.n_sites;
+                m << "parameter '"
+                  << (points ? "Scene/Stitch points" :
+                               "Stitches/Site fractions")
+                  << "': sites " << k + 1 << " and " << j + 1;
+                if (points)
+                  m << " coincide at ("
+                    << p.scene.stitch_points[first + k].first << ", "
+                    << p.scene.stitch_points[first + k].second << ")";
+                else
+                  m << " coincide (at the fraction " << fractions[k]
+                    << " of the face)";
+                m << (p.scene.n_wounds() > 1 ?
+                        " on wound " + std::to_string(w + 1) :
+                        std::string())
+                  << "; each stitch needs a site of its own";
+                throw InputError(m.str());
+              }
         // the smallest gap between neighbouring sites, or from the start to
         // the first (as the V's row spacing d / n)
         std::vector<double> sorted = fractions;

@@ -27,11 +27,6 @@ namespace Suture
   bool
   writing_rank();
 
-  /** @p path on the writing rank, /dev/null on the others: the file a
-   * report of every rank is written to. */
-  std::string
-  rank_file(const std::string &path);
-
   /** Write the complete resolved parameter set to @p directory/parameters.prm
    * (rank 0). */
   void

@@ -3,6 +3,7 @@
 
 #include <suture/parameters.h>
 
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -22,6 +23,26 @@ namespace Suture
       std::ostringstream s;
       s << x;
       return s.str();
+    }
+
+    /** @p text with every run of the characters @p separators (default:
+     * white space) replaced by one space (no regular expression: a value
+     * of any length). */
+    inline std::string
+    squeeze(const std::string &text, const char *separators = " \t\n\r\f\v")
+    {
+      std::string out;
+      bool        gap = false;
+      for (const char c : text)
+        {
+          const bool separator = c != '\0' && std::strchr(separators, c);
+          if (separator && !gap)
+            out += ' ';
+          else if (!separator)
+            out += c;
+          gap = separator;
+        }
+      return out;
     }
 
     /** The variables of the Scene section's expressions in a scene of

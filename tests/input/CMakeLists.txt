@@ -9,6 +9,13 @@ function(suture_input_test name prm)
   add_test(NAME input/${name}
     COMMAND bash ${_drv} $<TARGET_FILE:suture> ${_work}/${name} ${prm} ${ARGN})
 endfunction()
+# the same on 2 MPI ranks
+function(suture_input_test_mpi name prm)
+  add_test(NAME input/${name}.mpirun=2
+    COMMAND ${CMAKE_COMMAND} -E env SUTURE_MPIEXEC=${DEAL_II_MPIEXEC}
+      bash ${_drv} $<TARGET_FILE:suture> ${_work}/${name}.mpirun=2 ${prm} ${ARGN})
+  set_tests_properties(input/${name}.mpirun=2 PROPERTIES PROCESSORS 2)
+endfunction()
 
 suture_input_test(unknown_entry ${_dir}/unknown_entry.prm
   "unknown_entry.prm" "Poisson ratio" "was declared")
@@ -48,13 +55,13 @@ suture_input_test(half_domain_asymmetric ${_dir}/half_domain_asymmetric.prm
   "Geometry/Domain" "left_half" "needs a mirror-symmetric scene"
   "the flanks open by 0.003 m (left) and 0.007 m (right)")
 suture_input_test(youngs_zero ${_dir}/youngs_zero.prm
-  "Material/Young's modulus" "= 0" "must be > 0")
+  "Young's modulus" "value 0" "1...1e+10")
 suture_input_test(youngs_negative ${_dir}/youngs_negative.prm
-  "Young's modulus" "-1e6" "0...1e+10")
+  "Young's modulus" "-1e6" "1...1e+10")
 suture_input_test(youngs_huge ${_dir}/youngs_huge.prm
-  "Young's modulus" "1e38" "0...1e+10")
+  "Young's modulus" "1e38" "1...1e+10")
 suture_input_test(youngs_tiny ${_dir}/youngs_tiny.prm
-  "Young's modulus" "1e-400" "Can't convert")
+  "Young's modulus" "1e-400" "1...1e+10")
 suture_input_test(poisson_half ${_dir}/poisson_half.prm
   "Material/Poisson's ratio" "0.5" "must lie in (-1, 0.5)")
 suture_input_test(poisson_minus_one ${_dir}/poisson_minus_one.prm
@@ -276,3 +283,115 @@ suture_input_test(file_partner_off_face ${_dir}/file_partner_off_face.prm
 suture_input_test(probe_estimate_without_probes
   ${_dir}/probe_estimate_without_probes.prm
   "Error estimate/Probe displacements" "true" "Output/Probe points")
+
+# Nothing run (issue #41): gmsh parses as a script every file that is not a
+# mesh or CAD file by its contents, whatever its name.  A .msh that does not
+# begin with $MeshFormat, and a script hidden in a .msh or .pos that a .geo
+# includes or merges, are refused before gmsh sees them, through the file
+# and the gmsh routes, by the run and by --check, on 1 and 2 ranks: exit 2,
+# and no victim.txt written (the Printf in hostile/script.msh).
+foreach(_mode run check)
+  set(_flag)
+  if(_mode STREQUAL check)
+    set(_flag --check)
+  endif()
+  suture_input_test(msh_script_${_mode} ${_flag} ${_dir}/msh_as_mesh_file.prm
+    "Mesh/Mesh file" "hostile/script.msh" "not a gmsh mesh file"
+    "does not begin with $MeshFormat")
+  suture_input_test(geo_includes_msh_${_mode} ${_flag} ${_dir}/geo_includes_msh.prm
+    "Mesh/Gmsh geometry file" "hostile/includes_msh.geo" "script.msh', which it reads"
+    "a Printf into a file")
+  suture_input_test(file_includes_msh_${_mode} ${_flag} ${_dir}/file_includes_msh.prm
+    "Mesh/Mesh file" "hostile/includes_msh.geo" "script.msh', which it reads")
+  suture_input_test(geo_merges_msh_${_mode} ${_flag} ${_dir}/geo_merges_msh.prm
+    "Mesh/Gmsh geometry file" "script.msh" "not a gmsh mesh file")
+  suture_input_test(geo_merges_pos_${_mode} ${_flag} ${_dir}/geo_merges_pos.prm
+    "Mesh/Gmsh geometry file" "merges 'script.pos'" "neither a .geo script")
+endforeach()
+suture_input_test_mpi(msh_script ${_dir}/msh_as_mesh_file.prm
+  "Mesh/Mesh file" "not a gmsh mesh file")
+suture_input_test_mpi(geo_includes_msh ${_dir}/geo_includes_msh.prm
+  "Mesh/Gmsh geometry file" "a Printf into a file")
+
+# Lines of any length are read without a recursive regular expression
+# (issue #41): a 2,501-point load curve (about 47 KB) is read, a line
+# beyond the stated limit of 100,000 characters is refused naming it, on 1
+# and 2 ranks.
+add_test(NAME input/long_load_curve
+  COMMAND bash -c "python3 -c \"print('include ${_dir}/file_scene.inc'); print('subsection Scene'); print('  set Load curve = ' + '; '.join('%.4f %.6f' % (k / 2500, k / 2500) for k in range(2501))); print('end')\" > long_load_curve.prm && $<TARGET_FILE:suture> --check long_load_curve.prm"
+  WORKING_DIRECTORY ${_work})
+set_tests_properties(input/long_load_curve PROPERTIES
+  PASS_REGULAR_EXPRESSION "long_load_curve.prm: parameters and mesh OK")
+set(_long_line "python3 ${_dir}/long_line.py")
+suture_input_test(long_line ${_work}/long_line/long.prm
+  "long.prm" "line 2 holds 150023 characters" "at most 100000"
+  -- ${_long_line})
+suture_input_test_mpi(long_line ${_work}/long_line.mpirun=2/long.prm
+  "line 2 holds 150023 characters" -- ${_long_line})
+
+# Expressions of Body force and Tractions are checked as those of Pressures
+# are, every component (issue #41).
+suture_input_test(body_force_unknown ${_dir}/body_force_unknown.prm
+  "Scene/Body force" "rho*g" "muparser can evaluate" "Unexpected token \"rho\"")
+suture_input_test(traction_overflow ${_dir}/traction_overflow.prm
+  "Scene/Tractions" "1e400" "beyond the largest double")
+
+# Tolerances that double precision cannot meet (issue #41).
+suture_input_test(tolerances_zero ${_dir}/tolerances_zero.prm
+  "Solver/Update tolerance" "= 0" "must be >= 1e-15")
+suture_input_test(residual_tolerances_zero ${_dir}/residual_tolerances_zero.prm
+  "Solver/Relative residual tolerance" "= 0" "'Absolute residual tolerance' = 0")
+
+# A denormal number names the range (issue #41): Young's modulus by its
+# pattern, 1 Pa to 1e10 Pa as documented; another entry by the range a
+# double holds.
+suture_input_test(youngs_denormal ${_dir}/youngs_denormal.prm
+  "Young's modulus" "1e-320" "1...1e+10")
+suture_input_test(denormal_value ${_dir}/denormal_value.prm
+  "Poisson's ratio" "1e-320" "between 2.2e-308 and 1.8e308")
+
+# A relative file name set in an included file refers to that file's
+# folder (issue #41): include_relative/ holds a decoy of the same name.
+add_test(NAME input/include_relative_file
+  COMMAND $<TARGET_FILE:suture> --check ${_dir}/include_relative/top.prm)
+set_tests_properties(input/include_relative_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "top.prm: parameters and mesh OK")
+
+# --check refuses the output folders the run refuses (issue #41): a folder
+# of foreign files, and a folder that cannot be created.
+suture_input_test(check_foreign_folder --check ${_dir}/check_foreign_folder.prm
+  "output folder 'mine/run'" "holds files that no run of this program wrote"
+  -- "mkdir -p mine/run && echo thesis > mine/run/thesis.tex")
+suture_input_test(check_unwritable_folder --check ${_dir}/check_unwritable_folder.prm
+  "output folder '/proc/suture-run'" "cannot be created")
+
+# Under-integration that leaves the element rank-deficient (issue #41): Q1
+# with one Gauss point (hourglass modes spoiled tension_1 by 73%) and Q2
+# with two per direction, refused before the run.
+suture_input_test(quadrature_q1_one_point ${_dir}/quadrature_q1_one_point.prm
+  "Finite element/Quadrature order" "= 1" "at least p + 1 = 2" "rank-deficient")
+suture_input_test(quadrature_q2_two_points ${_dir}/quadrature_q2_two_points.prm
+  "Finite element/Quadrature order" "= 2" "at least p + 1 = 3")
+
+# A bite narrower than any face (issue #41): refused with the floor, on the
+# V and in a file scene, instead of a stagnating Newton.
+suture_input_test(bite_width_tiny ${_dir}/bite_width_tiny.prm
+  "Stitches/Bite width" "1e-11" "at least 1e-6 x the flank length = 1.58114e-08 m")
+suture_input_test(bite_width_tiny_file ${_dir}/bite_width_tiny_file.prm
+  "Stitches/Bite width" "1e-11" "wound face 'left flank' = 1.58114e-08 m")
+
+# Two stitch points at one place (issue #41): said so, not a bite-width
+# message about a spacing of 0 m.
+suture_input_test(stitch_points_coincide ${_dir}/stitch_points_coincide.prm
+  "Scene/Stitch points" "sites 1 and 2 coincide at (0.0483333, 0.01)")
+
+# Invisible characters are named with their column (issue #41).
+suture_input_test(nbsp ${_dir}/nbsp.prm
+  "nbsp.prm', line 3, column 14" "a no-break space (U+00A0)")
+suture_input_test(bom ${_dir}/bom.prm
+  "bom.prm', line 1, column 1" "a UTF-8 byte-order mark (U+FEFF)")
+
+# An unknown subsection after an include names the line of the file it is
+# in (issue #41), not of the expanded text (line 5 of it here).
+suture_input_test(include_lines ${_dir}/include_lines/top.prm
+  "line 4 of '${_dir}/include_lines/top.prm'" "no such subsection" "Geometri")

@@ -5,6 +5,7 @@
 # written (only the files the case itself placed there beforehand).
 #   expect_error.sh <suture> <workdir> [--restart|--check] <file.prm|-> <fragment>...
 #                   [-- setup]
+# With SUTURE_MPIEXEC set, the program runs on 2 MPI ranks.
 set -u
 exe="$1"; work="$2"; shift 2
 args=("$1"); shift
@@ -14,7 +15,9 @@ fragments=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do fragments+=("$1"); shift; done
 [ "${1:-}" = "--" ] && { shift; eval "$*"; }
 before=$(find . | sort)
-"$exe" "${args[@]}" > stdout 2> stderr
+launch=()
+[ -n "${SUTURE_MPIEXEC:-}" ] && launch=("$SUTURE_MPIEXEC" -np 2 --allow-run-as-root --oversubscribe)
+"${launch[@]}" "$exe" "${args[@]}" > stdout 2> stderr
 rc=$?
 after=$(find . -path ./stdout -prune -o -path ./stderr -prune -o -print | sort)
 fail=0

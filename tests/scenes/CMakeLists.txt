@@ -504,14 +504,26 @@ add_test(NAME scenes/run_folder
   COMMAND bash ${_src}/run_folder.sh $<TARGET_FILE:suture>
     ${_scene_dir}/run_folder ${_src}/restart/folder.prm)
 
-# A singular tangent (Q2 with one Gauss point per cell): the failed linear
-# solve is a failed increment, exit 3, naming the increment and the reason.
+# Nothing a user owns is deleted or overwritten (issue #41): the manifest
+# of a run's files through a rerun, --restart, --check, a study and 2 ranks;
+# a user's folder refused; --restart locks first; a full disk is exit 3
+# with no partial file.
+add_test(NAME scenes/own_files
+  COMMAND bash ${_src}/own_files.sh $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC}
+    ${_scene_dir}/own_files)
+set_tests_properties(scenes/own_files PROPERTIES PROCESSORS 2)
+
+# A singular tangent (made so by SUTURE_TEST_SINGULAR_TANGENT): the failed
+# linear solve is a failed increment, exit 3, naming the increment and the
+# reason.
 add_test(NAME scenes/singular_tangent
   COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
-    ${_scene_dir}/singular_tangent ${_src}/failure/singular_quadrature.prm
+    ${_scene_dir}/singular_tangent ${_src}/failure/singular_tangent.prm
     runs/singular 0
     "increment 1 of 7 failed at load" "the linear solve of iteration 1 failed"
     "The tangent is singular")
+set_tests_properties(scenes/singular_tangent PROPERTIES
+  ENVIRONMENT SUTURE_TEST_SINGULAR_TANGENT=1)
 
 # An adaptive cycle whose re-equilibration needs a cut: the halved step is
 # a different problem (other iterations), converges, and reaches the fresh

@@ -1,0 +1,3 @@
+// The V-wound's geometry with a script hidden in a .msh it includes.
+Include "../../../parameters/v_wound.geo";
+Include "script.msh";

@@ -1,0 +1,3 @@
+// The V-wound's geometry with a script hidden in a .msh it merges.
+Include "../../../parameters/v_wound.geo";
+Merge "script.msh";

@@ -1,0 +1,2 @@
+// The V-wound's geometry, by the file that includes it.
+Include "../../../../parameters/v_wound.geo";

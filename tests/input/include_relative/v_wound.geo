@@ -1,0 +1,2 @@
+// The decoy: not a geometry gmsh can mesh.
+Point(1) = {
