@@ -9,6 +9,7 @@
 // refuses every shell command, so that no path of gmsh's interpreter can
 // start one.
 
+#include <deal.II/base/geometry_info.h>
 #include <deal.II/grid/grid_in.h>
 
 #include <suture/cad_manifold.h>
@@ -21,8 +22,12 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 /**
@@ -308,14 +313,55 @@ namespace Suture
      * naming @p entry if gmsh cannot open or mesh it, or if its cells are
      * not all quadrilaterals (hexahedra).
      */
+    /**
+     * The cells gmsh will make of the open model in @p dim dimensions,
+     * estimated from its curves' mesh (quick to make, whatever the sizes):
+     * the model's bounding box over the mean edge length of that mesh to
+     * the power @p dim.
+     */
+    double
+    estimated_cells(const int dim)
+    {
+      gmsh::model::mesh::generate(1);
+      std::vector<std::size_t> tags;
+      std::vector<double>      coords, parametric;
+      gmsh::model::mesh::getNodes(
+        tags, coords, parametric, -1, -1, true, false);
+      std::map<std::size_t, Point<3>> node;
+      for (std::size_t k = 0; k < tags.size(); ++k)
+        node[tags[k]] =
+          Point<3>(coords[3 * k], coords[3 * k + 1], coords[3 * k + 2]);
+      std::vector<int>                      types;
+      std::vector<std::vector<std::size_t>> elements, nodes;
+      gmsh::model::mesh::getElements(types, elements, nodes, 1, -1);
+      double       length = 0;
+      unsigned int edges  = 0;
+      for (const std::vector<std::size_t> &n : nodes)
+        for (std::size_t k = 0; k + 1 < n.size(); k += 2)
+          if (node.count(n[k]) > 0 && node.count(n[k + 1]) > 0)
+            {
+              length += node[n[k]].distance(node[n[k + 1]]);
+              ++edges;
+            }
+      double x0, y0, z0, x1, y1, z1;
+      gmsh::model::getBoundingBox(-1, -1, x0, y0, z0, x1, y1, z1);
+      const double measure =
+        dim == 2 ? (x1 - x0) * (y1 - y0) : (x1 - x0) * (y1 - y0) * (z1 - z0);
+      if (edges == 0 || !(length > 0) || !(measure > 0))
+        return 0;
+      return measure / std::pow(length / edges, dim);
+    }
+
     template <int dim>
     std::map<int, std::string>
-    read_with_gmsh(const std::string           &file,
-                   const std::string           &entry,
-                   const std::function<void()> &prepare,
-                   const std::string           &expected,
-                   Triangulation<dim>          &tria,
-                   std::map<int, std::string>  *regions = nullptr)
+    read_with_gmsh(
+      const std::string                 &file,
+      const std::string                 &entry,
+      const std::function<void()>       &prepare,
+      const std::string                 &expected,
+      Triangulation<dim>                &tria,
+      std::map<int, std::string>        *regions        = nullptr,
+      const std::function<void(double)> &check_estimate = [](double) {})
     {
       const bool is_mesh    = std::filesystem::path(file).extension() == ".msh";
       const std::string who = "parameter '" + entry + "' = " + file;
@@ -339,7 +385,25 @@ namespace Suture
           gmsh::open(file);
           gmsh::model::getCurrent(model);
           if (!is_mesh)
-            gmsh::model::mesh::generate(dim);
+            {
+              // the size checked before the mesh is made; a large one
+              // says so and shows gmsh's progress
+              const double cells = estimated_cells(dim);
+              check_estimate(cells);
+              if (cells > 2e5)
+                {
+                  std::cout << "Meshing " << file << " with gmsh: about "
+                            << std::setprecision(3) << cells
+                            << " cells estimated from its curves' mesh; "
+                               "gmsh's progress follows"
+                            << std::endl;
+                  gmsh::option::setNumber("General.Terminal", 1);
+                  gmsh::option::setNumber("General.Verbosity", 4);
+                }
+              gmsh::model::mesh::generate(dim);
+              gmsh::option::setNumber("General.Terminal", 0);
+              gmsh::option::setNumber("General.Verbosity", 1);
+            }
           std::vector<int> types;
           gmsh::model::mesh::getElementTypes(types, dim);
           if (types.empty())
@@ -355,6 +419,11 @@ namespace Suture
           gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
           gmsh::option::setNumber("Mesh.SaveAll", 0);
           gmsh::write(msh.string());
+        }
+      catch (const InputError &)
+        {
+          finalize_gmsh_after_error();
+          throw;
         }
       catch (...)
         {
@@ -394,6 +463,167 @@ namespace Suture
       if (attach_cad_manifolds(model, tria) == 0)
         stop_gmsh();
       return boundaries;
+    }
+  } // namespace
+
+  namespace
+  {
+    /** (x, y[, z]) of @p x in mm, for the messages. */
+    template <int dim>
+    std::string
+    in_mm(const Point<dim> &x)
+    {
+      std::ostringstream s;
+      s << std::setprecision(6) << '(';
+      for (unsigned int d = 0; d < dim; ++d)
+        s << (d ? ", " : "") << 1e3 * x[d];
+      s << ") mm";
+      return s.str();
+    }
+
+    /**
+     * Refuse a mesh whose cells are not all proper: a cell whose (d-linear)
+     * Jacobian determinant is not positive at a corner or at a Gauss point
+     * of order 2 (inverted, self-intersecting or degenerate), and two
+     * distinct vertices at one point (a crack the mesh hides), unless they
+     * lie on a left and a right wound face (a wound meshed as a slit).
+     * @p who begins the message.
+     */
+    template <int dim>
+    void
+    check_cells(const Triangulation<dim> &tria, const std::string &who)
+    {
+      // the points to check, on the unit cell: its corners and the Gauss
+      // points of order 2
+      std::vector<Point<dim>> points;
+      for (const unsigned int v : GeometryInfo<dim>::vertex_indices())
+        points.push_back(GeometryInfo<dim>::unit_cell_vertex(v));
+      const double g[2] = {0.5 - 0.5 / std::sqrt(3.0),
+                           0.5 + 0.5 / std::sqrt(3.0)};
+      for (unsigned int k = 0; k < (1u << dim); ++k)
+        {
+          Point<dim> p;
+          for (unsigned int d = 0; d < dim; ++d)
+            p[d] = g[(k >> d) & 1];
+          points.push_back(p);
+        }
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          const double h = cell->diameter();
+          for (const Point<dim> &xi : points)
+            {
+              Tensor<2, dim> J;
+              for (const unsigned int v : GeometryInfo<dim>::vertex_indices())
+                J += outer_product(
+                  cell->vertex(v),
+                  GeometryInfo<dim>::d_linear_shape_function_gradient(xi, v));
+              const double det = determinant(J);
+              if (!(det > 1e-10 * std::pow(h, dim)))
+                throw InputError(
+                  who + " is not allowed: its cell at " +
+                  in_mm(cell->center()) +
+                  " is inverted, self-intersecting or degenerate (the "
+                  "determinant of its Jacobian is " +
+                  Utilities::to_string(det, 3) +
+                  " at a corner or Gauss point, where a proper cell has it "
+                  "> 0); fix the mesh there");
+            }
+        }
+
+      // coincident vertices: sorted along x, neighbours within the
+      // tolerance compared
+      const std::vector<Point<dim>> &vertices = tria.get_vertices();
+      const std::vector<bool>       &used     = tria.get_used_vertices();
+      double                         size     = 0;
+      for (unsigned int i = 0; i < vertices.size(); ++i)
+        if (used[i])
+          size = std::max(size, vertices[i].distance(vertices[0]));
+      const double tol = 1e-10 * size;
+      // the sides of the wound faces each vertex lies on (1 left, 2 right)
+      std::vector<unsigned char> side(vertices.size(), 0);
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() &&
+              BoundaryIds::wound_side(face->boundary_id()) > 0)
+            for (const unsigned int v : face->vertex_indices())
+              side[face->vertex_index(v)] |=
+                BoundaryIds::wound_side(face->boundary_id());
+      std::vector<unsigned int> order;
+      for (unsigned int i = 0; i < vertices.size(); ++i)
+        if (used[i])
+          order.push_back(i);
+      std::sort(order.begin(), order.end(), [&](const auto a, const auto b) {
+        return vertices[a][0] < vertices[b][0];
+      });
+      for (std::size_t a = 0; a < order.size(); ++a)
+        for (std::size_t b = a + 1;
+             b < order.size() &&
+             vertices[order[b]][0] - vertices[order[a]][0] <= tol;
+             ++b)
+          if (vertices[order[a]].distance(vertices[order[b]]) <= tol &&
+              (side[order[a]] | side[order[b]]) != 3)
+            throw InputError(
+              who + " is not allowed: two of its vertices coincide at " +
+              in_mm(vertices[order[a]]) +
+              ", so its cells are not joined there (a crack the mesh "
+              "hides); merge them ('Coherence;' or 'Coherence Mesh;' in "
+              "gmsh), or name the two sides as a wound's faces");
+    }
+
+    /**
+     * Refuse a scene with a piece of tissue that nothing holds: every
+     * connected piece of @p tria (cells sharing a vertex) must touch a
+     * boundary of @p held, or be tied by the stitches (@p tied: a left and
+     * a right wound face) to a piece that does.
+     */
+    template <int dim>
+    void
+    check_held(
+      const Triangulation<dim>           &tria,
+      const std::set<types::boundary_id> &held,
+      const std::vector<std::pair<types::boundary_id, types::boundary_id>>
+                        &tied,
+      const std::string &who)
+    {
+      // union-find over the vertices, joined along every cell
+      std::vector<unsigned int> root(tria.n_vertices());
+      for (unsigned int i = 0; i < root.size(); ++i)
+        root[i] = i;
+      const auto find = [&](unsigned int i) {
+        while (root[i] != i)
+          i = root[i] = root[root[i]];
+        return i;
+      };
+      const auto join = [&](const unsigned int a, const unsigned int b) {
+        root[find(a)] = find(b);
+      };
+      std::map<types::boundary_id, unsigned int> a_vertex_of;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          for (const unsigned int v : cell->vertex_indices())
+            join(cell->vertex_index(0), cell->vertex_index(v));
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary())
+              a_vertex_of.emplace(face->boundary_id(), face->vertex_index(0));
+        }
+      // the stitches join a left face's piece to the right face's
+      for (const auto &[left, right] : tied)
+        if (a_vertex_of.count(left) > 0 && a_vertex_of.count(right) > 0)
+          join(a_vertex_of[left], a_vertex_of[right]);
+      std::set<unsigned int> held_pieces;
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && held.count(face->boundary_id()) > 0)
+            held_pieces.insert(find(face->vertex_index(0)));
+      for (const auto &cell : tria.active_cell_iterators())
+        if (held_pieces.count(find(cell->vertex_index(0))) == 0)
+          throw InputError(
+            who + " is not allowed: the piece of tissue with the cell at " +
+            in_mm(cell->center()) +
+            " is held by nothing (it touches no boundary of 'Scene/Supports' "
+            "or 'Scene/Prescribed displacements', and no stitch ties it to a "
+            "piece that does), so it would move freely: hold it, or join it "
+            "to the rest of the mesh");
     }
   } // namespace
 
@@ -445,6 +675,7 @@ namespace Suture
             std::to_string(g.classify(face->center())) +
             "); the file must name its curves as parameters/v_wound.geo "
             "does");
+    check_cells(tria, "parameter '" + entry + "' = " + geo_file);
   }
 
   // ------------------------------------------------------------ file mesh
@@ -468,7 +699,8 @@ namespace Suture
       std::string("a gmsh .msh or .geo file of ") +
         (dim == 2 ? "quadrilaterals" : "hexahedra"),
       tria,
-      &surfaces);
+      &surfaces,
+      [&](const double cells) { p.mesh.check_size(p, cells, true); });
 
     // the file's tags to this program's ids
     names.clear();
@@ -560,6 +792,42 @@ namespace Suture
         const auto it = region_of.find(cell->material_id());
         cell->set_material_id(it == region_of.end() ? 0 : it->second);
       }
+
+    // proper cells, joined where they meet, every piece held
+    const std::string who = "parameter '" + entry + "' = " + p.mesh.mesh_file;
+    check_cells(tria, who);
+    // a 3D wound's sites lie on the skin surface z = 0, the tissue below
+    // it: a mesh with tissue above would have them on another surface
+    if (dim == 3 && !p.scene.no_wound())
+      {
+        double size = 0, top = -std::numeric_limits<double>::max();
+        for (const Point<dim> &v : tria.get_vertices())
+          {
+            size = std::max(size, v.distance(tria.get_vertices()[0]));
+            top  = std::max(top, v[dim - 1]);
+          }
+        std::ostringstream z;
+        z << top;
+        if (top > 1e-9 * size)
+          throw InputError(
+            who + " is not allowed: its tissue reaches z = " + z.str() +
+            " m, above z = 0. A 3D scene with a wound has its skin surface at "
+            "z = 0 and the tissue below it (z <= 0), and the stitch sites lie "
+            "where the wound faces meet z = 0; move the mesh so that its "
+            "skin surface is z = 0 (in gmsh: Translate {0, 0, -" +
+            z.str() + "} { Volume{:}; })");
+      }
+    std::set<types::boundary_id> held;
+    for (const auto &s : p.scene.supports)
+      held.insert(names.at(s.group));
+    for (const auto &s : p.scene.prescribed)
+      held.insert(names.at(s.group));
+    std::vector<std::pair<types::boundary_id, types::boundary_id>> tied;
+    if (!p.scene.no_wound() && p.stitches.n_inserted > 0)
+      for (unsigned int w = 0; w < p.scene.n_wounds(); ++w)
+        tied.emplace_back(BoundaryIds::wound_face(w, false),
+                          BoundaryIds::wound_face(w, true));
+    check_held(tria, held, tied, who);
   }
 
   template void

@@ -677,7 +677,9 @@ namespace Suture
     }
 
     void
-    Mesh::check_size(const AllParameters &all, const double coarse_cells) const
+    Mesh::check_size(const AllParameters &all,
+                     const double         coarse_cells,
+                     const bool           estimated) const
     {
       const SizeEstimate size = estimate_size(all, coarse_cells);
       // the entries that set the size, with their values
@@ -697,8 +699,12 @@ namespace Suture
         generator == MeshGenerator::gmsh ?
           "'Mesh/Gmsh size at wound' = " + to_string(gmsh_size_at_wound) +
             ", 'Gmsh size far' = " + to_string(gmsh_size_far) :
-          "'Mesh/Mesh file' = " + mesh_file + " (" + to_string(coarse_cells) +
-            " cells)";
+          "'Mesh/Mesh file' = " + mesh_file + " (" +
+            (estimated ? "about " + to_string(std::round(coarse_cells)) +
+                           " cells, estimated from its curves' mesh before "
+                           "gmsh meshes it" :
+                         to_string(coarse_cells) + " cells") +
+            ")";
       entries += ", 'Global refinements' = " + to_string(global_refinements) +
                  ", 'Finite element/Polynomial degree' = " +
                  to_string(all.finite_element.polynomial_degree);

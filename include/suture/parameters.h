@@ -141,9 +141,11 @@ namespace Suture
                     const double         coarse_cells = 0) const;
       /** Throws InputError when the mesh would exceed 'Max DoFs' or the
        * memory available (for Generator = file once its @p coarse_cells
-       * are known). */
+       * are known, or @p estimated from a script before gmsh meshes it). */
       void
-      check_size(const AllParameters &all, const double coarse_cells) const;
+      check_size(const AllParameters &all,
+                 const double         coarse_cells,
+                 const bool           estimated = false) const;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -395,3 +395,34 @@ suture_input_test(bom ${_dir}/bom.prm
 # in (issue #41), not of the expanded text (line 5 of it here).
 suture_input_test(include_lines ${_dir}/include_lines/top.prm
   "line 4 of '${_dir}/include_lines/top.prm'" "no such subsection" "Geometri")
+
+# Broken meshes (issue #41), each beside a proper mesh of the same cells
+# (meshes/two_quads.msh, which --check accepts): a bow-tie cell, two
+# coincident vertices (a hidden crack) and a patch held by nothing, on 1
+# and 2 ranks.
+suture_input_test(mesh_self_intersecting ${_dir}/mesh_self_intersecting.prm
+  "Mesh/Mesh file" "its cell at (15, 5) mm is inverted, self-intersecting")
+suture_input_test(mesh_coincident_nodes ${_dir}/mesh_coincident_nodes.prm
+  "Mesh/Mesh file" "two of its vertices coincide at (10, 0) mm" "a crack")
+suture_input_test(mesh_floating_patch ${_dir}/mesh_floating_patch.prm
+  "Mesh/Mesh file" "the cell at (5, 25) mm is held by nothing")
+suture_input_test_mpi(mesh_floating_patch ${_dir}/mesh_floating_patch.prm
+  "the cell at (5, 25) mm is held by nothing")
+add_test(NAME input/mesh_two_quads_control
+  COMMAND bash -c "sed 's|meshes/floating_patch|${_dir}/meshes/two_quads|' ${_dir}/mesh_floating_patch.prm > two_quads.prm && $<TARGET_FILE:suture> --check two_quads.prm"
+  WORKING_DIRECTORY ${_work})
+set_tests_properties(input/mesh_two_quads_control PROPERTIES
+  PASS_REGULAR_EXPRESSION "two_quads.prm: parameters and mesh OK")
+
+# A 3D wound scene meshed with its skin surface at z = 5 mm (issue #41):
+# refused with the convention (skin surface z = 0, tissue below).
+suture_input_test(mesh_above_skin ${_dir}/mesh_above_skin.prm
+  "Mesh/Mesh file" "block_above_skin.geo" "reaches z = 0.005" "skin surface at z = 0")
+
+# A .geo far too fine for its size (issue #41): its cells estimated from
+# its curves' mesh (made in a moment) and refused before gmsh meshes the
+# surface; the estimate of the same file at 0.3 mm is 22,222 cells, and
+# gmsh makes 25,954.
+suture_input_test(mesh_over_fine ${_dir}/mesh_over_fine.prm
+  "'Mesh/Mesh file' = meshes/over_fine.geo" "about 2e+07 cells, estimated from its curves' mesh"
+  "beyond 'Mesh/Max DoFs' = 2e+07")
