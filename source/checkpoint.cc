@@ -233,6 +233,28 @@ namespace Suture
       dof_handler);
     transfer.prepare_for_serialization(pointers);
     const std::filesystem::path folder(run_directory);
+    // p4est ends the process on a full disk: the room is checked first
+    // (the field data: each cell's DoFs of every field; the mesh: about
+    // 128 bytes a cell; and the archive)
+    {
+      const double cells = triangulation.n_global_active_cells();
+      const double data =
+        cells * dof_handler.get_fe().n_dofs_per_cell() * 8.0 * fields.size();
+      const double mesh_bytes = 128.0 * cells + 16384.0;
+      const double archive    = 65536.0 + 64.0 * table->n_rows() * 32.0;
+      std::string  why        = writing_rank() ?
+                                  no_room_for(run_directory,
+                                      1.25 * (data + mesh_bytes + archive),
+                                      1.25 * std::max(data, mesh_bytes)) :
+                                  std::string();
+      why                     = Utilities::MPI::broadcast(comm, why, 0);
+      if (!why.empty())
+        throw WriteFailure(
+          "the checkpoint of increment " + std::to_string(increment) +
+          " cannot be written: " + why +
+          "; nothing of it was written, and the last complete checkpoint, "
+          "if there is one, is kept");
+    }
     // listed in the manifest before any rank writes them
     if (writing_rank())
       for (const std::string &name : mesh_files(mesh))
@@ -260,7 +282,7 @@ namespace Suture
                            "*' cannot be written (the disk is full, a file "
                            "size limit is reached, or an I/O error); its "
                            "partial files were removed, and the last "
-                           "complete checkpoint is kept");
+                           "complete checkpoint, if there is one, is kept");
       }
 
     if (writing_rank())
@@ -303,15 +325,16 @@ namespace Suture
           }
         failed = Utilities::MPI::broadcast(comm, failed, 0);
         if (!failed.empty())
-          throw WriteFailure(failed + " (the last complete checkpoint is "
-                                      "kept)");
+          throw WriteFailure(failed + " (the last complete checkpoint, if "
+                                      "there is one, is kept)");
         // the archive names the new mesh: the older ones can go
         remove_checkpoint_meshes(run_directory, mesh);
       }
     else if (const std::string failed =
                Utilities::MPI::broadcast(comm, std::string(), 0);
              !failed.empty())
-      throw WriteFailure(failed + " (the last complete checkpoint is kept)");
+      throw WriteFailure(failed + " (the last complete checkpoint, if there "
+                                  "is one, is kept)");
     MPI_Barrier(comm);
   }
 

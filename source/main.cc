@@ -208,16 +208,47 @@ main(int argc, char *argv[])
       else if (parameters.verification.domain !=
                Parameters::ManufacturedDomain::none)
         run_manufactured_study(parameters, prm);
-      else if (!parameters.model_reductions.reductions.empty())
-        run_model_reductions(parameters, prm);
-      else if (!parameters.refinement_study.discretisations.empty())
-        run_refinement_study(parameters, prm);
-      else if (!parameters.sequence_study.orders.empty())
-        run_sequence_study(parameters, prm);
-      else if (!parameters.orientation_study.angles.empty())
-        run_orientation_study(parameters, prm);
       else
-        with_solid(parameters, prm, [](auto &solid) { solid.run(); });
+        {
+          const bool study =
+            !parameters.model_reductions.reductions.empty() ||
+            !parameters.refinement_study.discretisations.empty() ||
+            !parameters.sequence_study.orders.empty() ||
+            !parameters.orientation_study.angles.empty();
+          // a study makes its folder before its runs build their meshes:
+          // the scene is checked first, so that a refused mesh leaves
+          // nothing behind
+          if (study)
+            {
+              // quietly: the study's runs report their meshes
+              std::streambuf *console = std::cout.rdbuf(&discard);
+              std::streambuf *errors_ = std::cerr.rdbuf(&discard);
+              try
+                {
+                  with_solid(parameters, prm, [](auto &solid) {
+                    solid.check();
+                  });
+                }
+              catch (...)
+                {
+                  std::cout.rdbuf(console);
+                  std::cerr.rdbuf(errors_);
+                  throw;
+                }
+              std::cout.rdbuf(console);
+              std::cerr.rdbuf(errors_);
+            }
+          if (!parameters.model_reductions.reductions.empty())
+            run_model_reductions(parameters, prm);
+          else if (!parameters.refinement_study.discretisations.empty())
+            run_refinement_study(parameters, prm);
+          else if (!parameters.sequence_study.orders.empty())
+            run_sequence_study(parameters, prm);
+          else if (!parameters.orientation_study.angles.empty())
+            run_orientation_study(parameters, prm);
+          else
+            with_solid(parameters, prm, [](auto &solid) { solid.run(); });
+        }
     }
   catch (const InputError &e)
     {

@@ -12,6 +12,8 @@
 #include <linux/fs.h>
 #include <sys/file.h>
 #include <sys/ioctl.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <set>
+#include <sstream>
 #include <streambuf>
 #include <vector>
 
@@ -627,6 +630,30 @@ namespace Suture
       fail(errno);
     if (::rename(tmp.c_str(), file.c_str()) != 0)
       fail(errno);
+  }
+
+  std::string
+  no_room_for(const std::string &folder,
+              const double       bytes,
+              const double       largest)
+  {
+    std::ostringstream why;
+    struct statvfs     disk;
+    if (::statvfs(folder.c_str(), &disk) == 0)
+      {
+        const double free = static_cast<double>(disk.f_bavail) *
+                            static_cast<double>(disk.f_frsize);
+        if (free < bytes)
+          why << "the disk holding '" << folder << "' has " << free
+              << " bytes free, and it needs about " << bytes;
+      }
+    struct rlimit limit;
+    if (why.str().empty() && ::getrlimit(RLIMIT_FSIZE, &limit) == 0 &&
+        limit.rlim_cur != RLIM_INFINITY &&
+        static_cast<double>(limit.rlim_cur) < largest)
+      why << "the file size limit is " << limit.rlim_cur
+          << " bytes ('ulimit -f'), and a file needs about " << largest;
+    return why.str();
   }
 
   void

@@ -89,6 +89,15 @@ namespace Suture
   void
   write_run_file(const std::string &file, const std::string &content);
 
+  /**
+   * Why @p folder cannot take files of @p bytes in all, the largest of
+   * @p largest bytes (its file system's free space, this process's file
+   * size limit), or empty if it can: for the writers that cannot fail
+   * cleanly on a full disk (p4est's checkpoint meshes).
+   */
+  std::string
+  no_room_for(const std::string &folder, double bytes, double largest);
+
   /** write_run_file() on rank 0 (the reports that every rank computes). */
   void
   write_report(const std::string &file, const std::string &content);

@@ -426,3 +426,16 @@ suture_input_test(mesh_above_skin ${_dir}/mesh_above_skin.prm
 suture_input_test(mesh_over_fine ${_dir}/mesh_over_fine.prm
   "'Mesh/Mesh file' = meshes/over_fine.geo" "about 2e+07 cells, estimated from its curves' mesh"
   "beyond 'Mesh/Max DoFs' = 2e+07")
+
+# The same hostile inputs in studies (issue #41): a sequence and a
+# refinement study, run and --check.
+foreach(_mode run check)
+  set(_flag)
+  if(_mode STREQUAL check)
+    set(_flag --check)
+  endif()
+  suture_input_test(geo_includes_msh_study_${_mode} ${_flag}
+    ${_dir}/geo_includes_msh_study.prm "Mesh/Gmsh geometry file" "a Printf into a file")
+  suture_input_test(msh_script_study_${_mode} ${_flag}
+    ${_dir}/msh_script_study.prm "Mesh/Mesh file" "not a gmsh mesh file")
+endforeach()

@@ -510,7 +510,7 @@ add_test(NAME scenes/run_folder
 # with no partial file.
 add_test(NAME scenes/own_files
   COMMAND bash ${_src}/own_files.sh $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC}
-    ${_scene_dir}/own_files)
+    ${_scene_dir}/own_files ${CMAKE_SOURCE_DIR})
 set_tests_properties(scenes/own_files PROPERTIES PROCESSORS 2)
 
 # A singular tangent (made so by SUTURE_TEST_SINGULAR_TANGENT): the failed

@@ -14,11 +14,17 @@
 #      anything is removed;
 #  (f) --restart takes the lock before it reads the checkpoint: beside a
 #      live run it is refused, exit 2 "in use";
-#  (g) a full disk (a file size limit): exit 3 naming the file, no partial
-#      file, every file before it complete.
-#   own_files.sh <suture> <mpiexec> <workdir>
+#  (g) a file size limit: exit 3 naming the file, no partial file, every
+#      file before it complete;
+#  (h) a full disk (a 500 KiB tmpfs) under a checkpointed run: exit 3
+#      before p4est would abort, no partial file, and the run resumes from
+#      its last complete checkpoint on a disk with room;
+#  (i) an immutable folder is refused by the run and by --check;
+#  (j) --restart of a gmsh-route run whose .geo now includes a script
+#      hidden in a .msh: refused before gmsh runs it, nothing written.
+#   own_files.sh <suture> <mpiexec> <workdir> <source folder>
 set -u
-exe="$1"; mpiexec="$2"; work="$3"
+exe="$1"; mpiexec="$2"; work="$3"; src="$4"
 rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
@@ -169,6 +175,63 @@ ls runs/full/*.tmp > /dev/null 2>&1 && bad "(g) a partial file is left: $(ls run
 [ -f runs/full/solution-0001.vtu ] && bad "(g) the file that failed exists"
 tail -c 12 runs/full/solution-0000.vtu | grep -q "</VTKFile>" || bad "(g) solution-0000.vtu is incomplete"
 grep -q 'file="solution-0000.vtu"' runs/full/solution.pvd || bad "(g) the series lacks increment 0"
+
+# (h) a full disk under a checkpointed run
+scene disk.prm disk full 3 "set Checkpoint every = 1"
+mkdir -p small && ln -s small disk
+if mount -t tmpfs -o size=500k tmpfs small; then
+  "$exe" disk.prm > h1.out 2>&1
+  rc=$?
+  [ $rc -eq 3 ] || bad "(h) exit $rc on a full disk, expected 3"
+  grep -q "Write failed: " h1.out || bad "(h) the failure does not say what: $(tail -2 h1.out)"
+  ls small/full/*.tmp > /dev/null 2>&1 && bad "(h) a partial file is left: $(ls small/full/*.tmp)"
+  cp -a small/full full_copy
+  umount small
+  rm disk && mkdir disk && mv full_copy disk/full
+  "$exe" --restart disk.prm > h2.out 2>&1 || bad "(h) the restart on a disk with room failed: $(tail -3 h2.out)"
+  grep -q "Restarted from the checkpoint of increment [1-9]" h2.out ||
+    bad "(h) the restart did not resume from a checkpoint: $(grep -i restart h2.out)"
+  [ "$(grep -vc '^#' disk/full/increments.txt)" -eq 7 ] || bad "(h) the resumed run has not all 7 rows"
+  echo "(h) $(grep 'Write failed' h1.out | cut -c1-90)...; $(grep Restarted h2.out)"
+else
+  bad "(h) no tmpfs could be mounted (this test needs root)"
+fi
+
+# (i) an immutable folder
+mkdir -p runs/frozen
+if chattr +i runs/frozen 2> /dev/null; then
+  scene frozen.prm runs frozen 1
+  for mode in run check; do
+    args=(frozen.prm); [ $mode = check ] && args=(--check frozen.prm)
+    "$exe" "${args[@]}" > "i.$mode.out" 2>&1
+    rc=$?
+    [ $rc -eq 2 ] || bad "(i, $mode) exit $rc for an immutable folder, expected 2"
+    grep -q "output folder 'runs/frozen'.* is not writable" "i.$mode.out" ||
+      bad "(i, $mode) the refusal does not say why: $(tail -2 "i.$mode.out")"
+  done
+  chattr -i runs/frozen
+else
+  bad "(i) chattr +i is not available here: the case cannot be run"
+fi
+
+# (j) --restart of a run whose .geo now hides a script
+cp "$src/parameters/v_wound.geo" mine.geo
+cp "$src/tests/input/hostile/script.msh" script.msh
+scene geo.prm runs geo 1 "set Checkpoint every = 1" "subsection Mesh
+  set Generator          = gmsh
+  set Gmsh geometry file = mine.geo
+end"
+"$exe" geo.prm > j1.out 2>&1 || bad "(j) the gmsh-route run failed: $(tail -3 j1.out)"
+echo 'Include "script.msh";' >> mine.geo
+# the log records the refused restart; every other file stays as it was
+before=$(snapshot runs/geo | grep -v ' ./log.txt$')
+"$exe" --restart geo.prm > j2.out 2>&1
+rc=$?
+[ $rc -eq 2 ] || bad "(j) the restart exits $rc, expected 2"
+grep -q "script.msh', which it reads: a Printf into a file" j2.out ||
+  bad "(j) the restart does not refuse the hidden script: $(tail -2 j2.out)"
+[ -e victim.txt ] && bad "(j) the hidden script ran: victim.txt written"
+[ "$before" = "$(snapshot runs/geo | grep -v ' ./log.txt$')" ] || bad "(j) the run's files changed"
 
 [ $fail -eq 0 ] && echo "PASS"
 exit $fail
