@@ -174,9 +174,16 @@ namespace Suture
                "', which reaches outside the mesh (a shell, a file written or "
                "removed, another solver, the process ended); a geometry file "
                "for this program may only describe geometry and mesh");
-      if (std::regex_search(bare, std::regex("Printf[^;]*>")))
-        refuse("a Printf into a file writes "
-               "outside the mesh");
+      // a Printf with a '>' before its statement ends (a plain scan: a
+      // file of any size)
+      for (std::size_t at = bare.find("Printf"); at != std::string::npos;
+           at             = bare.find("Printf", at + 6))
+        {
+                      const std::size_t end = bare.find(';', at);
+                      if (bare.find('>', at) < end)
+            refuse("a Printf into a file writes "
+                               "outside the mesh");
+        }
       // includes and merged files (a CAD file, another script): by a
       // literal name only; the scripts among them checked in turn
       static const std::regex include(
@@ -322,6 +329,11 @@ namespace Suture
     double
     estimated_cells(const int dim)
     {
+      // nothing to mesh: the caller says so once gmsh has tried
+      gmsh::vectorpair entities;
+      gmsh::model::getEntities(entities, dim);
+      if (entities.empty())
+        return 0;
       gmsh::model::mesh::generate(1);
       std::vector<std::size_t> tags;
       std::vector<double>      coords, parametric;

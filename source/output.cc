@@ -250,12 +250,18 @@ namespace Suture
                stem + ".vtu";
     };
     const std::string name = distributed ? stem + ".pvtu" : piece(0);
+    // (with the temporary names every rank writes them to first)
     if (writing_rank())
       {
         for (unsigned int r = 0; r < ranks; ++r)
-          record_run_file((fs::path(directory) / piece(r)).string());
+          {
+            record_run_file((fs::path(directory) / piece(r)).string());
+            record_run_file((fs::path(directory) / piece(r)).string() + ".tmp");
+          }
         record_run_file((fs::path(directory) / name).string());
       }
+    if (distributed)
+      MPI_Barrier(comm);
     {
       std::ostringstream vtu;
       data_out.write_vtu(vtu);

@@ -1269,9 +1269,6 @@ namespace Suture
       }
     else
       {
-        // a checkpoint of an earlier run in this folder is not this run's
-        if (writing_rank())
-          std::filesystem::remove(checkpoint_file());
         // the reference state: its internal force (zero) and quadrature
         // summary
         last_step.state = system->assemble(solution, supports, false, true);
