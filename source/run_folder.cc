@@ -561,23 +561,29 @@ namespace Suture
     std::cerr.rdbuf(new LogTee(std::cerr.rdbuf(), *run_log()));
   }
 
+  namespace
+  {
+    /** InputError(@p why of rank 0) on every rank, if rank 0 has one. */
+    void
+    refuse_on_every_rank(const std::string &why)
+    {
+      const std::string all = Utilities::MPI::broadcast(MPI_COMM_WORLD, why, 0);
+      if (!all.empty())
+        throw InputError(all);
+    }
+  } // namespace
+
   void
   prepare_run_directory(const std::string &directory, const bool fresh)
   {
     // rank 0 makes the folder; every rank learns whether it could
-    std::string why = writing_rank() ? take(directory, fresh) : "";
-    why             = Utilities::MPI::broadcast(MPI_COMM_WORLD, why, 0);
-    if (!why.empty())
-      throw InputError(why);
+    refuse_on_every_rank(writing_rank() ? take(directory, fresh) : "");
   }
 
   void
   check_run_directory(const std::string &directory, const bool fresh)
   {
-    std::string why = writing_rank() ? check(directory, fresh) : "";
-    why             = Utilities::MPI::broadcast(MPI_COMM_WORLD, why, 0);
-    if (!why.empty())
-      throw InputError(why);
+    refuse_on_every_rank(writing_rank() ? check(directory, fresh) : "");
   }
 
   bool
