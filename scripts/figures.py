@@ -45,6 +45,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 import meshio  # noqa: E402
+
+import run_manifest  # noqa: E402
 import numpy as np  # noqa: E402
 
 DPI = 150
@@ -167,6 +169,7 @@ FORMAT = "png"
 
 def save(fig, out, name):
     path = os.path.join(out, os.path.splitext(name)[0] + "." + FORMAT)
+    run_manifest.record(path)
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return path
@@ -228,6 +231,7 @@ def main():
     run = args.run
     out = args.out or os.path.join(run, "figures")
     os.makedirs(out, exist_ok=True)
+    run_manifest.record(out)
 
     geo = read_parameters(run)
     L, H, d, xc = geo["Length"], geo["Height"], geo["Notch depth"], geo["Wound centre"]
@@ -373,6 +377,7 @@ def main():
         "top_surface": top_rise,
         "figures": [os.path.basename(p) for p in written],
     }
+    run_manifest.record(os.path.join(out, "summary.json"))
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=1)
     for p in written:

@@ -20,6 +20,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import run_manifest  # noqa: E402
+
 
 def main():
     if len(sys.argv) < 3 or any("=" not in a for a in sys.argv[2:]):
@@ -59,6 +61,7 @@ def main():
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.tight_layout()
+    run_manifest.record(sys.argv[1])
     fig.savefig(sys.argv[1], dpi=120)
     print("written", sys.argv[1])
 

@@ -30,6 +30,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import run_manifest  # noqa: E402
+
 SIZE = (11, 4.5)
 DPI = 150
 TOLERANCES = (0.01, 0.001)
@@ -120,6 +122,7 @@ def main():
                  f" error of {a.quantity} against cost")
     fig.tight_layout()
     out = a.out or os.path.join(a.folder, "error_vs_cost.png")
+    run_manifest.record(out)
     fig.savefig(out, dpi=DPI)
     print(f"Written {out}")
 

@@ -278,7 +278,9 @@ namespace Suture
       for (const auto &entry : fs::directory_iterator(folder))
         {
           const std::string name = entry.path().filename().string();
-          if (name != lock_name && name != manifest_name)
+          // (a writability probe a killed run left behind is its own)
+          if (name != lock_name && name != manifest_name &&
+              name.rfind(".suture-probe-", 0) != 0)
             entries.push_back(name + (entry.is_directory() ? "/" : ""));
         }
       std::sort(entries.begin(), entries.end());

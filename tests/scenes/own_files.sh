@@ -3,7 +3,8 @@
 # only the files its folder's manifest lists, through every route a user
 # takes (a rerun, --restart, --check, a study, 2 MPI ranks):
 #  (a) a rerun keeps the user's notes.txt and paraview/state.pvsm beside
-#      its files, says so, and still removes the earlier run's stale files;
+#      its files, says so, and still removes the earlier run's stale files
+#      (the figures of scripts/figures.py among them);
 #      so do --restart, a study (in its folder and in a run's) and 2 ranks;
 #  (b) a folder of the user's (thesis.tex, src/, an old run in oldrun/)
 #      and (c) a folder of runs with the user's summary.xlsx and figures/
@@ -60,9 +61,14 @@ kept() {
 scene long.prm runs own 2
 scene short.prm runs own 1
 "$exe" long.prm > a1.out 2>&1 || bad "(a) the first run failed: $(tail -3 a1.out)"
+# the project's figure command lists what it writes with the run's files
+/usr/bin/python3 "$src/scripts/figures.py" runs/own > fig.out 2>&1 ||
+  bad "(a) figures.py failed: $(tail -3 fig.out)"
+[ -f runs/own/figures/summary.json ] || bad "(a) figures.py wrote no summary"
 user_files runs/own
 "$exe" short.prm > a2.out 2>&1 || bad "(a) the rerun failed: $(tail -3 a2.out)"
 kept runs/own "(a) rerun"
+[ -e runs/own/figures ] && bad "(a) the rerun kept the earlier run's figures (stale)"
 grep -q "keeps 2 entries that no run wrote (notes.txt, paraview/)" a2.out ||
   bad "(a) the rerun does not say which entries it keeps"
 rows=$(grep -vc '^#' runs/own/increments.txt)
