@@ -233,6 +233,14 @@ namespace Suture
       dof_handler);
     transfer.prepare_for_serialization(pointers);
     const std::filesystem::path folder(run_directory);
+    const std::string kept = "the last complete checkpoint, if there is one, "
+                             "is kept";
+    // this increment's mesh files, named by no archive
+    const auto remove_mesh = [&]() {
+      if (writing_rank())
+        for (const std::string &name : mesh_files(mesh))
+          remove_run_file((folder / name).string());
+    };
     // p4est ends the process on a full disk: the room is checked first
     // (the field data: each cell's DoFs of every field; the mesh: about
     // 128 bytes a cell; and the archive)
@@ -249,11 +257,9 @@ namespace Suture
                                   std::string();
       why                     = Utilities::MPI::broadcast(comm, why, 0);
       if (!why.empty())
-        throw WriteFailure(
-          "the checkpoint of increment " + std::to_string(increment) +
-          " cannot be written: " + why +
-          "; nothing of it was written, and the last complete checkpoint, "
-          "if there is one, is kept");
+        throw WriteFailure("the checkpoint of increment " +
+                           std::to_string(increment) + " cannot be written: " +
+                           why + "; nothing of it was written, and " + kept);
     }
     // listed in the manifest before any rank writes them
     if (writing_rank())
@@ -274,17 +280,16 @@ namespace Suture
     // every rank's part of the mesh files is written
     if (Utilities::MPI::min(saved, comm) == 0)
       {
-        if (writing_rank())
-          for (const std::string &name : mesh_files(mesh))
-            remove_run_file((folder / name).string());
+        remove_mesh();
         throw WriteFailure("the checkpoint's mesh '" +
                            (folder / mesh).string() +
                            "*' cannot be written (the disk is full, a file "
                            "size limit is reached, or an I/O error); its "
-                           "partial files were removed, and the last "
-                           "complete checkpoint, if there is one, is kept");
+                           "partial files were removed, and " +
+                           kept);
       }
 
+    std::string failed;
     if (writing_rank())
       {
         std::ostringstream payload;
@@ -310,32 +315,22 @@ namespace Suture
                 << bytes.size() << ' ' << crc_of(bytes.data(), bytes.size())
                 << '\n'
                 << bytes;
-        std::string failed;
         try
           {
             write_run_file(file, archive.str());
+            // the archive names the new mesh: the older ones can go
+            remove_checkpoint_meshes(run_directory, mesh);
           }
         catch (const WriteFailure &e)
           {
-            // the new mesh is named by no archive: it goes, the last
-            // complete checkpoint stays
-            for (const std::string &name : mesh_files(mesh))
-              remove_run_file((folder / name).string());
+            remove_mesh();
             failed = e.what();
           }
-        failed = Utilities::MPI::broadcast(comm, failed, 0);
-        if (!failed.empty())
-          throw WriteFailure(failed + " (the last complete checkpoint, if "
-                                      "there is one, is kept)");
-        // the archive names the new mesh: the older ones can go
-        remove_checkpoint_meshes(run_directory, mesh);
       }
-    else if (const std::string failed =
-               Utilities::MPI::broadcast(comm, std::string(), 0);
-             !failed.empty())
-      throw WriteFailure(failed + " (the last complete checkpoint, if there "
-                                  "is one, is kept)");
-    MPI_Barrier(comm);
+    // every rank learns whether the archive was written
+    failed = Utilities::MPI::broadcast(comm, failed, 0);
+    if (!failed.empty())
+      throw WriteFailure(failed + " (" + kept + ")");
   }
 
   namespace
@@ -382,6 +377,10 @@ namespace Suture
       throw InputError("--restart: the checkpoint '" + file + "' " + what +
                        "; run without --restart");
     };
+    // the folder's lock first: a live run may be writing the checkpoint
+    if (!is_run_directory(run_directory))
+      throw_no_checkpoint(file);
+    prepare_run_directory(run_directory, false);
     // every rank reads and verifies the archive (a shared file system)
     std::istringstream        in(verified_archive(file));
     unsigned int              increment = 0, n = 0;

@@ -176,13 +176,11 @@ namespace Suture
                "for this program may only describe geometry and mesh");
       // a Printf with a '>' before its statement ends (a plain scan: a
       // file of any size)
-      for (std::size_t at = bare.find("Printf"); at != std::string::npos;
-           at             = bare.find("Printf", at + 6))
+      for (std::size_t at = bare.find("Printf"); at != std::string::npos;)
         {
-                      const std::size_t end = bare.find(';', at);
-                      if (bare.find('>', at) < end)
-            refuse("a Printf into a file writes "
-                               "outside the mesh");
+          if (bare.find('>', at) < bare.find(';', at))
+            refuse("a Printf into a file writes outside the mesh");
+          at = bare.find("Printf", at + 6);
         }
       // includes and merged files (a CAD file, another script): by a
       // literal name only; the scripts among them checked in turn
@@ -311,16 +309,6 @@ namespace Suture
     }
 
     /**
-     * Open @p file in gmsh (after @p prepare, e.g. the onelab values of a
-     * script), mesh it in @p dim dimensions unless it is a .msh, and read
-     * the mesh into @p tria (boundary ids = physical curve (2D) or surface
-     * (3D) tags, material ids = physical surface (2D) or volume (3D)
-     * tags).  Returns the boundary groups' names by tag, and in
-     * @p regions (if given) the cell groups' names.  Throws InputError
-     * naming @p entry if gmsh cannot open or mesh it, or if its cells are
-     * not all quadrilaterals (hexahedra).
-     */
-    /**
      * The cells gmsh will make of the open model in @p dim dimensions,
      * estimated from its curves' mesh (quick to make, whatever the sizes):
      * the model's bounding box over the mean edge length of that mesh to
@@ -364,6 +352,16 @@ namespace Suture
       return measure / std::pow(length / edges, dim);
     }
 
+    /**
+     * Open @p file in gmsh (after @p prepare, e.g. the onelab values of a
+     * script), mesh it in @p dim dimensions unless it is a .msh, and read
+     * the mesh into @p tria (boundary ids = physical curve (2D) or surface
+     * (3D) tags, material ids = physical surface (2D) or volume (3D)
+     * tags).  Returns the boundary groups' names by tag, and in
+     * @p regions (if given) the cell groups' names.  Throws InputError
+     * naming @p entry if gmsh cannot open or mesh it, or if its cells are
+     * not all quadrilaterals (hexahedra).
+     */
     template <int dim>
     std::map<int, std::string>
     read_with_gmsh(

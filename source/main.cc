@@ -221,22 +221,17 @@ main(int argc, char *argv[])
           if (study)
             {
               // quietly: the study's runs report their meshes
-              std::streambuf *console = std::cout.rdbuf(&discard);
-              std::streambuf *errors_ = std::cerr.rdbuf(&discard);
-              try
+              struct Quiet
+              {
+                std::streambuf *out = std::cout.rdbuf(&discard);
+                std::streambuf *err = std::cerr.rdbuf(&discard);
+                ~Quiet()
                 {
-                  with_solid(parameters, prm, [](auto &solid) {
-                    solid.check();
-                  });
+                  std::cout.rdbuf(out);
+                  std::cerr.rdbuf(err);
                 }
-              catch (...)
-                {
-                  std::cout.rdbuf(console);
-                  std::cerr.rdbuf(errors_);
-                  throw;
-                }
-              std::cout.rdbuf(console);
-              std::cerr.rdbuf(errors_);
+              } quiet;
+              with_solid(parameters, prm, [](auto &solid) { solid.check(); });
             }
           if (!parameters.model_reductions.reductions.empty())
             run_model_reductions(parameters, prm);

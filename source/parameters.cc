@@ -175,14 +175,16 @@ namespace Suture
           else if (Utilities::trim(code) == "end" && !sections.empty())
             sections.pop_back();
           else if (keyword_line(code, "set", rest) &&
-                   rest.find('=') != std::string::npos &&
-                   !Utilities::trim(rest.substr(0, rest.find('='))).empty())
+                   rest.find('=') != std::string::npos)
             {
+              const std::string name =
+                Utilities::trim(rest.substr(0, rest.find('=')));
+              if (name.empty())
+                continue;
               std::string entry;
-              for (const std::string &name : sections)
-                entry += name + "/";
-              entry += Parameters::squeeze(
-                Utilities::trim(rest.substr(0, rest.find('='))));
+              for (const std::string &section : sections)
+                entry += section + "/";
+              entry += Parameters::squeeze(name);
               // a file may override what it includes, not itself
               const auto [where, fresh] = first.emplace(entry, k);
               if (!fresh && origin[where->second].first != origin[k].first)

@@ -318,11 +318,12 @@ namespace Suture
             }
           if (fs::is_directory(status))
             continue; // a folder now where a run wrote a file: not its own
-          if (pinned(p) || ::access(p.parent_path().c_str(), W_OK | X_OK) != 0)
+          const bool immutable = pinned(p);
+          if (immutable || ::access(p.parent_path().c_str(), W_OK | X_OK) != 0)
             return named(directory) + " holds '" + entry +
                    "', which an earlier run wrote and this run cannot "
                    "remove (" +
-                   (pinned(p) ? std::string("it is immutable or append-only") :
+                   (immutable ? "it is immutable or append-only" :
                                 "its folder is not writable") +
                    "); nothing was removed: make it removable, or choose "
                    "another 'Output/Run name'";
@@ -369,6 +370,19 @@ namespace Suture
       if (clearing.kept.size() > 5)
         list += " and " + std::to_string(clearing.kept.size() - 5) + " more";
       return list;
+    }
+
+    /** The refusal of @p directory, whose lock @p lock a live run holds
+     * (its pid in the lock file). */
+    std::string
+    in_use(const std::string &directory, const fs::path &lock)
+    {
+      std::string   pid;
+      std::ifstream in(lock);
+      std::getline(in, pid);
+      return named(directory) + " is in use by another live run (pid " +
+             (pid.empty() ? "unknown" : pid) +
+             "); wait for it to end, or choose another 'Output/Run name'";
     }
 
     /** Append @p line to the manifest @p fd. */
@@ -440,14 +454,8 @@ namespace Suture
                std::strerror(errno) + ")";
       if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
         {
-          std::string   pid;
-          std::ifstream in(lock);
-          std::getline(in, pid);
           ::close(fd);
-          return named(directory) + " is in use by another live run (pid " +
-                 (pid.empty() ? "unknown" : pid) +
-                 "); wait for it to end, or choose another 'Output/Run "
-                 "name'";
+          return in_use(directory, lock);
         }
       const std::string pid = std::to_string(::getpid()) + "\n";
       if (::ftruncate(fd, 0) != 0 || ::write(fd, pid.data(), pid.size()) !=
@@ -540,10 +548,7 @@ namespace Suture
         return "";
       const bool free = ::flock(fd, LOCK_EX | LOCK_NB) == 0;
       ::close(fd);
-      return free ? "" :
-                    named(directory) +
-                      " is in use by another live run; wait for it to "
-                      "end, or choose another 'Output/Run name'";
+      return free ? "" : in_use(directory, lock);
     }
   } // namespace
 

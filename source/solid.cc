@@ -1201,19 +1201,7 @@ namespace Suture
     std::vector<std::pair<double, std::string>> records;
     unsigned int                                first = 1;
     if (parameters.output.restart)
-      {
-        // the folder's lock first: a live run may be writing the
-        // checkpoint that this one would read
-        if (!is_run_directory(run_directory))
-          throw InputError("--restart: there is no checkpoint '" +
-                           checkpoint_file() +
-                           "' of this run (its folder holds no run; "
-                           "'Output/Checkpoint every' = 0 when it ran, or it "
-                           "stopped before its first checkpoint); run it "
-                           "without --restart");
-        prepare_run_directory(run_directory, false);
-        first = read_checkpoint(records) + 1;
-      }
+      first = read_checkpoint(records) + 1;
     else
       {
         make_grid();
