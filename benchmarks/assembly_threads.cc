@@ -21,8 +21,8 @@
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 
-#include <suture/equilibrium.h>
-#include <suture/material.h>
+#include <suture/assembly/equilibrium.h>
+#include <suture/material/material.h>
 
 #include <cstdlib>
 #include <iomanip>

@@ -1,4 +1,4 @@
-"""The run folder's manifest (.suture-manifest, see include/suture/run_folder.h)
+"""The run folder's manifest (.suture-manifest, see include/suture/io/run_folder.h)
 for the project's own scripts: a file they write into a run folder (the
 figures, a study's plot) is listed there like the run's own files, so that the
 next fresh run of the folder removes it with them instead of keeping a stale

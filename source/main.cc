@@ -1,16 +1,16 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
-#include <suture/linear_solver.h>
-#include <suture/model_reductions.h>
-#include <suture/newton.h>
-#include <suture/orientation_study.h>
-#include <suture/parameters.h>
-#include <suture/refinement_study.h>
-#include <suture/run_folder.h>
-#include <suture/sequence_study.h>
-#include <suture/solid.h>
-#include <suture/verification.h>
+#include <suture/driver/solid.h>
+#include <suture/input/parameters.h>
+#include <suture/io/run_folder.h>
+#include <suture/solver/linear_solver.h>
+#include <suture/solver/newton.h>
+#include <suture/studies/model_reductions.h>
+#include <suture/studies/orientation_study.h>
+#include <suture/studies/refinement_study.h>
+#include <suture/studies/sequence_study.h>
+#include <suture/studies/verification.h>
 
 #include <chrono>
 #include <csignal>

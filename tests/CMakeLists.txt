@@ -8,6 +8,8 @@
 ##                             written
 ##  output/                    VTU series read back by an independent reader
 ##  parameters/*.prm           every shipped parameter file parses and meshes
+# the scripts need Debian's numpy and meshio, not a python earlier on PATH
+find_program(SUTURE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(TEST_LIBRARIES suture_core)
 set(TEST_TARGET suture)
 string(TOLOWER "${CMAKE_BUILD_TYPE}" SUTURE_BUILD_SUFFIX)
@@ -35,3 +37,9 @@ add_test(NAME scripts/run_relative_path
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(scripts/run_relative_path PROPERTIES
   PASS_REGULAR_EXPRESSION "run_sh/sub/mine.prm: parameters and mesh OK")
+
+# Every test that reads another test's run declares it as a fixture, so
+# that any `ctest -R` subset passes on a fresh build.
+add_test(NAME tests/fixtures_declared
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_fixtures.py
+    ${CMAKE_BINARY_DIR})

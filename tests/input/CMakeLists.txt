@@ -113,7 +113,7 @@ suture_input_test(reductions_contact ${_dir}/reductions_contact.prm
 suture_input_test(include_cycle_two ${_dir}/include_cycle_two.prm
   "include '../include_cycle_two.prm'" "includes itself")
 
-# Rough edges (issue #18): an entry set twice in one file, a run name that
+# Rough edges: an entry set twice in one file, a run name that
 # is no folder of its own, contact without a penalty, a folder holding
 # files that no run wrote.
 suture_input_test(duplicate_entry ${_dir}/duplicate_entry.prm
@@ -136,10 +136,10 @@ add_test(NAME input/empty_file_warning
 # Every error path ends all MPI ranks (a collective error and one rank's).
 add_test(NAME input/mpi_error_path
   COMMAND bash ${_dir}/mpi_error_path.sh $<TARGET_FILE:suture> ${DEAL_II_MPIEXEC}
-    ${_work}/mpi_error_path ${CMAKE_SOURCE_DIR}/parameters/v_wound.prm)
+    ${_work}/mpi_error_path ${CMAKE_SOURCE_DIR}/parameters/zhou_bruce_v_wound.prm)
 set_tests_properties(input/mpi_error_path PROPERTIES PROCESSORS 2)
 
-# A .geo file is a program (issue #18): a shell command or a file write in
+# A .geo file is a program: a shell command or a file write in
 # it, or in a file it includes, is refused before gmsh runs it, by --check
 # too (nothing written: no PWNED file); a mesh gmsh cannot give as
 # quadrilaterals, an empty file and unnamed boundaries are bad input.
@@ -155,7 +155,7 @@ suture_input_test(geo_empty ${_dir}/geo_empty.prm
   "geo_empty.geo" "defines no surface to mesh")
 
 # The size of a run is estimated from the parameters before anything is
-# built (issue #18): too many DoFs or more memory than the machine has is
+# built: too many DoFs or more memory than the machine has is
 # bad input with the numbers; --check prints the estimate (exact for the
 # builtin default mesh: 336 cells, 2 x 336 x 2^2 = 2688 DoFs).
 suture_input_test(size_refinements ${_dir}/size_refinements.prm
@@ -168,7 +168,7 @@ suture_input_test(size_memory ${_dir}/size_memory.prm
   "'Mesh/Elements along flank' = 100000000" "more memory than this machine has available")
 add_test(NAME input/size_estimate
   COMMAND bash ${_dir}/expect_warning.sh $<TARGET_FILE:suture>
-    ${CMAKE_SOURCE_DIR}/parameters/v_wound.prm
+    ${CMAKE_SOURCE_DIR}/parameters/zhou_bruce_v_wound.prm
     "Size estimate: about 336 cells, 2.69e+03 DoFs")
 add_test(NAME input/graded_3d_layers
   COMMAND bash ${_dir}/expect_warning.sh $<TARGET_FILE:suture>
@@ -196,7 +196,7 @@ add_test(NAME input/goal_in_study
 suture_input_test(error_estimate_mixed ${_dir}/error_estimate_mixed.prm
   "Error estimate/Stitch forces" "true" "'Material/Formulation = displacement' only")
 
-# A scene of one's own (Mesh/Generator = file, issue #20): a group the
+# A scene of one's own (Mesh/Generator = file): a group the
 # parameters name that the file lacks, a triangle mesh, a stitch point off
 # its face.
 suture_input_test(file_missing_group ${_dir}/file_missing_group.prm
@@ -284,7 +284,7 @@ suture_input_test(probe_estimate_without_probes
   ${_dir}/probe_estimate_without_probes.prm
   "Error estimate/Probe displacements" "true" "Output/Probe points")
 
-# Nothing run (issue #41): gmsh parses as a script every file that is not a
+# Nothing run: gmsh parses as a script every file that is not a
 # mesh or CAD file by its contents, whatever its name.  A .msh that does not
 # begin with $MeshFormat, and a script hidden in a .msh or .pos that a .geo
 # includes or merges, are refused before gmsh sees them, through the file
@@ -313,8 +313,8 @@ suture_input_test_mpi(msh_script ${_dir}/msh_as_mesh_file.prm
 suture_input_test_mpi(geo_includes_msh ${_dir}/geo_includes_msh.prm
   "Mesh/Gmsh geometry file" "a Printf into a file")
 
-# Lines of any length are read without a recursive regular expression
-# (issue #41): a 2,501-point load curve (about 47 KB) is read, a line
+# Lines of any length are read without a recursive regular expression:
+# a 2,501-point load curve (about 47 KB) is read, a line
 # beyond the stated limit of 100,000 characters is refused naming it, on 1
 # and 2 ranks.
 add_test(NAME input/long_load_curve
@@ -330,19 +330,19 @@ suture_input_test_mpi(long_line ${_work}/long_line.mpirun=2/long.prm
   "line 2 holds 150023 characters" -- ${_long_line})
 
 # Expressions of Body force and Tractions are checked as those of Pressures
-# are, every component (issue #41).
+# are, every component.
 suture_input_test(body_force_unknown ${_dir}/body_force_unknown.prm
   "Scene/Body force" "rho*g" "muparser can evaluate" "Unexpected token \"rho\"")
 suture_input_test(traction_overflow ${_dir}/traction_overflow.prm
   "Scene/Tractions" "1e400" "beyond the largest double")
 
-# Tolerances that double precision cannot meet (issue #41).
+# Tolerances that double precision cannot meet.
 suture_input_test(tolerances_zero ${_dir}/tolerances_zero.prm
   "Solver/Update tolerance" "= 0" "must be >= 1e-15")
 suture_input_test(residual_tolerances_zero ${_dir}/residual_tolerances_zero.prm
   "Solver/Relative residual tolerance" "= 0" "'Absolute residual tolerance' = 0")
 
-# A denormal number names the range (issue #41): Young's modulus by its
+# A denormal number names the range: Young's modulus by its
 # pattern, 1 Pa to 1e10 Pa as documented; another entry by the range a
 # double holds.
 suture_input_test(youngs_denormal ${_dir}/youngs_denormal.prm
@@ -351,13 +351,13 @@ suture_input_test(denormal_value ${_dir}/denormal_value.prm
   "Poisson's ratio" "1e-320" "between 2.2e-308 and 1.8e308")
 
 # A relative file name set in an included file refers to that file's
-# folder (issue #41): include_relative/ holds a decoy of the same name.
+# folder: include_relative/ holds a decoy of the same name.
 add_test(NAME input/include_relative_file
   COMMAND $<TARGET_FILE:suture> --check ${_dir}/include_relative/top.prm)
 set_tests_properties(input/include_relative_file PROPERTIES
   PASS_REGULAR_EXPRESSION "top.prm: parameters and mesh OK")
 
-# --check refuses the output folders the run refuses (issue #41): a folder
+# --check refuses the output folders the run refuses: a folder
 # of foreign files, and a folder that cannot be created.
 suture_input_test(check_foreign_folder --check ${_dir}/check_foreign_folder.prm
   "output folder 'mine/run'" "holds files that no run of this program wrote"
@@ -365,7 +365,7 @@ suture_input_test(check_foreign_folder --check ${_dir}/check_foreign_folder.prm
 suture_input_test(check_unwritable_folder --check ${_dir}/check_unwritable_folder.prm
   "output folder '/proc/suture-run'" "cannot be created")
 
-# Under-integration that leaves the element rank-deficient (issue #41): Q1
+# Under-integration that leaves the element rank-deficient: Q1
 # with one Gauss point (hourglass modes spoiled tension_1 by 73%) and Q2
 # with two per direction, refused before the run.
 suture_input_test(quadrature_q1_one_point ${_dir}/quadrature_q1_one_point.prm
@@ -373,30 +373,30 @@ suture_input_test(quadrature_q1_one_point ${_dir}/quadrature_q1_one_point.prm
 suture_input_test(quadrature_q2_two_points ${_dir}/quadrature_q2_two_points.prm
   "Finite element/Quadrature order" "= 2" "at least p + 1 = 3")
 
-# A bite narrower than any face (issue #41): refused with the floor, on the
+# A bite narrower than any face: refused with the floor, on the
 # V and in a file scene, instead of a stagnating Newton.
 suture_input_test(bite_width_tiny ${_dir}/bite_width_tiny.prm
   "Stitches/Bite width" "1e-11" "at least 1e-6 x the flank length = 1.58114e-08 m")
 suture_input_test(bite_width_tiny_file ${_dir}/bite_width_tiny_file.prm
   "Stitches/Bite width" "1e-11" "wound face 'left flank' = 1.58114e-08 m")
 
-# Two stitch points at one place (issue #41): said so, not a bite-width
+# Two stitch points at one place: said so, not a bite-width
 # message about a spacing of 0 m.
 suture_input_test(stitch_points_coincide ${_dir}/stitch_points_coincide.prm
   "Scene/Stitch points" "sites 1 and 2 coincide at (0.0483333, 0.01)")
 
-# Invisible characters are named with their column (issue #41).
+# Invisible characters are named with their column.
 suture_input_test(nbsp ${_dir}/nbsp.prm
   "nbsp.prm', line 3, column 14" "a no-break space (U+00A0)")
 suture_input_test(bom ${_dir}/bom.prm
   "bom.prm', line 1, column 1" "a UTF-8 byte-order mark (U+FEFF)")
 
 # An unknown subsection after an include names the line of the file it is
-# in (issue #41), not of the expanded text (line 5 of it here).
+# in, not of the expanded text (line 5 of it here).
 suture_input_test(include_lines ${_dir}/include_lines/top.prm
   "line 4 of '${_dir}/include_lines/top.prm'" "no such subsection" "Geometri")
 
-# Broken meshes (issue #41), each beside a proper mesh of the same cells
+# Broken meshes, each beside a proper mesh of the same cells
 # (meshes/two_quads.msh, which --check accepts): a bow-tie cell, two
 # coincident vertices (a hidden crack) and a patch held by nothing, on 1
 # and 2 ranks.
@@ -414,12 +414,12 @@ add_test(NAME input/mesh_two_quads_control
 set_tests_properties(input/mesh_two_quads_control PROPERTIES
   PASS_REGULAR_EXPRESSION "two_quads.prm: parameters and mesh OK")
 
-# A 3D wound scene meshed with its skin surface at z = 5 mm (issue #41):
+# A 3D wound scene meshed with its skin surface at z = 5 mm:
 # refused with the convention (skin surface z = 0, tissue below).
 suture_input_test(mesh_above_skin ${_dir}/mesh_above_skin.prm
   "Mesh/Mesh file" "block_above_skin.geo" "reaches z = 0.005" "skin surface at z = 0")
 
-# A .geo far too fine for its size (issue #41): its cells estimated from
+# A .geo far too fine for its size: its cells estimated from
 # its curves' mesh (made in a moment) and refused before gmsh meshes the
 # surface; the estimate of the same file at 0.3 mm is 22,222 cells, and
 # gmsh makes 25,954.
@@ -427,7 +427,7 @@ suture_input_test(mesh_over_fine ${_dir}/mesh_over_fine.prm
   "'Mesh/Mesh file' = meshes/over_fine.geo" "about 2e+07 cells, estimated from its curves' mesh"
   "beyond 'Mesh/Max DoFs' = 2e+07")
 
-# The same hostile inputs in studies (issue #41): a sequence and a
+# The same hostile inputs in studies: a sequence and a
 # refinement study, run and --check.
 foreach(_mode run check)
   set(_flag)

@@ -1,6 +1,5 @@
 ## Output read back by an independent VTU reader (Debian's python3-meshio, in
 ## the system python3, not a pyenv one earlier on PATH).
-find_program(SUTURE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT SUTURE_SYSTEM_PYTHON)
   message(FATAL_ERROR "/usr/bin/python3 not found: apt-get install -y python3-meshio")
 endif()

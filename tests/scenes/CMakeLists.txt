@@ -8,11 +8,15 @@
 ## convention): its stdout in test mode does not depend on the rank count,
 ## so that file is the 1-rank .output, and compare_runs.py checks the two
 ## tables to solver tolerance.
+##
+## A test that reads a scene's run requires that scene's fixture, so that
+## any `ctest -R` subset runs what it reads (tests/check_fixtures.py checks
+## this for every test).  A fixture is appended to the scene's test, never
+## set: set_tests_properties would replace one that another block gave it.
 # OpenMPI refuses root (CI) and more ranks than cores without these
 set(DEAL_II_MPIEXEC_PREFLAGS --allow-run-as-root --oversubscribe)
 deal_ii_pickup_tests()
 
-find_program(SUTURE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(_scene_dir ${CMAKE_CURRENT_BINARY_DIR})
 set(_src ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -22,8 +26,7 @@ endfunction()
 
 foreach(_scene v_wound_reference v_wound_simultaneous v_wound_bite
     v_wound_half_closed v_wound_adaptive refinement_study)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
-    FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 
 # Equilibrium and ties after every increment of a converged run: the support
@@ -41,7 +44,7 @@ suture_scene_run_dir(_ref v_wound_reference)
 add_test(NAME scenes/v_wound_reference_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_ref}
     "rows == 29" ${_equilibrium} "all(newton_rate[1:] >= 1.8)"
-    # the known physics of the scene (see issue #3): the lowest stitch
+    # the known physics of the scene: the lowest stitch
     # pushes and the flanks below the stitches cross
     "final('tension_1') < 0" "max(flank_overlap) > 1e-4")
 set_tests_properties(scenes/v_wound_reference_checks PROPERTIES
@@ -70,8 +73,7 @@ set_tests_properties(scenes/v_wound_bite_checks PROPERTIES
 # The graded mesh (Mesh/Generator = graded): the mirrored half mesh gives
 # the full model's forces to solver tolerance, the full model stays
 # symmetric, and the force sum is within 1.2% of the study's reference.
-set_tests_properties(scenes/graded_bite.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_graded_bite)
+set_property(TEST scenes/graded_bite.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_graded_bite)
 suture_scene_run_dir(_graded graded_bite)
 add_test(NAME scenes/graded_bite_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_graded}/full
@@ -138,9 +140,8 @@ add_test(NAME scenes/refinement_study_checks
     16 0.4 1.5 0.005 0.25)
 set_tests_properties(scenes/refinement_study_checks PROPERTIES
   FIXTURES_REQUIRED scene_refinement_study)
-# The same study of a scene read from a file (issue #20)
-set_tests_properties(scenes/file_refinement_study.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_file_refinement_study)
+# The same study of a scene read from a file
+set_property(TEST scenes/file_refinement_study.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_file_refinement_study)
 suture_scene_run_dir(_file_study file_refinement_study)
 add_test(NAME scenes/file_refinement_study_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_study.py ${_file_study}
@@ -159,8 +160,7 @@ set_tests_properties(scenes/file_refinement_study_checks PROPERTIES
 # half's, and the sum's effectivity against the scene's converged reference
 # (the derivation is in the .prm) is the measured one of a mesh that does
 # not resolve the bite ends.
-set_tests_properties(scenes/error_estimate_bite.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_error_estimate_bite)
+set_property(TEST scenes/error_estimate_bite.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_bite)
 suture_scene_run_dir(_estimate error_estimate_bite)
 add_test(NAME scenes/error_estimate_bite_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
@@ -170,8 +170,7 @@ set_tests_properties(scenes/error_estimate_bite_checks PROPERTIES
   FIXTURES_REQUIRED scene_error_estimate_bite)
 # on 2 ranks (the enriched space distributed, the dual problems by KLU): the
 # whole section's estimates equal the 1-rank half's
-set_tests_properties(scenes/error_estimate_bite.mpirun=2.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_error_estimate_bite_mpi)
+set_property(TEST scenes/error_estimate_bite.mpirun=2.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_bite_mpi)
 add_test(NAME scenes/error_estimate_bite_mpi_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
     ${_scene_dir}/error_estimate_bite.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/error_estimate_bite/full
@@ -181,8 +180,7 @@ add_test(NAME scenes/error_estimate_bite_mpi_checks
 # uniform level 2, 51,410 DoFs, is 0.49 N/m off), the effectivity risen
 # from the coarse mesh's 0.43 into [0.5, 0.8] as the bite ends are resolved
 # (measured 0.116 N/m at 10,166 DoFs, effectivity 0.61).
-set_tests_properties(scenes/error_estimate_goal_oriented.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_error_estimate_goal_oriented)
+set_property(TEST scenes/error_estimate_goal_oriented.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_goal_oriented)
 suture_scene_run_dir(_goal error_estimate_goal_oriented)
 add_test(NAME scenes/error_estimate_goal_oriented_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py ${_goal}
@@ -193,8 +191,7 @@ set_tests_properties(scenes/error_estimate_goal_oriented_checks PROPERTIES
 # cycles: its tension within 0.005 N/m of its limit 37.2532 +- 0.002
 # (measured 0.0025 off at 17,466 DoFs; uniform level 2, 51,410 DoFs, is 0.62
 # off; the limit's derivation is in the .prm).
-set_tests_properties(scenes/error_estimate_goal_stitch.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_error_estimate_goal_stitch)
+set_property(TEST scenes/error_estimate_goal_stitch.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_goal_stitch)
 suture_scene_run_dir(_goal_stitch error_estimate_goal_stitch)
 add_test(NAME scenes/error_estimate_goal_stitch_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_goal_stitch}
@@ -213,8 +210,7 @@ set_tests_properties(scenes/error_estimate_bite_mpi_checks PROPERTIES
 # is in equilibrium and its flanks do press (contact force above 100 N/m,
 # measured 129).  On 2 ranks the estimate is the same.
 foreach(_scene error_estimate_contact error_estimate_contact_enriched)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX}
-    PROPERTIES FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 suture_scene_run_dir(_contact_estimate error_estimate_contact)
 suture_scene_run_dir(_contact_enriched error_estimate_contact_enriched)
@@ -229,8 +225,7 @@ set_tests_properties(scenes/error_estimate_contact_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_contact;scene_error_estimate_contact_enriched")
 set_tests_properties(scenes/error_estimate_contact_enriched_checks PROPERTIES
   FIXTURES_REQUIRED scene_error_estimate_contact_enriched)
-set_tests_properties(scenes/error_estimate_contact.mpirun=2.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_error_estimate_contact_mpi)
+set_property(TEST scenes/error_estimate_contact.mpirun=2.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_contact_mpi)
 add_test(NAME scenes/error_estimate_contact_mpi_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
     ${_scene_dir}/error_estimate_contact.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/error_estimate_contact
@@ -244,8 +239,7 @@ set_tests_properties(scenes/error_estimate_contact_mpi_checks PROPERTIES
 # its indicator shrinks the estimate every cycle and beats Q2 uniform level
 # 1 with at most 0.6 of its DoFs (measured 0.53), and the study's plot
 # draws the estimated error (the derivation is in the .prm).
-set_tests_properties(scenes/error_estimate_study_contact.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_error_estimate_study_contact)
+set_property(TEST scenes/error_estimate_study_contact.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_study_contact)
 suture_scene_run_dir(_study_contact error_estimate_study_contact)
 add_test(NAME scenes/error_estimate_study_contact_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_study_estimate.py
@@ -254,8 +248,7 @@ add_test(NAME scenes/error_estimate_study_contact_checks
 set_tests_properties(scenes/error_estimate_study_contact_checks PROPERTIES
   FIXTURES_REQUIRED scene_error_estimate_study_contact)
 
-set_tests_properties(scenes/half_domain_bite.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_half_domain_bite)
+set_property(TEST scenes/half_domain_bite.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_half_domain_bite)
 suture_scene_run_dir(_half half_domain_bite)
 add_test(NAME scenes/half_domain_bite_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_half}/half_domain
@@ -276,8 +269,7 @@ set_tests_properties(scenes/half_domain_bite_checks
   FIXTURES_REQUIRED scene_half_domain_bite)
 
 # AMG-CG with Eisenstat-Walker forcing against UMFPACK on the same scene.
-set_tests_properties(scenes/v_wound_amg.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_v_wound_amg)
+set_property(TEST scenes/v_wound_amg.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_amg)
 suture_scene_run_dir(_amg v_wound_amg)
 add_test(NAME scenes/v_wound_amg_agrees
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half}/full
@@ -293,15 +285,14 @@ set_tests_properties(scenes/v_wound_amg_agrees scenes/v_wound_amg_state
   scenes/v_wound_amg_checks PROPERTIES
   FIXTURES_REQUIRED "scene_v_wound_amg;scene_half_domain_bite")
 
-# Hard cases (issue #5), each with one increment per stitch so that the
+# Hard cases, each with one increment per stitch so that the
 # adaptive load stepping meets whole stitch jumps.  The converged ones are
 # balanced and tied after every increment; the elastic final state does
 # not depend on the load path, so the top-down order and the cut and grown
 # single step reach the states of the bottom-up sequences.
 foreach(_scene hard_all_ten_stitches hard_top_down hard_wide_wound
     hard_wide_wound_cuts)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
-    FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 function(suture_hard_checks name)
   suture_scene_run_dir(_dir ${name})
@@ -356,15 +347,14 @@ add_test(NAME scenes/restart
   COMMAND bash ${_src}/restart.sh $<TARGET_FILE:suture> ${_scene_dir}/restart
     ${_src}/restart/restart.prm runs/restart 12)
 
-# Contact between the wound faces (issue #5): the default scene with
+# Contact between the wound faces: the default scene with
 # contact on keeps its equilibrium, ties and symmetry, Newton stays
 # quadratic, the contact forces on
 # the two flanks cancel, the flanks no longer cross (0.305 mm without
 # contact; the penalty leaves a penetration of p / (alpha E') of a face),
 # and 'auto' switches contact on and reaches the same final state.
 foreach(_scene v_wound_contact v_wound_contact_auto)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
-    FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 suture_hard_checks(v_wound_contact "rows == 29" ${_equilibrium}
   "max(contact_balance) <= 1e-10" "max(flank_overlap) <= 1e-5"
@@ -395,12 +385,11 @@ add_test(NAME scenes/hard_svk_line_search
     "increment 7 of 7 failed at load 6.70"
     "St. Venant-Kirchhoff softens in compression" "Increments 0..6 converged")
 
-# near-incompressibility: the mixed formulation on the V-wound (issue #5)
+# near-incompressibility: the mixed formulation on the V-wound
 add_test(NAME scenes/locking_v_wound
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/locking_v_wound.py
     $<TARGET_FILE:suture> ${_scene_dir}/locking_v_wound)
-set_tests_properties(scenes/hard_nearly_incompressible.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_hard_nearly_incompressible)
+set_property(TEST scenes/hard_nearly_incompressible.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_hard_nearly_incompressible)
 # superlinear Newton with one increment per stitch: the rate estimate of
 # the last residuals clear of round-off is 1.37 .. 3.6 here (the tangent
 # itself matches central differences to 1e-11 in unit/incompressible); a
@@ -408,31 +397,26 @@ set_tests_properties(scenes/hard_nearly_incompressible.${SUTURE_BUILD_SUFFIX}
 suture_hard_checks(hard_nearly_incompressible "rows == 8" ${_equilibrium}
   "all(newton_rate[1:] >= 1.3)" "max(iterations) <= 10")
 
-# 3D: interrupted sutures along the wound (issue #6)
-set_tests_properties(scenes/v_wound_3d_sutures.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_v_wound_3d_sutures)
-set_tests_properties(scenes/v_wound_3d_sutures.mpirun=2.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_v_wound_3d_sutures_two_ranks)
+# 3D: interrupted sutures along the wound
+set_property(TEST scenes/v_wound_3d_sutures.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_3d_sutures)
+set_property(TEST scenes/v_wound_3d_sutures.mpirun=2.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_3d_sutures_two_ranks)
 suture_hard_checks(v_wound_3d_sutures "rows == 4" ${_equilibrium})
-# 3D contact (issue #20): the faces near the apex cross at the ninth
+# 3D contact: the faces near the apex cross at the ninth
 # stitch, and contact keeps them apart from there on
-set_tests_properties(scenes/v_wound_3d_contact.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_v_wound_3d_contact)
+set_property(TEST scenes/v_wound_3d_contact.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_3d_contact)
 suture_hard_checks(v_wound_3d_contact "rows == 11" ${_equilibrium}
   "max(contact_balance) <= 1e-10" "max(flank_overlap) <= 1e-5"
   "max(relative_penetration) <= 2e-3" "final('contact_force') > 0"
   "contact_on[8] == 0" "contact_on[9] == 1" "final('contact_on') == 1")
 
-# the stiffening law in the solver (issue #5)
-set_tests_properties(scenes/v_wound_demiray.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_v_wound_demiray)
+# the stiffening law in the solver
+set_property(TEST scenes/v_wound_demiray.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_demiray)
 suture_hard_checks(v_wound_demiray "rows == 8" ${_equilibrium})
-set_tests_properties(scenes/hard_svk_coarse.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_hard_svk_coarse)
+set_property(TEST scenes/hard_svk_coarse.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_hard_svk_coarse)
 suture_hard_checks(hard_svk_coarse "rows == 11" ${_equilibrium}
   "all([final(f'gap_{k}') <= 1e-11 * 0.1 for k in range(1, 11)])")
 
-# MPI (issue #6): the p4est mesh with Trilinos on 1 and 2 ranks gives the
+# MPI: the p4est mesh with Trilinos on 1 and 2 ranks gives the
 # serial run's stitch forces, energy and displacements to 1e-7 (Newton to
 # 1e-10 of the reactions), in 2D (AMG-CG and Amesos KLU) and 3D, balances,
 # and writes one .pvtu per increment naming one .vtu per rank
@@ -479,8 +463,7 @@ endforeach()
 # model_reductions_small_closure, run again from its own parameters.prm in
 # another folder, repeats its table (the same program on the same input:
 # 1e-12).
-set_tests_properties(scenes/model_reductions_small_closure.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_model_reductions_small_closure)
+set_property(TEST scenes/model_reductions_small_closure.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_model_reductions_small_closure)
 suture_scene_run_dir(_small model_reductions_small_closure)
 add_test(NAME scenes/resolved_parameters_rerun
   COMMAND bash ${_src}/rerun_resolved.sh $<TARGET_FILE:suture>
@@ -492,19 +475,19 @@ set_tests_properties(scenes/resolved_parameters_rerun PROPERTIES
   FIXTURES_REQUIRED scene_model_reductions_small_closure)
 
 # A damaged checkpoint (its archive, its header, its mesh files) or a
-# changed mesh input is refused by --restart with exit 2 (issue #18).
+# changed mesh input is refused by --restart with exit 2.
 add_test(NAME scenes/restart_refusals
   COMMAND bash ${_src}/restart_refusals.sh $<TARGET_FILE:suture>
     ${_scene_dir}/restart_refusals ${_src}/restart/gmsh.prm
     ${CMAKE_SOURCE_DIR}/parameters/v_wound.geo runs/gmsh)
 
 # A run owns its folder: a second live run is refused, a shorter rerun
-# leaves no stale file, log.txt is the console (issue #18).
+# leaves no stale file, log.txt is the console.
 add_test(NAME scenes/run_folder
   COMMAND bash ${_src}/run_folder.sh $<TARGET_FILE:suture>
     ${_scene_dir}/run_folder ${_src}/restart/folder.prm)
 
-# Nothing a user owns is deleted or overwritten (issue #41): the manifest
+# Nothing a user owns is deleted or overwritten: the manifest
 # of a run's files through a rerun, --restart, --check, a study and 2 ranks;
 # a user's folder refused; --restart locks first; a full disk is exit 3
 # with no partial file.
@@ -527,18 +510,17 @@ set_tests_properties(scenes/singular_tangent PROPERTIES
 
 # An adaptive cycle whose re-equilibration needs a cut: the halved step is
 # a different problem (other iterations), converges, and reaches the fresh
-# solve's state on the refined mesh (issue #19).
+# solve's state on the refined mesh.
 add_test(NAME scenes/reequilibration_cut
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/reequilibration_cut.py
     $<TARGET_FILE:suture> ${_src}/cut/reequilibration_cut.prm
     ${_scene_dir}/reequilibration_cut)
 
-# A scene of one's own (issue #20): the V's .geo read as an ordinary mesh
+# A scene of one's own: the V's .geo read as an ordinary mesh
 # file, its faces and supports by name, runs as the V's gmsh route does,
 # increment by increment; both balance their supports and ties.
 foreach(_scene file_v_wound gmsh_v_wound)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
-    FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 set(_balance
   "all(min_det_F > 0)"
@@ -558,9 +540,8 @@ set_tests_properties(scenes/file_v_wound_checks scenes/file_v_wound_same
   PROPERTIES FIXTURES_REQUIRED "scene_file_v_wound;scene_gmsh_v_wound")
 
 # The U-wound from its .geo: curved faces, sites at given arc-length
-# fractions, bites (issue #20).
-set_tests_properties(scenes/u_wound.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_u_wound)
+# fractions, bites.
+set_property(TEST scenes/u_wound.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_u_wound)
 suture_scene_run_dir(_u u_wound)
 add_test(NAME scenes/u_wound_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_u}
@@ -570,8 +551,7 @@ set_tests_properties(scenes/u_wound_checks PROPERTIES
 
 # The U-wound refined between its stitches, two of them on its circular
 # floor: the refined floor on the file's circle, the ties across it.
-set_tests_properties(scenes/u_wound_adaptive.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_u_wound_adaptive)
+set_property(TEST scenes/u_wound_adaptive.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_u_wound_adaptive)
 suture_scene_run_dir(_ua u_wound_adaptive)
 add_test(NAME scenes/u_wound_adaptive_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_ua}
@@ -585,8 +565,7 @@ set_tests_properties(scenes/u_wound_adaptive_checks PROPERTIES
 # plane-strain solution, and a body force with a varying traction against
 # the balance law.
 foreach(_scene load_prescribed load_traction load_body_force)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
-    FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 suture_scene_run_dir(_lp load_prescribed)
 add_test(NAME scenes/load_prescribed_checks
@@ -617,8 +596,7 @@ set_tests_properties(scenes/load_body_force_checks PROPERTIES
 
 # Pre-tension, then stitches: the U opens under the loading phase (rows 0..2)
 # and is closed with the tractions held (rows 3..7).
-set_tests_properties(scenes/u_wound_pretension.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_u_wound_pretension)
+set_property(TEST scenes/u_wound_pretension.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_u_wound_pretension)
 suture_scene_run_dir(_up u_wound_pretension)
 add_test(NAME scenes/u_wound_pretension_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_up}
@@ -633,8 +611,7 @@ set_tests_properties(scenes/u_wound_pretension_checks PROPERTIES
 # and not crossed, and the mirror symmetry of the closed state about x = 0
 # (sutures 1 and 5, 2 and 4 pull alike though tied at different times: the
 # closed state of a hyperelastic body does not depend on the order).
-set_tests_properties(scenes/elliptical_excision.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_elliptical_excision)
+set_property(TEST scenes/elliptical_excision.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_elliptical_excision)
 suture_scene_run_dir(_ee elliptical_excision)
 add_test(NAME scenes/elliptical_excision_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_ee}
@@ -650,8 +627,7 @@ set_tests_properties(scenes/elliptical_excision_checks PROPERTIES
 # The same excision under 3% equibiaxial pre-tension first: the wound gapes,
 # and each suture then pulls more than 1.2 times what it pulls in the
 # stress-free skin (scenes/elliptical_excision: 1.715, 1.294, 1.096 N).
-set_tests_properties(scenes/elliptical_excision_pretension.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_elliptical_excision_pretension)
+set_property(TEST scenes/elliptical_excision_pretension.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_elliptical_excision_pretension)
 suture_scene_run_dir(_eep elliptical_excision_pretension)
 add_test(NAME scenes/elliptical_excision_pretension_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_eep}
@@ -666,8 +642,7 @@ set_tests_properties(scenes/elliptical_excision_pretension_checks PROPERTIES
 
 # Two tissue regions in series ('Scene/Regions') against the exact split of
 # the stretch between them.
-set_tests_properties(scenes/regions_in_series.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_regions_in_series)
+set_property(TEST scenes/regions_in_series.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_regions_in_series)
 suture_scene_run_dir(_rs regions_in_series)
 add_test(NAME scenes/regions_in_series_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_homogeneous.py ${_rs}
@@ -676,8 +651,7 @@ set_tests_properties(scenes/regions_in_series_checks PROPERTIES
   FIXTURES_REQUIRED scene_regions_in_series)
 
 # The same with the mixed formulation: a bulk modulus per region.
-set_tests_properties(scenes/regions_in_series_mixed.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_regions_in_series_mixed)
+set_property(TEST scenes/regions_in_series_mixed.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_regions_in_series_mixed)
 suture_scene_run_dir(_rsm regions_in_series_mixed)
 add_test(NAME scenes/regions_in_series_mixed_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_homogeneous.py ${_rsm}
@@ -687,8 +661,7 @@ set_tests_properties(scenes/regions_in_series_mixed_checks PROPERTIES
 
 # The same with the fibre-reinforced law: a fibre family along the pull in
 # one half, across it (and so slack) in the other.
-set_tests_properties(scenes/regions_in_series_goh.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_regions_in_series_goh)
+set_property(TEST scenes/regions_in_series_goh.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_regions_in_series_goh)
 suture_scene_run_dir(_rsg regions_in_series_goh)
 add_test(NAME scenes/regions_in_series_goh_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_homogeneous.py ${_rsg}
@@ -699,8 +672,7 @@ set_tests_properties(scenes/regions_in_series_goh_checks PROPERTIES
 
 # A dermis strip in uniaxial tension with the fibre-reinforced law against
 # the exact homogeneous state of the same energy (complex-step derivatives)
-set_tests_properties(scenes/skin_strip_goh.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_skin_strip_goh)
+set_property(TEST scenes/skin_strip_goh.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_skin_strip_goh)
 suture_scene_run_dir(_strip skin_strip_goh)
 add_test(NAME scenes/skin_strip_goh_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_strip.py ${_strip}
@@ -708,8 +680,7 @@ add_test(NAME scenes/skin_strip_goh_checks
 set_tests_properties(scenes/skin_strip_goh_checks PROPERTIES
   FIXTURES_REQUIRED scene_skin_strip_goh)
 # the same strip with the Demiray law calibrated to the tensile means
-set_tests_properties(scenes/skin_strip_demiray.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_skin_strip_demiray)
+set_property(TEST scenes/skin_strip_demiray.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_skin_strip_demiray)
 suture_scene_run_dir(_strip_d skin_strip_demiray)
 add_test(NAME scenes/skin_strip_demiray_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_strip.py ${_strip_d}
@@ -720,8 +691,7 @@ set_tests_properties(scenes/skin_strip_demiray_checks PROPERTIES
 # A follower pressure inside a thick ring: Lame's solution at 100 Pa, the
 # resultant p (a + u(a)) on the deformed face at 100 Pa and 100 kPa, and
 # Newton's quadratic rate at 100 kPa (the non-symmetric tangent).
-set_tests_properties(scenes/pressure_ring.${SUTURE_BUILD_SUFFIX} PROPERTIES
-  FIXTURES_SETUP scene_pressure_ring)
+set_property(TEST scenes/pressure_ring.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_pressure_ring)
 suture_scene_run_dir(_pr pressure_ring)
 add_test(NAME scenes/pressure_ring_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_pr}
@@ -752,8 +722,7 @@ set_tests_properties(scenes/pressure_ring_large PROPERTIES PROCESSORS 2)
 # against the same slab with its faces held in z, increment by increment.
 foreach(_scene cook_membrane cook_membrane_plane_strain_3d
     cook_membrane_slab_q1 cook_membrane_slab_q2)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
-    FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 foreach(_case "q1;13.61" "q2;14.22")
   list(GET _case 0 _q)
@@ -788,8 +757,7 @@ set_tests_properties(scenes/cook_membrane_plane_strain_3d_checks PROPERTIES
 # (sites 1..3), and the first block alone ends in wound 1's state; without
 # contact and with it (one contact pair holds both wounds' faces).
 foreach(_scene two_wounds one_wound two_wounds_contact one_wound_contact)
-  set_tests_properties(scenes/${_scene}.${SUTURE_BUILD_SUFFIX} PROPERTIES
-    FIXTURES_SETUP scene_${_scene})
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 foreach(_variant "" "_contact")
   suture_scene_run_dir(_tw two_wounds${_variant})
@@ -814,8 +782,7 @@ endforeach()
 
 # Stitches as point pairs ('Scene/Partner points'): the closed state puts
 # each entry point where its exit point is.
-set_tests_properties(scenes/one_wound_oblique.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_one_wound_oblique)
+set_property(TEST scenes/one_wound_oblique.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_one_wound_oblique)
 suture_scene_run_dir(_obl one_wound_oblique)
 add_test(NAME scenes/one_wound_oblique_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_obl}
@@ -829,8 +796,7 @@ set_tests_properties(scenes/one_wound_oblique_checks PROPERTIES
 # The error estimate on a file scene with two wounds: wound 2's estimates
 # equal wound 1's, and the corrected sum is closer to the refined limit
 # (2 x 33.30 N/m, derived in the .prm) than the sum.
-set_tests_properties(scenes/two_wounds_estimate.${SUTURE_BUILD_SUFFIX}
-  PROPERTIES FIXTURES_SETUP scene_two_wounds_estimate)
+set_property(TEST scenes/two_wounds_estimate.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_two_wounds_estimate)
 suture_scene_run_dir(_twe two_wounds_estimate)
 add_test(NAME scenes/two_wounds_estimate_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py ${_twe}
@@ -845,8 +811,7 @@ set_tests_properties(scenes/two_wounds_estimate_checks PROPERTIES
 # in the .prm files).
 foreach(_study orientation_study orientation_study_isotropic
     orientation_study_ellipse)
-  set_tests_properties(scenes/${_study}.${SUTURE_BUILD_SUFFIX}
-    PROPERTIES FIXTURES_SETUP scene_${_study})
+  set_property(TEST scenes/${_study}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_study})
 endforeach()
 suture_scene_run_dir(_ori orientation_study)
 add_test(NAME scenes/orientation_study_checks

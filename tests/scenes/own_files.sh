@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Nothing a user owns is deleted or overwritten (issue #41): a run removes
+# Nothing a user owns is deleted or overwritten: a run removes
 # only the files its folder's manifest lists, through every route a user
 # takes (a rerun, --restart, --check, a study, 2 MPI ranks):
 #  (a) a rerun keeps the user's notes.txt and paraview/state.pvsm beside

@@ -6,8 +6,8 @@
 The re-equilibration is a homotopy from the transferred state (which it
 satisfies at pseudo load 0) to equilibrium (1): at pseudo load b it holds
 the share 1 - b of the transferred state's residual, so that a halved step
-is a smaller problem.  (Before issue #19 only the ties were scaled; where
-the transferred state met them, every cut repeated the same iterations, bit
+is a smaller problem.  (Were only the ties scaled, then wherever the
+transferred state meets them every cut would repeat the same iterations, bit
 for bit, and the bisection could not help.)  From the verbose log:
   - at least one re-equilibration step was cut;
   - the iterations of the attempt after a cut differ from the attempt

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A run owns its folder (issue #18):
+# A run owns its folder:
 #  (1) a second live run into the same folder is refused (exit 2, naming the
 #      holder's pid) and leaves the first run's files alone;
 #  (2) a rerun with fewer increments leaves none of the first run's files

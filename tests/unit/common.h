@@ -2,8 +2,8 @@
 #ifndef suture_tests_unit_common_h
 #define suture_tests_unit_common_h
 
-#include <suture/material.h>
-#include <suture/parameters.h>
+#include <suture/input/parameters.h>
+#include <suture/material/material.h>
 
 #include <memory>
 

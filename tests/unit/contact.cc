@@ -1,7 +1,7 @@
 #include <deal.II/base/mpi.h>
-// The contact patch test for ContactPair (source/contact.cc): two blocks,
-// [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9 above, so that
-// they are separate bodies), pressed together frictionlessly, neo-Hookean,
+// The contact patch test for ContactPair (source/assembly/contact.cc): two
+// blocks, [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9 above, so
+// that they are separate bodies), pressed together frictionlessly, neo-Hookean,
 // plane strain, E = 1 MPa, nu = 0.4; and in 3D the same with unit squares
 // across, [0, 1]^2 x [0, 1] and [0, 1]^2 x [1, 2].  The lower block stands
 // on a roller (u_y = 0, u_z in 3D), both have u_x = 0 on x = 0 (and u_y = 0
@@ -60,10 +60,10 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <suture/contact.h>
-#include <suture/equilibrium.h>
-#include <suture/linear_solver.h>
-#include <suture/newton.h>
+#include <suture/assembly/contact.h>
+#include <suture/assembly/equilibrium.h>
+#include <suture/solver/linear_solver.h>
+#include <suture/solver/newton.h>
 
 #include <cmath>
 #include <iostream>

@@ -1,6 +1,6 @@
 // Effectivity of the dual-weighted-residual estimate of reaction errors
-// (source/error_estimate.cc), eta / (Q - Q_h), on two problems whose Q is
-// known independently of the estimate:
+// (source/adaptivity/error_estimate.cc), eta / (Q - Q_h), on two problems whose
+// Q is known independently of the estimate:
 //  - manufactured (smooth, large strain): the field of manufactured.h on the
 //    unit square, neo-Hookean, plane strain, E = 1 MPa, nu = 0.4, the exact
 //    displacement on the whole boundary.  Q = the x reaction on the left
@@ -47,11 +47,11 @@
 #include <deal.II/numerics/vector_tools.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
-#include <suture/equilibrium.h>
-#include <suture/error_estimate.h>
-#include <suture/linear_solver.h>
-#include <suture/manufactured.h>
-#include <suture/material.h>
+#include <suture/adaptivity/error_estimate.h>
+#include <suture/assembly/equilibrium.h>
+#include <suture/material/material.h>
+#include <suture/solver/linear_solver.h>
+#include <suture/studies/manufactured.h>
 
 #include <array>
 #include <cmath>

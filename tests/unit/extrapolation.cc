@@ -12,7 +12,7 @@
 //  - differences that change sign: no limit is claimed;
 //  - the same value on every mesh: converged to itself.
 
-#include <suture/extrapolation.h>
+#include <suture/studies/extrapolation.h>
 
 #include <cmath>
 #include <iostream>

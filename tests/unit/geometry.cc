@@ -25,9 +25,9 @@
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/vector.h>
 
-#include <suture/geometry.h>
-#include <suture/parameters.h>
-#include <suture/stitches.h>
+#include <suture/input/parameters.h>
+#include <suture/mesh/geometry.h>
+#include <suture/stitches/stitches.h>
 
 #include <algorithm>
 #include <cmath>

@@ -34,9 +34,9 @@
 #include <deal.II/grid/tria.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <suture/equilibrium.h>
-#include <suture/material.h>
-#include <suture/newton.h>
+#include <suture/assembly/equilibrium.h>
+#include <suture/material/material.h>
+#include <suture/solver/newton.h>
 
 #include <cmath>
 #include <functional>

@@ -42,12 +42,12 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <suture/equilibrium.h>
-#include <suture/linear_solver.h>
-#include <suture/material.h>
-#include <suture/mixed.h>
-#include <suture/newton.h>
-#include <suture/parameters.h>
+#include <suture/assembly/equilibrium.h>
+#include <suture/assembly/mixed.h>
+#include <suture/input/parameters.h>
+#include <suture/material/material.h>
+#include <suture/solver/linear_solver.h>
+#include <suture/solver/newton.h>
 
 #include <cmath>
 #include <iomanip>

@@ -36,9 +36,9 @@
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <suture/equilibrium.h>
-#include <suture/linear_solver.h>
-#include <suture/material.h>
+#include <suture/assembly/equilibrium.h>
+#include <suture/material/material.h>
+#include <suture/solver/linear_solver.h>
 
 #include <cmath>
 #include <iostream>

@@ -1,5 +1,5 @@
-// Verification by a manufactured solution (source/manufactured.cc): on the
-// unit square, u(X) = (0.1 sin(pi y) + 0.05 x^2, 0.1 sin(pi x) + 0.05 x y),
+// Verification by a manufactured solution (source/studies/manufactured.cc): on
+// the unit square, u(X) = (0.1 sin(pi y) + 0.05 x^2, 0.1 sin(pi x) + 0.05 x y),
 // max |Grad u| > 0.3, with the body force b0 = -Div P(u) and
 // u on the whole boundary, applied in 4 load steps (u and b0 scaled
 // consistently) with Newton, for St. Venant-Kirchhoff and neo-Hookean,
@@ -21,10 +21,10 @@
 #include <deal.II/numerics/vector_tools.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
-#include <suture/equilibrium.h>
-#include <suture/manufactured.h>
-#include <suture/material.h>
-#include <suture/newton.h>
+#include <suture/assembly/equilibrium.h>
+#include <suture/material/material.h>
+#include <suture/solver/newton.h>
+#include <suture/studies/manufactured.h>
 
 #include <cmath>
 #include <iostream>

@@ -31,7 +31,7 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
-#include <suture/material.h>
+#include <suture/material/material.h>
 
 #include <cmath>
 #include <iostream>

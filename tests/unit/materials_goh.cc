@@ -1,5 +1,5 @@
-// The Gasser-Ogden-Holzapfel law (source/goh_material.cc), with the human
-// back-skin constants of Ni Annaidh et al. 2012 (mu = 0.2014 MPa, k2 =
+// The Gasser-Ogden-Holzapfel law (source/material/goh_material.cc), with the
+// human back-skin constants of Ni Annaidh et al. 2012 (mu = 0.2014 MPa, k2 =
 // 0.1327, kappa_f = 0.1404) and k1 = 243.6 kPa, two families at +-41
 // degrees to x (the test does not depend on which unit k1 has):
 //  - P = F S = dW/dF by central differences of the energy, and the change
@@ -26,8 +26,8 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
-#include <suture/goh_material.h>
-#include <suture/material.h>
+#include <suture/material/goh_material.h>
+#include <suture/material/material.h>
 
 #include <cmath>
 #include <iostream>

@@ -16,11 +16,11 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <suture/geometry.h>
-#include <suture/material.h>
-#include <suture/newton.h>
-#include <suture/output.h>
-#include <suture/postprocess.h>
+#include <suture/io/output.h>
+#include <suture/io/postprocess.h>
+#include <suture/material/material.h>
+#include <suture/mesh/geometry.h>
+#include <suture/solver/newton.h>
 
 #include <filesystem>
 #include <fstream>

@@ -27,8 +27,8 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <suture/geometry.h>
-#include <suture/stitches.h>
+#include <suture/mesh/geometry.h>
+#include <suture/stitches/stitches.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,180 @@
+#ifndef suture_assembly_contact_h
+#define suture_assembly_contact_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <vector>
+
+/**
+ * Frictionless contact between two boundary surfaces of the tissue (the two
+ * wound flanks), by a penalty on the penetration of the quadrature points
+ * of each surface into the other -- the Gauss-point-to-segment scheme in
+ * two half passes (each surface in turn is the slave, with half the
+ * penalty), so that neither surface is preferred: a mirror-symmetric scene
+ * stays mirror symmetric, and two blocks pressed together transmit a
+ * uniform pressure.
+ *
+ * Why a penalty: the scene needs contact only to stop the flanks from
+ * passing through each other near the apex, where the contact pressure is a
+ * fraction of the stitch loads.  A penalty keeps the Newton system of
+ * equilibrium.cc symmetric (the contact term is the Hessian of an energy of
+ * the gap), adds no unknowns and no active-set loop, and works with both
+ * linear solvers; its price is a penetration of p h / (alpha E') (contact
+ * pressure p, face length h, plane-strain modulus E', factor alpha), a
+ * known, reported fraction of an element.  An augmented Lagrangian would
+ * remove it at the cost of an outer loop.
+ *
+ * The energy is Pi_c = sum over the quadrature points of both surfaces of
+ * 1/2 eps <-g>^2 w, with g the signed normal distance of the deformed point
+ * from its closest-point projection onto the nearest deformed face of the
+ * other surface (negative inside), w the reference quadrature weight and
+ * eps = alpha E' / (2 h).  The faces are the finite element's own (curved
+ * for Q2), so that each half pass loads the other surface with the
+ * consistent nodal forces of its pressure.  The gap's gradient per point
+ * is analytic (the gap is stationary in the projection's parameters and
+ * x_s - x is normal to the face: n for the point, -N_a n for node a); its
+ * Hessian is the forward-AD derivative of that gradient, the projection's
+ * parameters entering through one Newton step from their converged values,
+ * which gives their exact first derivatives.  So the tangent is
+ * consistent, geometric terms included.  In 3D the faces are the
+ * hexahedra's quadrilaterals, parametrised over the unit square, h is the
+ * square root of a face's area and the projection is Newton in two
+ * parameters.  On a distributed mesh
+ * each rank samples its own cells' faces and sees every face of the other
+ * surface (gathered at construction).
+ */
+namespace Suture
+{
+  /** What the contact does in one state. */
+  template <int dim>
+  struct ContactSummary
+  {
+    /** the penalty energy [J/m in 2D, J in 3D] */
+    double energy = 0;
+    /** the resultant of the contact forces on the first and on the second
+     * surface [N/m in 2D, N in 3D]: equal and opposite */
+    dealii::Tensor<1, dim> on_first, on_second;
+    /** the largest penetration -g [m] and the largest -g / h */
+    double max_penetration = 0, max_relative_penetration = 0;
+    /** quadrature points in contact */
+    unsigned int active_points = 0;
+  };
+
+  template <int dim>
+  class ContactPair
+  {
+  public:
+    /**
+     * Contact between the faces with boundary ids @p first and
+     * @p second, penalty eps = @p penalty_factor
+     * @p modulus / (2 h) (h the size of the face of the point:
+     * its length, or the square root of its area in 3D).  Every
+     * face is sampled with @p n_points Gauss points.
+     */
+    ContactPair(const dealii::Mapping<dim>      &mapping,
+                const dealii::DoFHandler<dim>   &dof_handler,
+                const dealii::types::boundary_id first,
+                const dealii::types::boundary_id second,
+                const double                     penalty_factor,
+                const double                     modulus,
+                const unsigned int               n_points);
+
+    /** Contact between the faces with any of the ids @p first and those
+     * with any of @p second (the left and the right faces of several
+     * wounds). */
+    ContactPair(const dealii::Mapping<dim>                    &mapping,
+                const dealii::DoFHandler<dim>                 &dof_handler,
+                const std::vector<dealii::types::boundary_id> &first,
+                const std::vector<dealii::types::boundary_id> &second,
+                const double                                   penalty_factor,
+                const double                                   modulus,
+                const unsigned int                             n_points);
+
+    /**
+     * Couple every DoF of both surfaces (and the DoFs they are constrained
+     * to in @p constraints) with each other: any point of one surface
+     * may meet any face of the other.
+     */
+    void
+    add_couplings(dealii::DynamicSparsityPattern          &dsp,
+                  const dealii::AffineConstraints<double> &constraints) const;
+
+    /**
+     * Add the contact forces at displacement @p u (distributed: with every
+     * surface DoF as a ghost) to @p internal_force, and (through
+     * @p constraints, like a cell) their negative to @p rhs if
+     * @p with_residual and their Jacobian to @p tangent if @p with_tangent.
+     * Each rank adds the points of its own cells (the vectors and the matrix
+     * are compressed by the caller); the summary is over all ranks.  With
+     * @p lifts (ghosted like @p u; only with the tangent), each point's
+     * -K l_k is added to (*@p loads)[k] too, as
+     * EquilibriumSystem::assemble_with_lifts() does for the cells.
+     */
+    template <class MatrixType, class VectorType>
+    ContactSummary<dim>
+    assemble(const VectorType                        &u,
+             const dealii::AffineConstraints<double> &constraints,
+             const bool                               with_tangent,
+             const bool                               with_residual,
+             MatrixType                              &tangent,
+             VectorType                              &rhs,
+             VectorType                              &internal_force,
+             const std::vector<VectorType>           *lifts = nullptr,
+             std::vector<VectorType>                 *loads = nullptr) const;
+
+    /** Every DoF of both surfaces: the ghosts a rank needs. */
+    dealii::IndexSet
+    surface_dof_set() const;
+
+  private:
+    /** A quadrature point of either surface. */
+    struct SurfacePoint
+    {
+      /** the face's DoFs, their shape values and components here */
+      std::vector<dealii::types::global_dof_index> dofs;
+      std::vector<double>                          phi;
+      std::vector<unsigned int>                    component;
+      dealii::Point<dim>                           X;
+      /** reference weight [m^(dim-1)], penalty eps [Pa/m] and face size
+       * (length; square root of the area in 3D) */
+      double weight, penalty, h;
+      /** 0: the first surface, 1: the second */
+      unsigned int surface;
+    };
+    /** A face of a surface as the other surface's points see it. */
+    struct Face
+    {
+      /** its nodes: their DoFs per component and reference positions; the
+       * face is x(xi) = sum_a N_a(xi) x_a over xi in [0, 1]^(dim - 1),
+       * N_a the tensor product of the 1D Lagrange polynomials of the
+       * parameters @p grid (the unit cell's support points along an edge),
+       * node a at grid[index[a][k]] in direction k */
+      std::vector<std::array<dealii::types::global_dof_index, dim>> dofs;
+      std::vector<dealii::Point<dim>>                               X;
+      std::vector<std::array<unsigned int, dim - 1>>                index;
+      std::vector<double>                                           grid;
+      /** n = sign n_xi / |n_xi| points out of the body, with n_xi = R x_0
+       * in 2D (R the rotation by +90 degrees) and x_0 x x_1 in 3D */
+      double       sign;
+      unsigned int surface;
+    };
+
+    std::vector<SurfacePoint> points;
+    std::vector<Face>         faces;
+    /** every DoF of both surfaces */
+    std::vector<dealii::types::global_dof_index> surface_dofs;
+    dealii::types::global_dof_index              n_dofs;
+    MPI_Comm                                     comm;
+  };
+} // namespace Suture
+
+#endif

@@ -1,0 +1,140 @@
+#ifndef suture_solver_newton_h
+#define suture_solver_newton_h
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <suture/assembly/equilibrium.h>
+#include <suture/input/parameters.h>
+#include <suture/solver/linear_solver.h>
+
+#include <functional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+/**
+ * The equilibrium iterations of one load step: the seed paper's single
+ * incremental solve, or incremental-iterative Newton-Raphson.
+ */
+namespace Suture
+{
+  /** A run that cannot go on: the message says where and why. */
+  class SolveFailure : public std::runtime_error
+  {
+  public:
+    explicit SolveFailure(const std::string &message);
+  };
+
+  /** How one load step went. */
+  struct StepReport
+  {
+    bool converged = false;
+    /** why it did not converge, empty if it did */
+    std::string failure;
+    /** linear solves, the incremental (predictor) solve included */
+    unsigned int iterations = 0;
+    /** |r| after each solve [N/m in 2D, N in 3D] */
+    std::vector<double> residuals;
+    /** |du| of each solve [m] */
+    std::vector<double> updates;
+    /**
+     * observed order of convergence log(r_k/r_k-1) / log(r_k-1/r_k-2) of
+     * the last three residuals clear of round-off (above 100 times the
+     * smallest one), 0 if there are fewer
+     */
+    double rate = 0;
+    /**
+     * |f| over the constrained DoFs (support and stitch reactions), the
+     * force scale of the relative tolerance
+     */
+    double reaction_norm = 0;
+    /** the quadrature points of the accepted (or the last) state */
+    StateSummary state;
+    /** wall time spent in assembly and in linear solves [s] */
+    double assembly_time = 0, solve_time = 0;
+    /** assemblies of the system (with or without tangent) */
+    unsigned int assemblies = 0;
+    /** Newton updates shortened because the full one inverted elements */
+    unsigned int backtracks = 0;
+    /** Newton corrections shortened by the energy line search */
+    unsigned int line_searches = 0;
+    /** solves whose tangent the Cholesky factorisation found not positive
+     * definite (a loss of stability; counted by 'Direct solver = cholmod') */
+    unsigned int indefinite_tangents = 0;
+
+    /** the out-of-balance force left at the end of the step */
+    double
+    residual() const;
+  };
+
+  /**
+   * One load step from the converged state @p u.  The first solve uses
+   * @p step_constraints, whose inhomogeneities are the increments the step
+   * prescribes (stitch gaps), on the tangent at @p u; in 'incremental' mode
+   * this is all (right-hand side from the inhomogeneities alone, eq. 7) and
+   * the out-of-balance it leaves is measured.  In 'newton' mode the step then
+   * iterates with the homogeneous @p correction_constraints until
+   * |r| <= max(absolute, relative * |reactions|) and |du| <= update
+   * tolerance * |u|.  In 'newton' mode an update that leaves det F <= 0 at a
+   * quadrature point is backtracked: its unconstrained part is halved (the
+   * constrained DoFs still take the prescribed increments), at most 10
+   * times, and the iteration goes on from the first admissible state; an
+   * iterate that stays inverted is rejected (the step fails), as is every
+   * inverted iterate of 'incremental' mode.  A state that meets the
+   * tolerances but whose smallest principal stretch lies below the
+   * parameters' 'Min admissible stretch' fails too, as does a Newton
+   * iteration whose residual has not halved in 8 iterations (stagnation).
+   * On failure @p u holds the last iterate; the caller restores the
+   * converged state.  Each iteration is printed to
+   * @p log (iteration, residual, update, rate) when it is given.  The force
+   * scale |reactions| is |f| over @p reaction_dofs when given, else over
+   * every constrained DoF (right without hanging nodes).
+   *
+   * With @p held_residual r0 (condensed, zero at constrained DoFs) the step
+   * solves r(u) = r0 instead of r(u) = 0: a pseudo load that a homotopy
+   * lowers to zero.  The re-equilibration after a mesh change holds
+   * (1 - b) r(u_0) of the transferred state u_0 at its pseudo load b, so
+   * that a shorter step is a smaller problem.  The energy line search then
+   * measures W(u) + r0 . u.
+   */
+  template <int dim, class LA>
+  StepReport
+  solve_load_step(
+    EquilibriumSystem<dim, LA>                      &system,
+    LinearSolver                                    &linear_solver,
+    const dealii::AffineConstraints<double>         &step_constraints,
+    const dealii::AffineConstraints<double>         &correction_constraints,
+    const Parameters::Solver                        &parameters,
+    typename EquilibriumSystem<dim, LA>::VectorType &u,
+    std::ostream                                    *log,
+    const std::vector<bool>                         *reaction_dofs = nullptr,
+    const typename EquilibriumSystem<dim, LA>::VectorType *held_residual =
+      nullptr);
+
+  /**
+   * Go from @p a to @p b (a load, or a closure fraction) in sub-steps,
+   * each solved by @p attempt, which restores the converged state when it
+   * fails: the whole step first; a sub-step that fails is halved and
+   * retried, at most 'Max increment cuts' times in a row, printing why to
+   * @p out; after a sub-step that converged within 'Easy step iterations'
+   * the next is doubled (up to the whole step).  When the cuts run out,
+   * @p give_up is called with the last report, the failed sub-step and the
+   * cuts in a row; it throws.  Returns the cuts made.
+   */
+  unsigned int
+  march_load_steps(
+    const double                                     a,
+    const double                                     b,
+    const std::string                               &what,
+    const Parameters::Solver                        &parameters,
+    std::ostream                                    &out,
+    const std::function<StepReport(double, double)> &attempt,
+    const std::function<void(const StepReport &, double, double, unsigned int)>
+      &give_up);
+} // namespace Suture
+
+#endif

@@ -1,0 +1,483 @@
+// Checkpoint and restart of a run (Solid::write_checkpoint and
+// Solid::read_checkpoint): the converged state after an increment, with
+// everything the rest of the run and its table and VTU series depend on:
+// p4est's mesh files with the fields (any number of ranks reads them) and
+// one boost binary archive from rank 0, written through a temporary file
+// and a rename, so that a run killed at any moment leaves a complete
+// checkpoint.
+//
+// A checkpoint is untrusted input: the archive carries a CRC-32 of its
+// contents and of every mesh file, and a fingerprint of the coarse mesh
+// (and of the gmsh file) it was taken on; a restart refuses (InputError)
+// a checkpoint that does not verify, a mesh input that changed, and a
+// state that is not finite.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <suture/driver/solid.h>
+#include <suture/mesh/geometry.h>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/crc.hpp>
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace
+  {
+    const std::string magic = "suture checkpoint 5";
+
+    /** CRC-32 of @p n bytes at @p data. */
+    std::uint32_t
+    crc_of(const void *data, const std::size_t n)
+    {
+      boost::crc_32_type crc;
+      crc.process_bytes(data, n);
+      return crc.checksum();
+    }
+
+    /** CRC-32 of a file's contents; 0 when it cannot be read. */
+    std::uint32_t
+    file_crc(const std::filesystem::path &file)
+    {
+      std::ifstream      in(file, std::ios::binary);
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      const std::string s = bytes.str();
+      return in ? crc_of(s.data(), s.size()) : 0;
+    }
+
+    /** (name, CRC-32) of the mesh files p4est wrote for @p mesh. */
+    std::vector<std::pair<std::string, std::uint32_t>>
+    mesh_file_checksums(const std::string &directory, const std::string &mesh)
+    {
+      std::vector<std::pair<std::string, std::uint32_t>> sums;
+      for (const auto &entry : std::filesystem::directory_iterator(directory))
+        {
+          const std::string name = entry.path().filename().string();
+          if (name.rfind(mesh, 0) == 0)
+            sums.emplace_back(name, file_crc(entry.path()));
+        }
+      std::sort(sums.begin(), sums.end());
+      return sums;
+    }
+
+    /** Whether every entry of @p v (this rank's) is finite. */
+    template <class VectorType>
+    bool
+    finite(const VectorType &v)
+    {
+      for (const auto i : v.locally_owned_elements())
+        if (!std::isfinite(v[i]))
+          return false;
+      return true;
+    }
+
+    /**
+     * The first entry where two parameter listings (ParameterHandler::Text)
+     * differ, with its section, or empty when they agree.
+     */
+    std::string
+    first_difference(const std::string &a, const std::string &b)
+    {
+      // the entry without indentation, padding and "# default:" comment
+      const auto trim = [](const std::string &line) {
+        std::istringstream words(line.substr(0, line.find('#')));
+        std::string        word, result;
+        while (words >> word)
+          result += (result.empty() ? "" : " ") + word;
+        return result;
+      };
+      std::istringstream       sa(a), sb(b);
+      std::string              la, lb;
+      std::vector<std::string> sections;
+      while (true)
+        {
+          const bool ga = static_cast<bool>(std::getline(sa, la));
+          const bool gb = static_cast<bool>(std::getline(sb, lb));
+          if (!ga && !gb)
+            return "";
+          const std::string ta = trim(la), tb = trim(lb);
+          if (!ga || !gb || ta != tb)
+            {
+              std::string where;
+              for (const std::string &name : sections)
+                where += (where.empty() ? "" : "/") + name;
+              return "in section '" + where + "' the checkpoint has '" +
+                     (ga ? ta : "") + "', this file '" + (gb ? tb : "") + "'";
+            }
+          if (tb.rfind("subsection ", 0) == 0)
+            sections.push_back(tb.substr(11));
+          else if (tb == "end" && !sections.empty())
+            sections.pop_back();
+        }
+    }
+
+    /** Archive a StepReport's accepted-state fields. */
+    template <class Archive>
+    void
+    serialize_step(Archive &ar, StepReport &r)
+    {
+      ar &r.iterations &r.residuals &r.updates &r.rate &r.reaction_norm;
+      ar &r.state.energy &r.state.min_det_F &r.state.min_stretch;
+      ar &r.state.max_stretch &r.state.max_strain;
+    }
+
+    /** Throw InputError naming the difference when the checkpointed
+     * parameter listing @p listing is not this run's @p resolved. */
+    void
+    check_same_parameters(const std::string &listing,
+                          const std::string &resolved)
+    {
+      if (const std::string diff = first_difference(listing, resolved);
+          !diff.empty())
+        throw InputError("--restart: the parameter file differs from the "
+                         "checkpointed run's (" +
+                         diff +
+                         "); restart with the same parameters, or run it "
+                         "anew without --restart");
+    }
+
+    /** "--restart: there is no checkpoint ...", thrown. */
+    [[noreturn]] void
+    throw_no_checkpoint(const std::string &file)
+    {
+      throw InputError("--restart: there is no checkpoint '" + file +
+                       "' of this run ('Output/Checkpoint every' = 0 when it "
+                       "ran, or it stopped before its first checkpoint); run "
+                       "it without --restart");
+    }
+
+    /** The files deal.II and p4est write for a mesh saved as @p mesh. */
+    std::vector<std::string>
+    mesh_files(const std::string &mesh)
+    {
+      return {mesh,
+              mesh + "_fixed.data",
+              mesh + "_variable.data",
+              mesh + ".info"};
+    }
+
+    /** Remove the mesh files of the distributed checkpoints in
+     * @p directory other than those of @p keep (only files a run wrote). */
+    void
+    remove_checkpoint_meshes(const std::string &directory,
+                             const std::string &keep)
+    {
+      namespace fs = std::filesystem;
+      for (const auto &entry : fs::directory_iterator(directory))
+        {
+          const std::string name = entry.path().filename().string();
+          if (name.rfind("checkpoint-", 0) == 0 && name.rfind(keep, 0) != 0)
+            remove_run_file(entry.path().string());
+        }
+    }
+
+    template <class Archive>
+    void
+    serialize_history(Archive &ar, RunHistory &h)
+    {
+      ar &h.sites &h.load &h.tension &h.inserted &h.gap;
+    }
+  } // namespace
+
+  template <int dim, class LA>
+  std::string
+  Solid<dim, LA>::checkpoint_file() const
+  {
+    return (std::filesystem::path(run_directory) / "checkpoint").string();
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::fingerprint_mesh(const Triangulation<dim> &coarse)
+  {
+    std::vector<double> numbers;
+    for (const Point<dim> &v : coarse.get_vertices())
+      for (unsigned int d = 0; d < dim; ++d)
+        numbers.push_back(v[d]);
+    for (const auto &cell : coarse.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        numbers.push_back(cell->vertex_index(v));
+    const std::string file = mesh_input_file();
+    mesh_source = {crc_of(numbers.data(), numbers.size() * sizeof(double)),
+                   file.empty() ? 0 : file_crc(file)};
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::write_checkpoint(const unsigned int increment)
+  {
+    TimerOutput::Scope t(timer, "checkpoint");
+    const std::string  mesh =
+      "checkpoint-" + Utilities::int_to_string(increment, 4) + ".mesh";
+    // the fields with ghosts, in the order the archive lists them
+    std::vector<unsigned int>       inserted;
+    const std::vector<VectorType>   fields = carried_fields(inserted);
+    std::vector<const VectorType *> pointers;
+    for (const VectorType &v : fields)
+      pointers.push_back(&v);
+    parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+      dof_handler);
+    transfer.prepare_for_serialization(pointers);
+    const std::filesystem::path folder(run_directory);
+    const std::string kept = "the last complete checkpoint, if there is one, "
+                             "is kept";
+    // this increment's mesh files, named by no archive
+    const auto remove_mesh = [&]() {
+      if (writing_rank())
+        for (const std::string &name : mesh_files(mesh))
+          remove_run_file((folder / name).string());
+    };
+    // p4est ends the process on a full disk: the room is checked first
+    // (the field data: each cell's DoFs of every field; the mesh: about
+    // 128 bytes a cell; and the archive)
+    {
+      const double cells = triangulation.n_global_active_cells();
+      const double data =
+        cells * dof_handler.get_fe().n_dofs_per_cell() * 8.0 * fields.size();
+      const double mesh_bytes = 128.0 * cells + 16384.0;
+      const double archive    = 65536.0 + 64.0 * table->n_rows() * 32.0;
+      std::string  why        = writing_rank() ?
+                                  no_room_for(run_directory,
+                                      1.25 * (data + mesh_bytes + archive),
+                                      1.25 * std::max(data, mesh_bytes)) :
+                                  std::string();
+      why                     = Utilities::MPI::broadcast(comm, why, 0);
+      if (!why.empty())
+        throw WriteFailure("the checkpoint of increment " +
+                           std::to_string(increment) + " cannot be written: " +
+                           why + "; nothing of it was written, and " + kept);
+    }
+    // listed in the manifest before any rank writes them
+    if (writing_rank())
+      for (const std::string &name : mesh_files(mesh))
+        record_run_file((folder / name).string());
+    MPI_Barrier(comm);
+    // a mesh that cannot be written (a full disk): its partial files go,
+    // and the last complete checkpoint stays the one the archive names
+    int saved = 1;
+    try
+      {
+        triangulation.save((folder / mesh).string());
+      }
+    catch (...)
+      {
+        saved = 0;
+      }
+    // every rank's part of the mesh files is written
+    if (Utilities::MPI::min(saved, comm) == 0)
+      {
+        remove_mesh();
+        throw WriteFailure("the checkpoint's mesh '" +
+                           (folder / mesh).string() +
+                           "*' cannot be written (the disk is full, a file "
+                           "size limit is reached, or an I/O error); its "
+                           "partial files were removed, and " +
+                           kept);
+      }
+
+    std::string failed;
+    if (writing_rank())
+      {
+        std::ostringstream payload;
+        {
+          boost::archive::binary_oarchive ar(payload);
+          std::ostringstream              listing;
+          prm.print_parameters(listing, ParameterHandler::Text);
+          const std::string  l = listing.str();
+          const unsigned int d = dim, i = increment, n = dof_handler.n_dofs();
+          const auto         sums = mesh_file_checksums(run_directory, mesh);
+          ar << l << d << i << n << mesh << sums << mesh_source << inserted;
+          serialize_history(ar, run_history);
+          serialize_step(ar, last_step);
+          ar << total_iterations << max_overlap << assembly_time << solve_time
+             << assemblies << linear_solver.statistics() << contact_active
+             << *table << series->records();
+        }
+        // the archive behind a header with its size and CRC-32
+        const std::string  bytes = payload.str();
+        const std::string  file  = checkpoint_file();
+        std::ostringstream archive;
+        archive << magic << '\n'
+                << bytes.size() << ' ' << crc_of(bytes.data(), bytes.size())
+                << '\n'
+                << bytes;
+        try
+          {
+            write_run_file(file, archive.str());
+            // the archive names the new mesh: the older ones can go
+            remove_checkpoint_meshes(run_directory, mesh);
+          }
+        catch (const WriteFailure &e)
+          {
+            remove_mesh();
+            failed = e.what();
+          }
+      }
+    // every rank learns whether the archive was written
+    failed = Utilities::MPI::broadcast(comm, failed, 0);
+    if (!failed.empty())
+      throw WriteFailure(failed + " (" + kept + ")");
+  }
+
+  namespace
+  {
+    /** The archive bytes of checkpoint @p file, verified against the size
+     * and CRC-32 of its header. */
+    std::string
+    verified_archive(const std::string &file)
+    {
+      std::ifstream in(file, std::ios::binary);
+      if (!in)
+        throw_no_checkpoint(file);
+      std::string m, sizes;
+      std::getline(in, m);
+      if (m != magic)
+        throw InputError("--restart: '" + file +
+                         "' is not a checkpoint of this program version (it "
+                         "does not begin with '" +
+                         magic + "')");
+      std::size_t   size = 0;
+      std::uint32_t crc  = 0;
+      in >> size >> crc;
+      in.get();
+      std::ostringstream rest;
+      rest << in.rdbuf();
+      const std::string bytes = rest.str();
+      if (bytes.size() != size || crc_of(bytes.data(), bytes.size()) != crc)
+        throw InputError("--restart: the checkpoint '" + file +
+                         "' is corrupt: its contents (" +
+                         std::to_string(bytes.size()) +
+                         " bytes) do not match the size and checksum it was "
+                         "written with; run without --restart");
+      return bytes;
+    }
+  } // namespace
+
+  template <int dim, class LA>
+  unsigned int
+  Solid<dim, LA>::read_checkpoint(
+    std::vector<std::pair<double, std::string>> &records)
+  {
+    const std::string file   = checkpoint_file();
+    const auto        refuse = [&](const std::string &what) {
+      throw InputError("--restart: the checkpoint '" + file + "' " + what +
+                       "; run without --restart");
+    };
+    // the folder's lock first: a live run may be writing the checkpoint
+    if (!is_run_directory(run_directory))
+      throw_no_checkpoint(file);
+    prepare_run_directory(run_directory, false);
+    // every rank reads and verifies the archive (a shared file system)
+    std::istringstream        in(verified_archive(file));
+    unsigned int              increment = 0, n = 0;
+    std::vector<unsigned int> inserted;
+    try
+      {
+        boost::archive::binary_iarchive                    ar(in);
+        std::string                                        listing, mesh;
+        unsigned int                                       d = 0;
+        std::vector<std::pair<std::string, std::uint32_t>> sums;
+        std::pair<std::uint32_t, std::uint32_t>            source;
+        ar >> listing >> d >> increment >> n >> mesh >> sums >> source >>
+          inserted;
+        std::ostringstream resolved;
+        prm.print_parameters(resolved, ParameterHandler::Text);
+        check_same_parameters(listing, resolved.str());
+        if (d != dim || increment > stitches.load().n_increments())
+          refuse("does not fit this run (dimension " + std::to_string(d) +
+                 ", increment " + std::to_string(increment) + " of " +
+                 std::to_string(stitches.load().n_increments()) + ")");
+        if (sums != mesh_file_checksums(run_directory, mesh))
+          refuse("does not match its mesh files (" + mesh +
+                 "*: missing, changed or corrupt)");
+
+        // the coarse mesh, then p4est's refinement and partition from the
+        // checkpoint (on any number of ranks)
+        Triangulation<dim> coarse;
+        make_coarse_mesh(parameters, coarse, &boundary_names);
+        make_scene_loads();
+        stitches.locate(coarse);
+        fingerprint_mesh(coarse);
+        if (source.second != mesh_source.second)
+          refuse("was taken on another version of the gmsh file '" +
+                 mesh_input_file() + "' (its contents changed since)");
+        if (source.first != mesh_source.first)
+          refuse("was taken on another coarse mesh than the parameters "
+                 "build now (the mesh input changed)");
+        triangulation.copy_triangulation(coarse);
+        triangulation.load(
+          (std::filesystem::path(run_directory) / mesh).string());
+        pcout << "Mesh: " << triangulation.n_global_active_cells()
+              << " cells (p4est, from " << mesh << ")" << std::endl;
+        setup_system();
+        if (n != dof_handler.n_dofs())
+          refuse("does not fit this run's mesh (" + std::to_string(n) +
+                 " DoFs, the mesh has " + std::to_string(dof_handler.n_dofs()) +
+                 ")");
+
+        serialize_history(ar, run_history);
+        serialize_step(ar, last_step);
+        ar >> total_iterations >> max_overlap >> assembly_time >> solve_time >>
+          assemblies >> linear_solver.statistics() >> contact_active >>
+          *table >> records;
+        if (table->n_rows() != increment + 1 ||
+            (parameters.output.write_vtu && records.size() != increment + 1))
+          refuse("is inconsistent: increment " + std::to_string(increment) +
+                 " with " + std::to_string(table->n_rows()) + " table rows");
+        if (contact != nullptr)
+          system->enable_contact(contact_active);
+      }
+    catch (const boost::archive::archive_exception &e)
+      {
+        refuse(std::string("cannot be read (") + e.what() + ")");
+      }
+
+    std::vector<VectorType>   fields(1 + inserted.size(), solution);
+    std::vector<VectorType *> pointers;
+    for (VectorType &v : fields)
+      pointers.push_back(&v);
+    parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
+      dof_handler);
+    transfer.deserialize(pointers);
+    bool ok = true;
+    for (const VectorType &v : fields)
+      ok = ok && finite(v);
+    if (Utilities::MPI::min(ok ? 1 : 0, comm) == 0)
+      refuse("holds a state that is not finite (NaN or inf)");
+    take_carried_fields(fields, inserted);
+    // the internal force of the state, for the reactions of the next output
+    AffineConstraints<double> unused, correction;
+    make_step_constraints(stitches.load().time(increment),
+                          stitches.load().time(increment),
+                          unused,
+                          correction);
+    system->assemble(solution, correction, false, true);
+    return increment;
+  }
+
+#define SUTURE_INSTANTIATE(dim, LA)                                           \
+  template std::string Solid<dim, LA>::checkpoint_file() const;               \
+  template void Solid<dim, LA>::fingerprint_mesh(const Triangulation<dim> &); \
+  template void Solid<dim, LA>::write_checkpoint(const unsigned int);         \
+  template unsigned int Solid<dim, LA>::read_checkpoint(                      \
+    std::vector<std::pair<double, std::string>> &);
+  SUTURE_INSTANTIATE(2, SerialAlgebra)
+  SUTURE_INSTANTIATE(3, SerialAlgebra)
+  SUTURE_INSTANTIATE(2, DistributedAlgebra)
+  SUTURE_INSTANTIATE(3, DistributedAlgebra)
+#undef SUTURE_INSTANTIATE
+} // namespace Suture
