@@ -1,7 +1,8 @@
 ## Suture: large-deformation soft-tissue mechanics of wound suturing, on deal.II.
 ##
-## Layout: one library built from source/ (headers in include/suture/), a thin
-## executable from source/main.cc, and the test suite in tests/ picked up with
+## Layout: one library built from every .cc under source/ (one folder per
+## module; headers in include/suture/<module>/), a thin executable from
+## source/main.cc, and the test suite in tests/ picked up with
 ## deal.II's testing macros.  Configure one build directory per build type:
 ##   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release   (main runs)
 ##   cmake -S . -B build/debug   -DCMAKE_BUILD_TYPE=Debug     (tests)

@@ -17,6 +17,7 @@
 #include <deal.II/distributed/solution_transfer.h>
 
 #include <suture/driver/solid.h>
+#include <suture/input/parameters.h>
 #include <suture/mesh/geometry.h>
 
 #include <boost/archive/binary_iarchive.hpp>

@@ -15,6 +15,7 @@
 
 #include <suture/adaptivity/refinement.h>
 #include <suture/driver/solid.h>
+#include <suture/input/parameters.h>
 #include <suture/mesh/cad_manifold.h>
 
 #include <algorithm>
@@ -480,7 +481,8 @@ namespace Suture
       directions.push_back(wound.across());
     nodes =
       std::make_unique<NodalGeometry<dim>>(mapping, dof_handler, directions);
-    if (parameters.error_estimate.needed(parameters) && estimator == nullptr)
+    if (parameters.error_estimate.needed(parameters.adaptivity) &&
+        estimator == nullptr)
       {
         estimator = std::make_unique<ReactionErrorEstimator<dim, LA>>(
           dof_handler,

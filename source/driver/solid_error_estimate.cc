@@ -2,6 +2,7 @@
 #include <deal.II/dofs/dof_tools.h>
 
 #include <suture/driver/solid.h>
+#include <suture/input/parameters.h>
 
 /**
  * The stitch forces' error estimate of a Solid: the constraints and lifts

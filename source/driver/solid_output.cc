@@ -9,6 +9,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <suture/driver/solid.h>
+#include <suture/input/parameters.h>
 #include <suture/io/postprocess.h>
 #include <suture/mesh/boundary_ids.h>
 

@@ -5,7 +5,6 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
 
-#include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/solver/newton.h>
 

@@ -4,8 +4,8 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <suture/input/parameters.h>
 #include <suture/io/output.h>
+#include <suture/io/output_parameters.h>
 #include <suture/io/run_folder.h>
 
 #include <fcntl.h>

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
+#include <suture/input/parameters.h>
 #include <suture/material/goh_material.h>
 #include <suture/material/material.h>
 

@@ -4,6 +4,7 @@
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <suture/input/parameters.h>
 #include <suture/mesh/geometry.h>
 
 #include <unistd.h>

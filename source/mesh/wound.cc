@@ -2,6 +2,7 @@
 #include <deal.II/base/utilities.h>
 #include <deal.II/grid/manifold.h>
 
+#include <suture/input/parameters.h>
 #include <suture/mesh/geometry.h>
 #include <suture/mesh/wound.h>
 

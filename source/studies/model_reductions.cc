@@ -1,4 +1,5 @@
 #include <suture/driver/solid.h>
+#include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/mesh/geometry.h>
 #include <suture/solver/newton.h>

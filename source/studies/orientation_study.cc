@@ -2,6 +2,7 @@
 
 #include <suture/driver/solid.h>
 #include <suture/input/parameter_checks.h>
+#include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/io/run_folder.h>
 #include <suture/mesh/geometry.h>

@@ -2,6 +2,7 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
 
+#include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/mesh/geometry.h>
 #include <suture/studies/manufactured.h>

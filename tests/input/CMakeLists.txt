@@ -23,6 +23,13 @@ suture_input_test(out_of_range ${_dir}/out_of_range.prm
   "Poisson's ratio" "0.7" "-1...0.5")
 suture_input_test(bad_selection ${_dir}/bad_selection.prm
   "Constitutive law" "mooney_rivlin" "st_venant_kirchhoff|neo_hookean")
+# A file runs one study: a second is refused, naming the first.
+suture_input_test(two_studies ${_dir}/two_studies.prm
+  "Refinement study/Discretisations" "'q1_uniform'"
+  "cannot be combined with a sequence study ('Sequence study/Orders' = '1,2,3')")
+suture_input_test(orientation_and_reductions ${_dir}/orientation_and_reductions.prm
+  "Orientation study/Angles" "= 0 is not allowed"
+  "cannot be combined with a model-reduction study")
 suture_input_test(notch_too_deep ${_dir}/notch_too_deep.prm
   "Geometry/Notch depth" "0.025" "must lie in (0, Height = 0.02)")
 suture_input_test(flank_elements ${_dir}/flank_elements.prm

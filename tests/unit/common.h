@@ -2,8 +2,8 @@
 #ifndef suture_tests_unit_common_h
 #define suture_tests_unit_common_h
 
-#include <suture/input/parameters.h>
 #include <suture/material/material.h>
+#include <suture/material/material_parameters.h>
 
 #include <memory>
 

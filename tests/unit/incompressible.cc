@@ -44,10 +44,12 @@
 
 #include <suture/assembly/equilibrium.h>
 #include <suture/assembly/mixed.h>
-#include <suture/input/parameters.h>
 #include <suture/material/material.h>
+#include <suture/material/material_parameters.h>
 #include <suture/solver/linear_solver.h>
+#include <suture/solver/linear_solver_parameters.h>
 #include <suture/solver/newton.h>
+#include <suture/solver/solver_parameters.h>
 
 #include <cmath>
 #include <iomanip>

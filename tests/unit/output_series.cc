@@ -16,6 +16,7 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/io/postprocess.h>
 #include <suture/material/material.h>

@@ -27,6 +27,7 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <suture/input/parameters.h>
 #include <suture/mesh/geometry.h>
 #include <suture/stitches/stitches.h>
 

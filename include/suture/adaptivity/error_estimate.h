@@ -9,10 +9,11 @@
 #include <deal.II/lac/affine_constraints.h>
 
 #include <suture/assembly/contact.h>
-#include <suture/input/parameters.h>
 #include <suture/material/material.h>
+#include <suture/material/material_parameters.h>
 #include <suture/solver/linear_algebra.h>
 #include <suture/solver/linear_solver.h>
+#include <suture/solver/linear_solver_parameters.h>
 
 #include <cmath>
 #include <functional>

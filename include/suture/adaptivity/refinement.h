@@ -7,7 +7,7 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
-#include <suture/input/parameters.h>
+#include <suture/adaptivity/adaptivity_parameters.h>
 #include <suture/mesh/wound.h>
 #include <suture/stitches/stitches.h>
 

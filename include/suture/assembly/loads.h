@@ -7,8 +7,8 @@
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
 
-#include <suture/input/parameters.h>
 #include <suture/mesh/geometry.h>
+#include <suture/mesh/scene_parameters.h>
 
 #include <map>
 #include <memory>

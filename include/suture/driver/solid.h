@@ -18,12 +18,14 @@
 #include <suture/assembly/equilibrium.h>
 #include <suture/assembly/loads.h>
 #include <suture/assembly/mixed.h>
-#include <suture/input/parameters.h>
+#include <suture/input/parameters_fwd.h>
 #include <suture/io/diagnostics.h>
 #include <suture/io/output.h>
 #include <suture/material/material.h>
+#include <suture/material/material_parameters.h>
 #include <suture/mesh/geometry.h>
 #include <suture/solver/linear_algebra.h>
+#include <suture/solver/linear_solver_parameters.h>
 #include <suture/solver/newton.h>
 #include <suture/stitches/stitch_set.h>
 #include <suture/stitches/stitches.h>

@@ -1,9 +1,10 @@
 #ifndef suture_input_parameter_checks_h
 #define suture_input_parameter_checks_h
 
-#include <suture/input/parameters.h>
+#include <suture/input/input_error.h>
 
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -52,6 +53,17 @@ namespace Suture
     expression_variables(const unsigned int dim)
     {
       return dim == 2 ? "x,y,lambda" : "x,y,z,lambda";
+    }
+
+    /** @p file resolved against @p directory when it is relative (a
+     * parameter file's relative file entries refer to its folder). */
+    inline std::string
+    resolve_path(const std::string &directory, const std::string &file)
+    {
+      const std::filesystem::path p(file);
+      if (p.is_absolute() || directory.empty())
+        return p.string();
+      return (std::filesystem::path(directory) / p).string();
     }
 
     /** Throws InputError for entry @p entry of @p section: "parameter

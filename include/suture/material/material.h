@@ -4,7 +4,8 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
-#include <suture/input/parameters.h>
+#include <suture/input/parameters_fwd.h>
+#include <suture/material/material_parameters.h>
 
 #include <memory>
 #include <string>

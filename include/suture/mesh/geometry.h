@@ -5,8 +5,10 @@
 #include <deal.II/base/types.h>
 #include <deal.II/grid/tria.h>
 
-#include <suture/input/parameters.h>
+#include <suture/input/parameters_fwd.h>
 #include <suture/mesh/boundary_ids.h>
+#include <suture/mesh/geometry_parameters.h>
+#include <suture/mesh/mesh_parameters.h>
 #include <suture/mesh/wound.h>
 
 #include <functional>

@@ -5,7 +5,7 @@
 #include <deal.II/base/types.h>
 #include <deal.II/grid/tria.h>
 
-#include <suture/input/parameters.h>
+#include <suture/input/parameters_fwd.h>
 
 #include <array>
 #include <string>

@@ -12,7 +12,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
-#include <suture/input/parameters.h>
+#include <suture/solver/linear_solver_parameters.h>
 #include <suture/solver/sparse_cholesky.h>
 
 #include <memory>

@@ -7,8 +7,9 @@
 #include <deal.II/lac/vector.h>
 
 #include <suture/assembly/equilibrium.h>
-#include <suture/input/parameters.h>
 #include <suture/solver/linear_solver.h>
+#include <suture/solver/linear_solver_parameters.h>
+#include <suture/solver/solver_parameters.h>
 
 #include <functional>
 #include <ostream>

@@ -9,9 +9,9 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/vector.h>
 
-#include <suture/input/parameters.h>
 #include <suture/mesh/boundary_ids.h>
 #include <suture/mesh/wound.h>
+#include <suture/stitches/stitch_parameters.h>
 
 #include <functional>
 #include <utility>

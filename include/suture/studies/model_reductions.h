@@ -3,7 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <suture/input/parameters.h>
+#include <suture/input/parameters_fwd.h>
 
 /**
  * "Model only what a scene needs": cheaper models run next to the full one

@@ -3,7 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <suture/input/parameters.h>
+#include <suture/input/parameters_fwd.h>
 
 /**
  * Refinement studies: what each discretisation of a scene costs and how

@@ -3,7 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <suture/input/parameters.h>
+#include <suture/input/parameters_fwd.h>
 
 /**
  * The program's verification mode: a convergence study against the

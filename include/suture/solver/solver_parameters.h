@@ -1,0 +1,59 @@
+#ifndef suture_solver_solver_parameters_h
+#define suture_solver_solver_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <suture/input/input_error.h>
+
+
+/**
+ * The Solver section: the equilibrium iterations and load stepping.
+ */
+namespace Suture
+{
+  namespace Parameters
+  {
+    struct AllParameters;
+
+    /** Equilibrium iterations per increment. */
+    enum class SolutionMode
+    {
+      /** one linear solve per increment, no equilibrium correction */
+      incremental,
+      /** incremental-iterative Newton-Raphson */
+      newton
+    };
+
+    /** Non-linear and linear solver controls. */
+    struct Solver
+    {
+      SolutionMode mode;
+      double       residual_tolerance_relative;
+      double       residual_tolerance_absolute;
+      double       update_tolerance;
+      unsigned int max_newton_iterations;
+      unsigned int max_increment_cuts;
+      /** a sub-step this easy (linear solves) doubles the next; 0: never */
+      unsigned int easy_step_iterations = 5;
+      /** converged states below this principal stretch are rejected */
+      double min_admissible_stretch = 0;
+      /** energy line search on Newton corrections, and its halvings */
+      bool         line_search       = false;
+      unsigned int line_search_steps = 6;
+      /**
+       * Newton corrections on a tangent that is not positive definite
+       * are solved on a shifted one (a descent direction); resolved from
+       * 'Indefinite tangent' (auto: not for St. Venant-Kirchhoff, whose
+       * energy falls toward collapse)
+       */
+      bool shift_indefinite = true;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+  } // namespace Parameters
+} // namespace Suture
+
+#endif

@@ -1,0 +1,124 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <suture/assembly/contact_parameters.h>
+#include <suture/input/parameter_checks.h>
+#include <suture/mesh/boundary_ids.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace Parameters
+  {
+    // ------------------------------------------------------------- Contact
+    void
+    Contact::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      {
+        prm.declare_entry(
+          "Mode",
+          "off",
+          Patterns::Selection("off|on|auto"),
+          "Frictionless contact between the wound faces. 'off': the seed "
+          "paper's model, in which the flanks may pass through each other "
+          "near the apex (the run reports by how much); 'on': penalty "
+          "contact throughout; 'auto': the run starts without contact and, "
+          "when an increment ends with the flanks crossing, switches contact "
+          "on and solves that increment again, saying so.");
+        prm.declare_entry(
+          "Surfaces",
+          "left_flank, right_flank",
+          Patterns::List(Patterns::Selection("bottom|left_side|right_side|"
+                                             "top_left|top_right|left_flank|"
+                                             "right_flank"),
+                         2,
+                         2),
+          "The two surfaces in contact, slave then master: the slave's "
+          "quadrature points are kept out of the master's faces.");
+        prm.declare_entry(
+          "Penalty factor",
+          "100",
+          Patterns::Double(0.0, 1e8),
+          "alpha in the penalty eps = alpha E' / h per slave face (E' = E / "
+          "(1 - nu^2), h the face length, in 3D the square root of the face "
+          "area). A contact pressure p leaves a "
+          "penetration p h / (alpha E'), i.e. p / (alpha E') of a face: at "
+          "alpha = 100 and p = E' / 10, 1/1000 of a face. Larger alpha: "
+          "less penetration, a stiffer Newton system.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Contact::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Contact");
+      {
+        const std::string m = prm.get("Mode");
+        mode                = m == "off" ? ContactMode::off :
+                              m == "on"  ? ContactMode::on :
+                                           ContactMode::automatic;
+        const auto names =
+          Utilities::split_string_list(prm.get("Surfaces"), ',');
+        const auto id = [](const std::string &name) -> types::boundary_id {
+          for (types::boundary_id i = 1; i < 8; ++i)
+            if (BoundaryIds::name(i) ==
+                Utilities::replace_in_string(name, "_", " "))
+              return i;
+          AssertThrow(false, ExcInternalError());
+          return 0;
+        };
+        slave          = id(names[0]);
+        master         = id(names[1]);
+        penalty_factor = prm.get_double("Penalty factor");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Contact::validate(const SolutionMode solution_mode,
+                      const Domain       modelled) const
+    {
+      if (mode != ContactMode::off)
+        {
+          const std::string shown = mode == ContactMode::on ? "on" : "auto";
+          if (solution_mode != SolutionMode::newton)
+            reject("Contact",
+                   "Mode",
+                   shown,
+                   "needs 'Solver/Solution mode = newton' (the contact "
+                   "forces are not linear in the increment)");
+          if (modelled == Domain::left_half)
+            reject("Contact",
+                   "Mode",
+                   shown,
+                   "needs 'Geometry/Domain = full' (the mirrored flank is "
+                   "not a surface of the half model)");
+          if (!(penalty_factor > 0))
+            reject("Contact",
+                   "Penalty factor",
+                   to_string(penalty_factor),
+                   "must be > 0 with 'Contact/Mode = " + shown +
+                     "' (0 leaves the flanks free to pass through each "
+                     "other; use 'Mode = off' for that)");
+          if (slave == master)
+            reject("Contact",
+                   "Surfaces",
+                   BoundaryIds::name(slave),
+                   "needs two different surfaces");
+        }
+    }
+  } // namespace Parameters
+} // namespace Suture

@@ -1,0 +1,153 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <suture/input/parameter_checks.h>
+#include <suture/solver/solver_parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  namespace Parameters
+  {
+    // -------------------------------------------------------------- Solver
+    void
+    Solver::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      {
+        prm.declare_entry("Solution mode",
+                          "newton",
+                          Patterns::Selection("newton|incremental"),
+                          "'newton': Newton-Raphson equilibrium iterations "
+                          "in every increment. 'incremental': the seed "
+                          "paper's scheme, one linear solve of the "
+                          "incremental equations (eq. 7, 8) per increment.");
+        prm.declare_entry("Relative residual tolerance",
+                          "1e-8",
+                          Patterns::Double(0.0, 1.0),
+                          "Newton stops when |r| <= this times the first "
+                          "residual of the increment (or the absolute one).");
+        prm.declare_entry("Absolute residual tolerance",
+                          "1e-10",
+                          Patterns::Double(0.0),
+                          "Newton stops when |r| <= this. Units: N.");
+        prm.declare_entry("Update tolerance",
+                          "1e-8",
+                          Patterns::Double(0.0, 1.0),
+                          "Newton also needs |du| <= this times |u|.");
+        prm.declare_entry("Max Newton iterations",
+                          "25",
+                          Patterns::Integer(1, 1000),
+                          "Newton iterations per increment before the "
+                          "increment fails.");
+        prm.declare_entry(
+          "Indefinite tangent",
+          "auto",
+          Patterns::Selection("auto|shift|exact"),
+          "What a Newton correction does where the tangent is not positive "
+          "definite (found by 'Linear solver/Direct solver = cholmod'; the "
+          "other solvers solve as it is). 'shift': solve it on the tangent "
+          "with its diagonal raised until it is positive definite, a "
+          "direction in which the energy falls, toward a stable state (what "
+          "carries the adaptive study past the apex's loss of stability). "
+          "'exact': the Newton step on the tangent as it is (LU). 'auto': "
+          "shift, except for St. Venant-Kirchhoff, whose energy falls "
+          "toward collapse under compression, so that descent there "
+          "crushes elements.");
+        prm.declare_entry("Line search",
+                          "false",
+                          Patterns::Bool(),
+                          "Energy line search on the Newton corrections: a "
+                          "correction that raises the strain energy above "
+                          "the Armijo bound W0 + 1e-4 alpha dW/dalpha is "
+                          "halved until it does not (the prescribed stitch "
+                          "increments stay whole). Off by default: it slows "
+                          "the stitch scenes, whose full Newton steps raise "
+                          "the energy transiently and still converge.");
+        prm.declare_entry("Line search steps",
+                          "6",
+                          Patterns::Integer(1, 30),
+                          "Most halvings of one correction by the line "
+                          "search.");
+        prm.declare_entry("Max increment cuts",
+                          "4",
+                          Patterns::Integer(0, 20),
+                          "When Newton fails (no convergence, divergence, "
+                          "stagnation, det F <= 0 at a quadrature point, or "
+                          "a stretch below 'Min admissible stretch'), the "
+                          "load step is halved and retried, at most this "
+                          "many times in a row; then the run stops with a "
+                          "message, keeping every converged increment.");
+        prm.declare_entry("Easy step iterations",
+                          "5",
+                          Patterns::Integer(0, 100),
+                          "After a cut, a sub-step that converged in at most "
+                          "this many linear solves (the predictor included) "
+                          "doubles the next sub-step, up to the whole "
+                          "increment; 0 keeps the cut size.");
+        prm.declare_entry("Min admissible stretch",
+                          "0",
+                          Patterns::Double(0, 1),
+                          "A converged state whose smallest principal "
+                          "stretch lies below this is rejected and the load "
+                          "step cut, as if Newton had failed. 0: only det F "
+                          "<= 0 is rejected. For St. Venant-Kirchhoff, whose "
+                          "uniaxial stress peaks at a stretch of 1/sqrt(3) = "
+                          "0.577, 0.6 keeps the run off the softening "
+                          "branch.");
+      }
+      prm.leave_subsection();
+    }
+
+    void
+    Solver::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      {
+        mode = prm.get("Solution mode") == "newton" ? SolutionMode::newton :
+                                                      SolutionMode::incremental;
+        residual_tolerance_relative =
+          prm.get_double("Relative residual tolerance");
+        residual_tolerance_absolute =
+          prm.get_double("Absolute residual tolerance");
+        update_tolerance = prm.get_double("Update tolerance");
+        // double precision resolves a relative change of about 2.2e-16:
+        // a tolerance below a few of those is never met, Newton stagnates
+        const std::string precision =
+          "double precision resolves relative changes of about 2.2e-16, so "
+          "a smaller tolerance is never met and Newton stagnates";
+        if (update_tolerance < 1e-15)
+          reject("Solver",
+                 "Update tolerance",
+                 to_string(update_tolerance),
+                 "must be >= 1e-15: " + precision);
+        if (residual_tolerance_relative < 1e-15 &&
+            !(residual_tolerance_absolute > 0))
+          reject("Solver",
+                 "Relative residual tolerance",
+                 to_string(residual_tolerance_relative),
+                 "must be >= 1e-15 when 'Absolute residual tolerance' = " +
+                   to_string(residual_tolerance_absolute) +
+                   " (Newton stops at either): " + precision);
+        max_newton_iterations  = prm.get_integer("Max Newton iterations");
+        max_increment_cuts     = prm.get_integer("Max increment cuts");
+        easy_step_iterations   = prm.get_integer("Easy step iterations");
+        min_admissible_stretch = prm.get_double("Min admissible stretch");
+        line_search            = prm.get_bool("Line search");
+        line_search_steps      = prm.get_integer("Line search steps");
+      }
+      prm.leave_subsection();
+    }
+  } // namespace Parameters
+} // namespace Suture
