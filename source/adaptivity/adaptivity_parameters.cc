@@ -1,17 +1,10 @@
-#include <deal.II/base/exceptions.h>
-#include <deal.II/base/mpi.h>
+
+#include <deal.II/base/utilities.h>
 
 #include <suture/adaptivity/adaptivity_parameters.h>
 #include <suture/input/parameter_checks.h>
 
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <map>
-#include <regex>
 #include <sstream>
 
 namespace Suture
@@ -20,7 +13,6 @@ namespace Suture
 
   namespace Parameters
   {
-    // ----------------------------------------------------------- Adaptivity
     void
     Adaptivity::declare_parameters(ParameterHandler &prm)
     {
@@ -144,7 +136,7 @@ namespace Suture
           const std::string value =
             "'stitch " + std::to_string(goal_stitch) + "'";
           // a refinement study sets the refinement of its adaptive
-          // discretisations itself (adaptive_study)
+          // discretisations itself
           if ((mode == AdaptiveRefinement::none && !adaptive_study) ||
               indicator != RefinementIndicator::goal_oriented)
             reject("Adaptivity",
@@ -157,15 +149,15 @@ namespace Suture
           std::sort(sites.begin(), sites.end());
           if (!std::binary_search(sites.begin(), sites.end(), goal_stitch))
             {
-              std::ostringstream inserted;
+              std::ostringstream listed;
               for (unsigned int k = 0; k < sites.size(); ++k)
-                inserted << (k > 0 ? ", " : "") << sites[k];
+                listed << (k > 0 ? ", " : "") << sites[k];
               reject("Adaptivity",
                      "Goal",
                      value,
                      "names a stitch that is not inserted; the inserted "
                      "sites are " +
-                       inserted.str());
+                       listed.str());
             }
         }
       if (mode != AdaptiveRefinement::none &&

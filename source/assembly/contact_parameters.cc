@@ -1,19 +1,9 @@
 #include <deal.II/base/exceptions.h>
-#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
 
 #include <suture/assembly/contact_parameters.h>
 #include <suture/input/parameter_checks.h>
 #include <suture/mesh/boundary_ids.h>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <map>
-#include <regex>
-#include <sstream>
 
 namespace Suture
 {
@@ -21,7 +11,6 @@ namespace Suture
 
   namespace Parameters
   {
-    // ------------------------------------------------------------- Contact
     void
     Contact::declare_parameters(ParameterHandler &prm)
     {

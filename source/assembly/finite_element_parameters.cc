@@ -1,18 +1,6 @@
-#include <deal.II/base/exceptions.h>
-#include <deal.II/base/mpi.h>
 
 #include <suture/assembly/finite_element_parameters.h>
 #include <suture/input/parameter_checks.h>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <map>
-#include <regex>
-#include <sstream>
 
 namespace Suture
 {
@@ -20,7 +8,6 @@ namespace Suture
 
   namespace Parameters
   {
-    // ------------------------------------------------------- FiniteElement
     unsigned int
     FiniteElement::n_quadrature_points_1d() const
     {

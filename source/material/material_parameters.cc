@@ -1,18 +1,8 @@
-#include <deal.II/base/exceptions.h>
-#include <deal.II/base/mpi.h>
+
+#include <deal.II/base/utilities.h>
 
 #include <suture/input/parameter_checks.h>
 #include <suture/material/material_parameters.h>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <map>
-#include <regex>
-#include <sstream>
 
 namespace Suture
 {
@@ -20,7 +10,6 @@ namespace Suture
 
   namespace Parameters
   {
-    // ------------------------------------------------------------ Material
     double
     Material::lambda() const
     {

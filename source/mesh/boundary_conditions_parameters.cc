@@ -1,19 +1,7 @@
-#include <deal.II/base/exceptions.h>
-#include <deal.II/base/mpi.h>
 
 #include <suture/input/parameter_checks.h>
 #include <suture/mesh/boundary_conditions_parameters.h>
 #include <suture/mesh/boundary_ids.h>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <map>
-#include <regex>
-#include <sstream>
 
 namespace Suture
 {
@@ -21,7 +9,6 @@ namespace Suture
 
   namespace Parameters
   {
-    // -------------------------------------------------- BoundaryConditions
     namespace
     {
       SideSupport

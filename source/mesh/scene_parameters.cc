@@ -12,7 +12,6 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <iostream>
 #include <set>
 
 namespace Suture
@@ -595,7 +594,6 @@ namespace Suture
                         std::string()));
         }
     }
-
 
     Material
     Scene::Region::applied_to(const Material &base) const

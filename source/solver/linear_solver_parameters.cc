@@ -1,18 +1,8 @@
-#include <deal.II/base/exceptions.h>
-#include <deal.II/base/mpi.h>
 
 #include <suture/input/parameter_checks.h>
 #include <suture/solver/linear_solver_parameters.h>
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iomanip>
-#include <iostream>
-#include <map>
 #include <regex>
-#include <sstream>
 
 namespace Suture
 {
@@ -20,7 +10,6 @@ namespace Suture
 
   namespace Parameters
   {
-    // ------------------------------------------------------- LinearSolver
     void
     LinearSolver::declare_parameters(ParameterHandler &prm)
     {

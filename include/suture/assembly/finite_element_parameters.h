@@ -13,8 +13,6 @@ namespace Suture
 {
   namespace Parameters
   {
-    struct AllParameters;
-
     /** Finite element space: continuous Lagrange elements of a degree. */
     struct FiniteElement
     {

@@ -18,7 +18,7 @@
 #include <suture/assembly/equilibrium.h>
 #include <suture/assembly/loads.h>
 #include <suture/assembly/mixed.h>
-#include <suture/input/parameters_fwd.h>
+#include <suture/input/parameters.h>
 #include <suture/io/diagnostics.h>
 #include <suture/io/output.h>
 #include <suture/material/material.h>

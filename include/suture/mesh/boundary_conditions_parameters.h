@@ -13,8 +13,6 @@ namespace Suture
 {
   namespace Parameters
   {
-    struct AllParameters;
-
     /** What the outer boundaries are held by. */
     enum class SideSupport
     {

@@ -13,8 +13,6 @@ namespace Suture
 {
   namespace Parameters
   {
-    struct AllParameters;
-
     /** Which linear solver a Newton iteration uses. */
     enum class LinearSolverType
     {

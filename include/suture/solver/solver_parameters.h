@@ -13,8 +13,6 @@ namespace Suture
 {
   namespace Parameters
   {
-    struct AllParameters;
-
     /** Equilibrium iterations per increment. */
     enum class SolutionMode
     {

@@ -6,13 +6,9 @@
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 
-#include <suture/adaptivity/adaptivity_parameters.h>
 #include <suture/adaptivity/refinement.h>
-#include <suture/input/parameters_fwd.h>
-#include <suture/mesh/geometry_parameters.h>
-#include <suture/mesh/mesh_parameters.h>
+#include <suture/input/parameters.h>
 #include <suture/mesh/wound.h>
-#include <suture/stitches/stitch_parameters.h>
 #include <suture/stitches/stitches.h>
 
 #include <map>
