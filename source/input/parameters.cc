@@ -359,8 +359,12 @@ namespace Suture
     void
     AllParameters::check_one_study() const
     {
-      // each study that the file sets: its section, entry and first value
-      std::vector<std::array<std::string, 4>> set;
+      // each study that the file sets: its entry, first value and name
+      struct Study
+      {
+        std::string section, entry, value, name;
+      };
+      std::vector<Study> set;
       if (!sequence_study.orders.empty())
         set.push_back({"Sequence study",
                        "Orders",
@@ -389,11 +393,11 @@ namespace Suture
                          "v_wound",
                        "a manufactured-solution study"});
       if (set.size() > 1)
-        reject(set[1][0],
-               set[1][1],
-               set[1][2],
-               "cannot be combined with " + set[0][3] + " ('" + set[0][0] +
-                 "/" + set[0][1] + "' = " + set[0][2] +
+        reject(set[1].section,
+               set[1].entry,
+               set[1].value,
+               "cannot be combined with " + set[0].name + " ('" +
+                 set[0].section + "/" + set[0].entry + "' = " + set[0].value +
                  "): a parameter file runs one study; leave the others "
                  "empty / none");
     }
