@@ -1,7 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
-#include <suture/driver/solid.h>
+#include <suture/driver/run_scene.h>
 #include <suture/input/parameters.h>
 #include <suture/io/run_folder.h>
 #include <suture/solver/linear_solver.h>
@@ -102,6 +102,113 @@ namespace
     setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
     setenv("OMPI_MCA_pml", "ob1", 0);
   }
+
+  /** A study of the parameters: a manufactured-solution one aside. */
+  bool
+  is_study(const Suture::Parameters::AllParameters &parameters)
+  {
+    return !parameters.model_reductions.reductions.empty() ||
+           !parameters.refinement_study.discretisations.empty() ||
+           !parameters.sequence_study.orders.empty() ||
+           !parameters.orientation_study.angles.empty();
+  }
+
+  /** rank 0 speaks for all: the other ranks run the same scenes and
+   * studies, and what they print is discarded (by a buffer that takes
+   * everything, so that the stream stays good for the libraries that write
+   * to it too) */
+  struct Discard : std::streambuf
+  {
+    int
+    overflow(int c) override
+    {
+      return traits_type::not_eof(c);
+    }
+  };
+  Discard discard;
+
+  /** The study or the run of @p parameters. */
+  void
+  run_study_or_scene(const Suture::Parameters::AllParameters &parameters,
+                     dealii::ParameterHandler                &prm)
+  {
+    using namespace Suture;
+    // a study makes its folder before its runs build their meshes: the
+    // scene is checked first, so that a refused mesh leaves nothing behind
+    if (is_study(parameters))
+      {
+        // quietly: the study's runs report their meshes
+        struct Quiet
+        {
+          std::streambuf *out = std::cout.rdbuf(&discard);
+          std::streambuf *err = std::cerr.rdbuf(&discard);
+          ~Quiet()
+          {
+            std::cout.rdbuf(out);
+            std::cerr.rdbuf(err);
+          }
+        } quiet;
+        check_scene(parameters, prm);
+      }
+    if (!parameters.model_reductions.reductions.empty())
+      run_model_reductions(parameters, prm);
+    else if (!parameters.refinement_study.discretisations.empty())
+      run_refinement_study(parameters, prm);
+    else if (!parameters.sequence_study.orders.empty())
+      run_sequence_study(parameters, prm);
+    else if (!parameters.orientation_study.angles.empty())
+      run_orientation_study(parameters, prm);
+    else
+      run_scene(parameters, prm);
+  }
+
+  /** Read the parameter file @p arg and do what the command line asks:
+   * check it, print its folder, or run it (afresh or from its last
+   * checkpoint). */
+  void
+  run_file(const std::string &arg,
+           const bool         check_only,
+           const bool         where_only,
+           const bool         restart)
+  {
+    using namespace Suture;
+    const bool first_rank =
+      dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    dealii::ParameterHandler  prm;
+    Parameters::AllParameters parameters = Parameters::read(arg, prm);
+    parameters.output.restart            = restart;
+    if (restart && (parameters.verification.domain !=
+                      Parameters::ManufacturedDomain::none ||
+                    is_study(parameters)))
+      throw InputError("--restart resumes a single run; '" + arg +
+                       "' describes a study (a manufactured-solution, "
+                       "model-reduction, refinement, sequence or orientation "
+                       "study)");
+    // checks the back end against the rank count
+    use_trilinos(parameters);
+    if (where_only)
+      {
+        if (first_rank)
+          std::cout << parameters.output.run_directory() << std::endl;
+      }
+    else if (check_only)
+      {
+        if (first_rank)
+          std::cout << "Size estimate: "
+                    << parameters.mesh.estimate_size(parameters).describe()
+                    << std::endl;
+        check_scene(parameters, prm);
+        // the folder the run would take, refused as the run would
+        check_run_directory(parameters.output.run_directory(), !restart);
+        if (first_rank)
+          std::cout << arg << ": parameters and mesh OK" << std::endl;
+      }
+    else if (parameters.verification.domain !=
+             Parameters::ManufacturedDomain::none)
+      run_manufactured_study(parameters, prm);
+    else
+      run_study_or_scene(parameters, prm);
+  }
 } // namespace
 
 int
@@ -121,18 +228,6 @@ main(int argc, char *argv[])
   // them
   const bool first_rank =
     dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  // rank 0 speaks for all: the other ranks run the same scenes and studies,
-  // and what they print is discarded (by a buffer that takes everything, so
-  // that the stream stays good for the libraries that write to it too)
-  struct Discard : std::streambuf
-  {
-    int
-    overflow(int c) override
-    {
-      return traits_type::not_eof(c);
-    }
-  };
-  static Discard discard;
   // the failing ranks' meeting point (see fail()), apart from every
   // communicator the run uses
   MPI_Comm errors;
@@ -173,77 +268,7 @@ main(int argc, char *argv[])
             dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD)) == rank)
         throw std::runtime_error("injected failure (SUTURE_TEST_FAIL_RANK)");
 
-      dealii::ParameterHandler  prm;
-      Parameters::AllParameters parameters = Parameters::read(arg, prm);
-      parameters.output.restart            = restart;
-      if (restart && (parameters.verification.domain !=
-                        Parameters::ManufacturedDomain::none ||
-                      !parameters.model_reductions.reductions.empty() ||
-                      !parameters.refinement_study.discretisations.empty() ||
-                      !parameters.sequence_study.orders.empty() ||
-                      !parameters.orientation_study.angles.empty()))
-        throw InputError("--restart resumes a single run; '" + arg +
-                         "' describes a study (a manufactured-solution, "
-                         "model-reduction, refinement, sequence or orientation "
-                         "study)");
-      // checks the back end against the rank count
-      use_trilinos(parameters);
-      if (where_only)
-        {
-          if (first_rank)
-            std::cout << parameters.output.run_directory() << std::endl;
-        }
-      else if (check_only)
-        {
-          if (first_rank)
-            std::cout << "Size estimate: "
-                      << parameters.mesh.estimate_size(parameters).describe()
-                      << std::endl;
-          with_solid(parameters, prm, [](auto &solid) { solid.check(); });
-          // the folder the run would take, refused as the run would
-          check_run_directory(parameters.output.run_directory(), !restart);
-          if (first_rank)
-            std::cout << arg << ": parameters and mesh OK" << std::endl;
-        }
-      else if (parameters.verification.domain !=
-               Parameters::ManufacturedDomain::none)
-        run_manufactured_study(parameters, prm);
-      else
-        {
-          const bool study =
-            !parameters.model_reductions.reductions.empty() ||
-            !parameters.refinement_study.discretisations.empty() ||
-            !parameters.sequence_study.orders.empty() ||
-            !parameters.orientation_study.angles.empty();
-          // a study makes its folder before its runs build their meshes:
-          // the scene is checked first, so that a refused mesh leaves
-          // nothing behind
-          if (study)
-            {
-              // quietly: the study's runs report their meshes
-              struct Quiet
-              {
-                std::streambuf *out = std::cout.rdbuf(&discard);
-                std::streambuf *err = std::cerr.rdbuf(&discard);
-                ~Quiet()
-                {
-                  std::cout.rdbuf(out);
-                  std::cerr.rdbuf(err);
-                }
-              } quiet;
-              with_solid(parameters, prm, [](auto &solid) { solid.check(); });
-            }
-          if (!parameters.model_reductions.reductions.empty())
-            run_model_reductions(parameters, prm);
-          else if (!parameters.refinement_study.discretisations.empty())
-            run_refinement_study(parameters, prm);
-          else if (!parameters.sequence_study.orders.empty())
-            run_sequence_study(parameters, prm);
-          else if (!parameters.orientation_study.angles.empty())
-            run_orientation_study(parameters, prm);
-          else
-            with_solid(parameters, prm, [](auto &solid) { solid.run(); });
-        }
+      run_file(arg, check_only, where_only, restart);
     }
   catch (const InputError &e)
     {

@@ -1,10 +1,9 @@
-// Checkpoint and restart of a run (Solid::write_checkpoint and
-// Solid::read_checkpoint): the converged state after an increment, with
-// everything the rest of the run and its table and VTU series depend on:
-// p4est's mesh files with the fields (any number of ranks reads them) and
-// one boost binary archive from rank 0, written through a temporary file
-// and a rename, so that a run killed at any moment leaves a complete
-// checkpoint.
+// Checkpoint and restart of a run (Checkpoint::write and Checkpoint::read): the
+// converged state after an increment, with everything the rest of the run and
+// its table and VTU series depend on: p4est's mesh files with the fields (any
+// number of ranks reads them) and one boost binary archive from rank 0, written
+// through a temporary file and a rename, so that a run killed at any moment
+// leaves a complete checkpoint.
 //
 // A checkpoint is untrusted input: the archive carries a CRC-32 of its
 // contents and of every mesh file, and a fingerprint of the coarse mesh
@@ -18,7 +17,7 @@
 
 #include <suture/driver/solid.h>
 #include <suture/input/parameters.h>
-#include <suture/mesh/geometry.h>
+#include <suture/io/run_folder.h>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -30,6 +29,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace Suture
@@ -186,6 +186,15 @@ namespace Suture
         }
     }
 
+    /** Remove the files of the mesh @p mesh in @p directory (rank 0). */
+    void
+    remove_mesh_files(const std::string &directory, const std::string &mesh)
+    {
+      if (writing_rank())
+        for (const std::string &name : mesh_files(mesh))
+          remove_run_file((std::filesystem::path(directory) / name).string());
+    }
+
     template <class Archive>
     void
     serialize_history(Archive &ar, RunHistory &h)
@@ -195,15 +204,20 @@ namespace Suture
   } // namespace
 
   template <int dim, class LA>
+  Checkpoint<dim, LA>::Checkpoint(Solid<dim, LA> &solid)
+    : solid(solid)
+  {}
+
+  template <int dim, class LA>
   std::string
-  Solid<dim, LA>::checkpoint_file() const
+  Checkpoint<dim, LA>::file() const
   {
-    return (std::filesystem::path(run_directory) / "checkpoint").string();
+    return (std::filesystem::path(solid.run_directory) / "checkpoint").string();
   }
 
   template <int dim, class LA>
   void
-  Solid<dim, LA>::fingerprint_mesh(const Triangulation<dim> &coarse)
+  Checkpoint<dim, LA>::fingerprint(const Triangulation<dim> &coarse)
   {
     std::vector<double> numbers;
     for (const Point<dim> &v : coarse.get_vertices())
@@ -212,76 +226,82 @@ namespace Suture
     for (const auto &cell : coarse.active_cell_iterators())
       for (const unsigned int v : cell->vertex_indices())
         numbers.push_back(cell->vertex_index(v));
-    const std::string file = mesh_input_file();
+    const std::string input = solid.scene->mesh_input_file();
     mesh_source = {crc_of(numbers.data(), numbers.size() * sizeof(double)),
-                   file.empty() ? 0 : file_crc(file)};
+                   input.empty() ? 0 : file_crc(input)};
+  }
+
+  namespace
+  {
+    const std::string kept = "the last complete checkpoint, if there is one, "
+                             "is kept";
+  } // namespace
+
+  template <int dim, class LA>
+  void
+  Checkpoint<dim, LA>::check_room(const unsigned int increment,
+                                  const std::size_t  n_fields) const
+  {
+    // p4est ends the process on a full disk: the room is checked first
+    // (the field data: each cell's DoFs of every field; the mesh: about
+    // 128 bytes a cell; and the archive)
+    const double cells = solid.triangulation.n_global_active_cells();
+    const double data =
+      cells * solid.dof_handler.get_fe().n_dofs_per_cell() * 8.0 * n_fields;
+    const double mesh_bytes = 128.0 * cells + 16384.0;
+    const double archive =
+      65536.0 + 64.0 * solid.output->table().n_rows() * 32.0;
+    std::string why = writing_rank() ?
+                        no_room_for(solid.run_directory,
+                                    1.25 * (data + mesh_bytes + archive),
+                                    1.25 * std::max(data, mesh_bytes)) :
+                        std::string();
+    why             = Utilities::MPI::broadcast(solid.comm, why, 0);
+    if (!why.empty())
+      throw WriteFailure("the checkpoint of increment " +
+                         std::to_string(increment) + " cannot be written: " +
+                         why + "; nothing of it was written, and " + kept);
   }
 
   template <int dim, class LA>
   void
-  Solid<dim, LA>::write_checkpoint(const unsigned int increment)
+  Checkpoint<dim, LA>::write(const unsigned int increment)
   {
-    TimerOutput::Scope t(timer, "checkpoint");
+    using VectorType = typename LA::Vector;
+    TimerOutput::Scope t(solid.timer, "checkpoint");
     const std::string  mesh =
       "checkpoint-" + Utilities::int_to_string(increment, 4) + ".mesh";
     // the fields with ghosts, in the order the archive lists them
     std::vector<unsigned int>       inserted;
-    const std::vector<VectorType>   fields = carried_fields(inserted);
+    const std::vector<VectorType>   fields = solid.carried_fields(inserted);
     std::vector<const VectorType *> pointers;
     for (const VectorType &v : fields)
       pointers.push_back(&v);
     parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
-      dof_handler);
+      solid.dof_handler);
     transfer.prepare_for_serialization(pointers);
-    const std::filesystem::path folder(run_directory);
-    const std::string kept = "the last complete checkpoint, if there is one, "
-                             "is kept";
-    // this increment's mesh files, named by no archive
-    const auto remove_mesh = [&]() {
-      if (writing_rank())
-        for (const std::string &name : mesh_files(mesh))
-          remove_run_file((folder / name).string());
-    };
-    // p4est ends the process on a full disk: the room is checked first
-    // (the field data: each cell's DoFs of every field; the mesh: about
-    // 128 bytes a cell; and the archive)
-    {
-      const double cells = triangulation.n_global_active_cells();
-      const double data =
-        cells * dof_handler.get_fe().n_dofs_per_cell() * 8.0 * fields.size();
-      const double mesh_bytes = 128.0 * cells + 16384.0;
-      const double archive    = 65536.0 + 64.0 * table->n_rows() * 32.0;
-      std::string  why        = writing_rank() ?
-                                  no_room_for(run_directory,
-                                      1.25 * (data + mesh_bytes + archive),
-                                      1.25 * std::max(data, mesh_bytes)) :
-                                  std::string();
-      why                     = Utilities::MPI::broadcast(comm, why, 0);
-      if (!why.empty())
-        throw WriteFailure("the checkpoint of increment " +
-                           std::to_string(increment) + " cannot be written: " +
-                           why + "; nothing of it was written, and " + kept);
-    }
+    const std::filesystem::path folder(solid.run_directory);
+    check_room(increment, fields.size());
     // listed in the manifest before any rank writes them
     if (writing_rank())
       for (const std::string &name : mesh_files(mesh))
         record_run_file((folder / name).string());
-    MPI_Barrier(comm);
+    MPI_Barrier(solid.comm);
     // a mesh that cannot be written (a full disk): its partial files go,
     // and the last complete checkpoint stays the one the archive names
     int saved = 1;
     try
       {
-        triangulation.save((folder / mesh).string());
+        solid.triangulation.save((folder / mesh).string());
       }
     catch (...)
       {
         saved = 0;
       }
     // every rank's part of the mesh files is written
-    if (Utilities::MPI::min(saved, comm) == 0)
+    if (Utilities::MPI::min(saved, solid.comm) == 0)
       {
-        remove_mesh();
+        remove_mesh_files(solid.run_directory, mesh);
         throw WriteFailure("the checkpoint's mesh '" +
                            (folder / mesh).string() +
                            "*' cannot be written (the disk is full, a file "
@@ -289,28 +309,38 @@ namespace Suture
                            "partial files were removed, and " +
                            kept);
       }
+    write_archive(increment, mesh, inserted);
+  }
 
+  template <int dim, class LA>
+  void
+  Checkpoint<dim, LA>::write_archive(const unsigned int               increment,
+                                     const std::string               &mesh,
+                                     const std::vector<unsigned int> &inserted)
+  {
     std::string failed;
     if (writing_rank())
       {
+        const RunCounters &c = solid.counters;
         std::ostringstream payload;
         {
           boost::archive::binary_oarchive ar(payload);
           std::ostringstream              listing;
-          prm.print_parameters(listing, ParameterHandler::Text);
+          solid.prm.print_parameters(listing, ParameterHandler::Text);
           const std::string  l = listing.str();
-          const unsigned int d = dim, i = increment, n = dof_handler.n_dofs();
-          const auto         sums = mesh_file_checksums(run_directory, mesh);
+          const unsigned int d = dim, i = increment,
+                             n = solid.dof_handler.n_dofs();
+          const auto sums      = mesh_file_checksums(solid.run_directory, mesh);
           ar << l << d << i << n << mesh << sums << mesh_source << inserted;
-          serialize_history(ar, run_history);
-          serialize_step(ar, last_step);
-          ar << total_iterations << max_overlap << assembly_time << solve_time
-             << assemblies << linear_solver.statistics() << contact_active
-             << *table << series->records();
+          serialize_history(ar, solid.output->history());
+          serialize_step(ar, solid.last_step);
+          ar << c.total_iterations << solid.output->max_overlap()
+             << c.assembly_time << c.solve_time << c.assemblies
+             << solid.linear_solver.statistics() << solid.contact_active
+             << solid.output->table() << solid.output->series().records();
         }
         // the archive behind a header with its size and CRC-32
         const std::string  bytes = payload.str();
-        const std::string  file  = checkpoint_file();
         std::ostringstream archive;
         archive << magic << '\n'
                 << bytes.size() << ' ' << crc_of(bytes.data(), bytes.size())
@@ -318,18 +348,18 @@ namespace Suture
                 << bytes;
         try
           {
-            write_run_file(file, archive.str());
+            write_run_file(file(), archive.str());
             // the archive names the new mesh: the older ones can go
-            remove_checkpoint_meshes(run_directory, mesh);
+            remove_checkpoint_meshes(solid.run_directory, mesh);
           }
         catch (const WriteFailure &e)
           {
-            remove_mesh();
+            remove_mesh_files(solid.run_directory, mesh);
             failed = e.what();
           }
       }
     // every rank learns whether the archive was written
-    failed = Utilities::MPI::broadcast(comm, failed, 0);
+    failed = Utilities::MPI::broadcast(solid.comm, failed, 0);
     if (!failed.empty())
       throw WriteFailure(failed + " (" + kept + ")");
   }
@@ -369,19 +399,50 @@ namespace Suture
   } // namespace
 
   template <int dim, class LA>
+  void
+  Checkpoint<dim, LA>::load_mesh(
+    const std::string                              &mesh,
+    const std::pair<std::uint32_t, std::uint32_t>  &source,
+    const std::function<void(const std::string &)> &refuse)
+  {
+    // the coarse mesh, then p4est's refinement and partition from the
+    // checkpoint (on any number of ranks)
+    Triangulation<dim> coarse;
+    solid.scene->make_coarse_mesh(coarse, solid.boundary_names);
+    if (solid.parameters.scene.has_loads())
+      solid.loads = std::make_unique<SceneLoads<dim>>(solid.parameters.scene,
+                                                      solid.boundary_names);
+    solid.stitches.locate(coarse);
+    fingerprint(coarse);
+    if (source.second != mesh_source.second)
+      refuse("was taken on another version of the gmsh file '" +
+             solid.scene->mesh_input_file() + "' (its contents changed since)");
+    if (source.first != mesh_source.first)
+      refuse("was taken on another coarse mesh than the parameters "
+             "build now (the mesh input changed)");
+    solid.triangulation.copy_triangulation(coarse);
+    solid.triangulation.load(
+      (std::filesystem::path(solid.run_directory) / mesh).string());
+    solid.pcout << "Mesh: " << solid.triangulation.n_global_active_cells()
+                << " cells (p4est, from " << mesh << ")" << std::endl;
+  }
+
+  template <int dim, class LA>
   unsigned int
-  Solid<dim, LA>::read_checkpoint(
+  Checkpoint<dim, LA>::read(
     std::vector<std::pair<double, std::string>> &records)
   {
-    const std::string file   = checkpoint_file();
+    const std::string file   = this->file();
     const auto        refuse = [&](const std::string &what) {
       throw InputError("--restart: the checkpoint '" + file + "' " + what +
                        "; run without --restart");
     };
+    const std::string &folder = solid.run_directory;
+    const auto        &load   = solid.stitches.load();
     // the folder's lock first: a live run may be writing the checkpoint
-    if (!is_run_directory(run_directory))
+    if (!is_run_directory(folder))
       throw_no_checkpoint(file);
-    prepare_run_directory(run_directory, false);
+    prepare_run_directory(folder, false);
     // every rank reads and verifies the archive (a shared file system)
     std::istringstream        in(verified_archive(file));
     unsigned int              increment = 0, n = 0;
@@ -396,89 +457,77 @@ namespace Suture
         ar >> listing >> d >> increment >> n >> mesh >> sums >> source >>
           inserted;
         std::ostringstream resolved;
-        prm.print_parameters(resolved, ParameterHandler::Text);
+        solid.prm.print_parameters(resolved, ParameterHandler::Text);
         check_same_parameters(listing, resolved.str());
-        if (d != dim || increment > stitches.load().n_increments())
+        if (d != dim || increment > load.n_increments())
           refuse("does not fit this run (dimension " + std::to_string(d) +
                  ", increment " + std::to_string(increment) + " of " +
-                 std::to_string(stitches.load().n_increments()) + ")");
-        if (sums != mesh_file_checksums(run_directory, mesh))
+                 std::to_string(load.n_increments()) + ")");
+        if (sums != mesh_file_checksums(folder, mesh))
           refuse("does not match its mesh files (" + mesh +
                  "*: missing, changed or corrupt)");
 
-        // the coarse mesh, then p4est's refinement and partition from the
-        // checkpoint (on any number of ranks)
-        Triangulation<dim> coarse;
-        make_coarse_mesh(parameters, coarse, &boundary_names);
-        make_scene_loads();
-        stitches.locate(coarse);
-        fingerprint_mesh(coarse);
-        if (source.second != mesh_source.second)
-          refuse("was taken on another version of the gmsh file '" +
-                 mesh_input_file() + "' (its contents changed since)");
-        if (source.first != mesh_source.first)
-          refuse("was taken on another coarse mesh than the parameters "
-                 "build now (the mesh input changed)");
-        triangulation.copy_triangulation(coarse);
-        triangulation.load(
-          (std::filesystem::path(run_directory) / mesh).string());
-        pcout << "Mesh: " << triangulation.n_global_active_cells()
-              << " cells (p4est, from " << mesh << ")" << std::endl;
-        setup_system();
-        if (n != dof_handler.n_dofs())
+        load_mesh(mesh, source, refuse);
+        solid.setup_system();
+        if (n != solid.dof_handler.n_dofs())
           refuse("does not fit this run's mesh (" + std::to_string(n) +
-                 " DoFs, the mesh has " + std::to_string(dof_handler.n_dofs()) +
-                 ")");
+                 " DoFs, the mesh has " +
+                 std::to_string(solid.dof_handler.n_dofs()) + ")");
 
-        serialize_history(ar, run_history);
-        serialize_step(ar, last_step);
-        ar >> total_iterations >> max_overlap >> assembly_time >> solve_time >>
-          assemblies >> linear_solver.statistics() >> contact_active >>
-          *table >> records;
-        if (table->n_rows() != increment + 1 ||
-            (parameters.output.write_vtu && records.size() != increment + 1))
+        RunCounters &c = solid.counters;
+        serialize_history(ar, solid.output->history());
+        serialize_step(ar, solid.last_step);
+        ar >> c.total_iterations >> solid.output->max_overlap() >>
+          c.assembly_time >> c.solve_time >> c.assemblies >>
+          solid.linear_solver.statistics() >> solid.contact_active >>
+          solid.output->table() >> records;
+        if (solid.output->table().n_rows() != increment + 1 ||
+            (solid.parameters.output.write_vtu &&
+             records.size() != increment + 1))
           refuse("is inconsistent: increment " + std::to_string(increment) +
-                 " with " + std::to_string(table->n_rows()) + " table rows");
-        if (contact != nullptr)
-          system->enable_contact(contact_active);
+                 " with " + std::to_string(solid.output->table().n_rows()) +
+                 " table rows");
+        if (solid.contact != nullptr)
+          solid.system->enable_contact(solid.contact_active);
       }
     catch (const boost::archive::archive_exception &e)
       {
         refuse(std::string("cannot be read (") + e.what() + ")");
       }
+    restore_fields(inserted, increment);
+    return increment;
+  }
 
-    std::vector<VectorType>   fields(1 + inserted.size(), solution);
+  template <int dim, class LA>
+  void
+  Checkpoint<dim, LA>::restore_fields(const std::vector<unsigned int> &inserted,
+                                      const unsigned int increment)
+  {
+    using VectorType = typename LA::Vector;
+    std::vector<VectorType>   fields(1 + inserted.size(), solid.solution);
     std::vector<VectorType *> pointers;
     for (VectorType &v : fields)
       pointers.push_back(&v);
     parallel::distributed::SolutionTransfer<dim, VectorType> transfer(
-      dof_handler);
+      solid.dof_handler);
     transfer.deserialize(pointers);
     bool ok = true;
     for (const VectorType &v : fields)
       ok = ok && finite(v);
-    if (Utilities::MPI::min(ok ? 1 : 0, comm) == 0)
-      refuse("holds a state that is not finite (NaN or inf)");
-    take_carried_fields(fields, inserted);
+    if (Utilities::MPI::min(ok ? 1 : 0, solid.comm) == 0)
+      throw InputError("--restart: the checkpoint '" + file() +
+                       "' holds a state that is not finite (NaN or inf); "
+                       "run without --restart");
+    solid.take_carried_fields(fields, inserted);
     // the internal force of the state, for the reactions of the next output
+    const double              t = solid.stitches.load().time(increment);
     AffineConstraints<double> unused, correction;
-    make_step_constraints(stitches.load().time(increment),
-                          stitches.load().time(increment),
-                          unused,
-                          correction);
-    system->assemble(solution, correction, false, true);
-    return increment;
+    solid.make_step_constraints(t, t, unused, correction);
+    solid.system->assemble(solid.solution, correction, false, true);
   }
 
-#define SUTURE_INSTANTIATE(dim, LA)                                           \
-  template std::string Solid<dim, LA>::checkpoint_file() const;               \
-  template void Solid<dim, LA>::fingerprint_mesh(const Triangulation<dim> &); \
-  template void Solid<dim, LA>::write_checkpoint(const unsigned int);         \
-  template unsigned int Solid<dim, LA>::read_checkpoint(                      \
-    std::vector<std::pair<double, std::string>> &);
-  SUTURE_INSTANTIATE(2, SerialAlgebra)
-  SUTURE_INSTANTIATE(3, SerialAlgebra)
-  SUTURE_INSTANTIATE(2, DistributedAlgebra)
-  SUTURE_INSTANTIATE(3, DistributedAlgebra)
-#undef SUTURE_INSTANTIATE
+  template class Checkpoint<2, SerialAlgebra>;
+  template class Checkpoint<3, SerialAlgebra>;
+  template class Checkpoint<2, DistributedAlgebra>;
+  template class Checkpoint<3, DistributedAlgebra>;
 } // namespace Suture

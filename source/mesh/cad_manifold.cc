@@ -25,6 +25,23 @@ namespace Suture
     return failed_projections;
   }
 
+  std::string
+  failed_projections_warning(const MPI_Comm comm)
+  {
+    static unsigned int reported = 0;
+    const unsigned int  failed =
+      dealii::Utilities::MPI::max(n_failed_projections(), comm);
+    std::string warning;
+    if (failed > reported)
+      warning = "Warning: " + std::to_string(failed - reported) +
+                " new points of the mesh file's curved faces could not be "
+                "projected onto them (gmsh found no closest point near "
+                "them); they stay on the coarse mesh's flat facets, and "
+                "refinement there does not approach the file's geometry.";
+    reported = failed;
+    return warning;
+  }
+
   template <int dim>
   CadManifold<dim>::CadManifold(const std::string &model,
                                 const int          entity_dim,

@@ -477,6 +477,63 @@ namespace Suture
     correction.close();
   }
 
+  std::set<types::global_dof_index>
+  held_tie_dofs(const std::vector<TieLine>      &lines,
+                const AffineConstraints<double> &supports,
+                const IndexSet                  &owned,
+                const MPI_Comm                   comm)
+  {
+    std::vector<types::global_dof_index> mine;
+    const auto                           held = [&](const auto j) {
+      if (owned.is_element(j) && supports.is_constrained(j) &&
+          supports.get_constraint_entries(j)->empty())
+        mine.push_back(j);
+    };
+    for (const TieLine &line : lines)
+      {
+        held(line.dof);
+        for (const auto &[j, w] : line.partners)
+          held(j);
+      }
+    std::set<types::global_dof_index> all;
+    for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
+      all.insert(theirs.begin(), theirs.end());
+    return all;
+  }
+
+  bool
+  partners_held(const TieLine                           &line,
+                const std::set<types::global_dof_index> &held)
+  {
+    for (const auto &[j, w] : line.partners)
+      if (w != 0 && held.count(j) == 0)
+        return false;
+    return true;
+  }
+
+  std::vector<TieLine>
+  drop_held_ties(std::vector<TieLine>                    &lines,
+                 const std::set<types::global_dof_index> &held,
+                 const double                             tolerance)
+  {
+    std::vector<TieLine> kept, contradicted;
+    for (const TieLine &line : lines)
+      {
+        if (held.count(line.dof) == 0)
+          {
+            kept.push_back(line);
+            continue;
+          }
+        if (partners_held(line, held) &&
+            std::abs(line.reference_gap) < tolerance)
+          continue; // the support ties the two ends already
+        contradicted.push_back(line);
+        kept.push_back(line);
+      }
+    lines = kept;
+    return contradicted;
+  }
+
   void
   add_tie_constraints(const std::vector<TieLine>                   &lines,
                       const std::function<bool(const TieLine &)>   &active,

@@ -1,8 +1,9 @@
-#include <suture/driver/solid.h>
+#include <suture/driver/run_scene.h>
 #include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/mesh/geometry.h>
 #include <suture/solver/newton.h>
+#include <suture/stitches/stitches.h>
 #include <suture/studies/model_reductions.h>
 
 #include <algorithm>
@@ -34,14 +35,15 @@ namespace Suture
               ParameterHandler                &prm,
               ModelRun                        &run)
     {
-      with_solid(p, prm, [&](auto &solid) {
-        solid.sample_final_states(p.refinement_study.surface_points,
-                                  p.refinement_study.exclusion_radius);
-        run.failure = solid.run_reporting_failure();
-        if (!solid.samples().empty())
-          run.sample = solid.samples().back();
-        run.max_strain = solid.max_strain();
-      });
+      RunRequest request;
+      request.sample           = true;
+      request.surface_x        = p.refinement_study.surface_points;
+      request.exclusion_radius = p.refinement_study.exclusion_radius;
+      const RunResult result   = run_scene(p, prm, request);
+      run.failure              = result.failure;
+      if (!result.samples.empty())
+        run.sample = result.samples.back();
+      run.max_strain = result.max_strain;
     }
 
     /** a stitch tension, not their sum */

@@ -1,6 +1,6 @@
 #include <deal.II/grid/tria.h>
 
-#include <suture/driver/solid.h>
+#include <suture/driver/run_scene.h>
 #include <suture/input/parameter_checks.h>
 #include <suture/input/parameters.h>
 #include <suture/io/output.h>
@@ -62,12 +62,12 @@ namespace Suture
       return {1e3 * mean, 1e3 * *std::max_element(g.begin(), g.end())};
     }
 
-    /** the profile as CSV with a units row (rank 0) */
-    template <int dim>
+    /** the (non-empty) profile as CSV with a units row (rank 0) */
     void
-    write_profile(const std::vector<std::pair<Point<dim>, double>> &profile,
-                  const std::string                                &file)
+    write_profile(const std::vector<ProfilePoint> &profile,
+                  const std::string               &file)
     {
+      const std::size_t  dim = profile.front().first.size();
       std::ostringstream f;
       const char        *names[] = {"x", "y", "z"};
       for (unsigned int d = 0; d < dim; ++d)
@@ -78,8 +78,8 @@ namespace Suture
       f << '\n' << std::setprecision(10);
       for (const auto &[x, un] : profile)
         {
-          for (unsigned int d = 0; d < dim; ++d)
-            f << x[d] << ',';
+          for (const double c : x)
+            f << c << ',';
           f << un << '\n';
         }
       write_report(file, f.str());
@@ -92,28 +92,29 @@ namespace Suture
               AngleRun                        &run)
     {
       const auto &study = p.orientation_study;
-      with_solid(p, prm, [&](auto &solid) {
-        solid.sample_final_states({}, study.exclusion_radius);
-        run.failure = solid.run_reporting_failure();
-        run.history = solid.history();
-        if (!solid.samples().empty())
-          run.final_state = solid.samples().back();
-        // a failed run's profile would not be of an equilibrium
-        if (!study.skin_surface.empty() && run.failure.empty())
-          {
-            const auto profile =
-              solid.surface_profile(study.skin_surface,
-                                    p.material.fibre_plane_normal);
-            write_profile(profile, folder + "/surface_profile.csv");
-            for (const auto &[x, un] : profile)
-              {
-                run.un_max =
-                  std::isnan(run.un_max) ? un : std::max(run.un_max, un);
-                run.un_min =
-                  std::isnan(run.un_min) ? un : std::min(run.un_min, un);
-              }
-          }
-      });
+      RunRequest  request;
+      request.sample           = true;
+      request.exclusion_radius = study.exclusion_radius;
+      request.profile_surface  = study.skin_surface;
+      request.profile_normal   = p.material.fibre_plane_normal;
+      const RunResult result   = run_scene(p, prm, request);
+      run.failure              = result.failure;
+      run.history              = result.history;
+      if (!result.samples.empty())
+        run.final_state = result.samples.back();
+      // a converged run's profile (a failed run's would not be of an
+      // equilibrium)
+      if (!result.profile.empty())
+        {
+          write_profile(result.profile, folder + "/surface_profile.csv");
+          for (const auto &[x, un] : result.profile)
+            {
+              run.un_max =
+                std::isnan(run.un_max) ? un : std::max(run.un_max, un);
+              run.un_min =
+                std::isnan(run.un_min) ? un : std::min(run.un_min, un);
+            }
+        }
       if (!run.failure.empty() &&
           dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cerr << "Solve failed (angle " << to_string(run.angle)

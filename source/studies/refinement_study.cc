@@ -1,4 +1,4 @@
-#include <suture/driver/solid.h>
+#include <suture/driver/run_scene.h>
 #include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/solver/newton.h>
@@ -45,14 +45,13 @@ namespace Suture
             ParameterHandler                &prm,
             std::vector<StudySample>        &samples)
     {
-      std::string failure;
-      with_solid(p, prm, [&](auto &solid) {
-        solid.sample_final_states(p.refinement_study.surface_points,
-                                  p.refinement_study.exclusion_radius);
-        failure = solid.run_reporting_failure();
-        samples = solid.samples();
-      });
-      return failure;
+      RunRequest request;
+      request.sample           = true;
+      request.surface_x        = p.refinement_study.surface_points;
+      request.exclusion_radius = p.refinement_study.exclusion_radius;
+      RunResult result         = run_scene(p, prm, request);
+      samples                  = std::move(result.samples);
+      return result.failure;
     }
 
     /** Set the entries of one run in @p prm; returns its parameters. */

@@ -1,4 +1,4 @@
-#include <suture/driver/solid.h>
+#include <suture/driver/run_scene.h>
 #include <suture/input/parameters.h>
 #include <suture/io/output.h>
 #include <suture/mesh/geometry.h>
@@ -45,10 +45,9 @@ namespace Suture
               ParameterHandler                &prm,
               OrderRun                        &run)
     {
-      with_solid(p, prm, [&](auto &solid) {
-        run.failure = solid.run_reporting_failure();
-        run.history = solid.history();
-      });
+      const RunResult result = run_scene(p, prm, RunRequest());
+      run.failure            = result.failure;
+      run.history            = result.history;
       if (!run.failure.empty() &&
           dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cerr << "Solve failed (order " << run.label << "): " << run.failure

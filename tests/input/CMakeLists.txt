@@ -216,6 +216,17 @@ suture_input_test(file_triangles ${_dir}/file_triangles.prm
 suture_input_test(file_stitch_off_face ${_dir}/file_stitch_off_face.prm
   "Scene/Stitch points" "point 2 (0.044, 0.018)" "is not on the wound face 'left face'"
   "0.001 m from it")
+# A suture's tie where a support holds both walls apart: the stitch, the
+# component, the node (the left wall x = 10 mm, the site 1 mm along it, the
+# base z = -4 mm), the support and the slit's 2 mm named (exit 2, nothing
+# written); on 2 ranks too (every rank decides alike).
+suture_input_test(tie_against_support ${_dir}/tie_against_support.prm
+  "stitch 1 ties the x displacement" "node at (10, 1, -4) mm"
+  "the support of x on 'bottom' holds" "across a gap of 2 mm in x"
+  "the stitch and the support contradict" "Scene/Supports")
+suture_input_test_mpi(tie_against_support ${_dir}/tie_against_support.prm
+  "stitch 1 ties the x displacement" "node at (10, 1, -4) mm"
+  "the support of x on 'bottom' holds" "across a gap of 2 mm in x")
 suture_input_test(load_bad_expression ${_dir}/load_bad_expression.prm
   "Scene/Tractions" "'right side: 1e3 * time, 0'" "not an expression of x, y and lambda")
 suture_input_test(load_components ${_dir}/load_components.prm

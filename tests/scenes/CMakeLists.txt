@@ -624,6 +624,20 @@ add_test(NAME scenes/elliptical_excision_checks
 set_tests_properties(scenes/elliptical_excision_checks PROPERTIES
   FIXTURES_REQUIRED scene_elliptical_excision)
 
+# A slit through a slab, its walls' ties reaching the base that 'bottom: z'
+# holds: the support takes the ties' z components there (both ends held at
+# the same z; the run ties 42 of the bites' 45 DoFs), and the closed state
+# keeps balance, ties, det F and closure.
+set_property(TEST scenes/slit_on_base.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_slit_on_base)
+suture_scene_run_dir(_sob slit_on_base)
+add_test(NAME scenes/slit_on_base_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_sob}
+    "rows == 7" "all(min_det_F > 0)" "max(support_balance) <= 1e-10"
+    "max(tie_balance) <= 1e-10" "max(max_closed_gap) <= 1e-11 * 0.022"
+    "all(final('tension_%d' % k) > 0 for k in range(1, 4))")
+set_tests_properties(scenes/slit_on_base_checks PROPERTIES
+  FIXTURES_REQUIRED scene_slit_on_base)
+
 # The same excision under 3% equibiaxial pre-tension first: the wound gapes,
 # and each suture then pulls more than 1.2 times what it pulls in the
 # stress-free skin (scenes/elliptical_excision: 1.715, 1.294, 1.096 N).

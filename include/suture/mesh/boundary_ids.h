@@ -3,6 +3,7 @@
 
 #include <deal.II/base/types.h>
 
+#include <map>
 #include <string>
 
 /**
@@ -11,6 +12,11 @@
  */
 namespace Suture
 {
+  /** The boundary ids of a run's mesh by the names the parameters use
+   * (for the V-wound BoundaryIds::name(); for a mesh file its physical
+   * curves). */
+  using BoundaryNames = std::map<std::string, dealii::types::boundary_id>;
+
   /**
    * Boundary ids of the V-wound, the same for every mesh route.  Id 0 is
    * never used on the boundary: a face left at 0 is a meshing error.

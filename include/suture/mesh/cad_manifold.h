@@ -1,6 +1,7 @@
 #ifndef suture_mesh_cad_manifold_h
 #define suture_mesh_cad_manifold_h
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/manifold.h>
 #include <deal.II/grid/tria.h>
 
@@ -46,6 +47,12 @@ namespace Suture
   /** Projections of every CadManifold that kept the flat point. */
   unsigned int
   n_failed_projections();
+
+  /** The warning for the projections that failed since the last call
+   * (the largest count over the ranks of @p comm; collective), empty when
+   * there are none. */
+  std::string
+  failed_projections_warning(const MPI_Comm comm);
 
   /**
    * Give every boundary face of @p tria that gmsh meshed on a curved

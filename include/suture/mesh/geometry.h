@@ -154,11 +154,6 @@ namespace Suture
                  const std::string           &geo_file,
                  dealii::Triangulation<2, 2> &triangulation);
 
-  /** The boundary ids of a run's mesh by the names the parameters use
-   * (for the V-wound BoundaryIds::name(); for a mesh file its physical
-   * curves). */
-  using BoundaryNames = std::map<std::string, dealii::types::boundary_id>;
-
   /**
    * The coarse mesh of a scene of one's own ('Mesh/Generator = file'): the
    * gmsh .msh of 'Mesh/Mesh file', or its .geo meshed by gmsh's API (a

@@ -155,6 +155,15 @@ namespace Suture
       return lines;
     }
 
+    /** Drop the tie components a support already ties (@p held, from
+     * held_tie_dofs(); drop_held_ties()); returns the lines whose tie the
+     * support contradicts. */
+    std::vector<TieLine>
+    drop_held_ties(const std::set<dealii::types::global_dof_index> &held)
+    {
+      return Suture::drop_held_ties(lines, held, faces().tolerance());
+    }
+
     /** The tie lines of every site on another space of the same mesh
      * (the error estimate's enriched one); offsets are not kept. */
     std::vector<TieLine>

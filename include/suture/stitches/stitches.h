@@ -1,6 +1,8 @@
 #ifndef suture_stitches_stitches_h
 #define suture_stitches_stitches_h
 
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/types.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -14,6 +16,7 @@
 #include <suture/stitches/stitch_parameters.h>
 
 #include <functional>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -204,6 +207,37 @@ namespace Suture
     dealii::AffineConstraints<double>       &step,
     dealii::AffineConstraints<double>       &correction,
     const dealii::AffineConstraints<double> *step_base = nullptr);
+
+  /**
+   * The DoFs among the ends of @p lines that @p supports holds (a line of
+   * its own, without entries), on every rank: each rank names those of
+   * its own DoFs @p owned (collective over @p comm).
+   */
+  std::set<dealii::types::global_dof_index>
+  held_tie_dofs(const std::vector<TieLine>              &lines,
+                const dealii::AffineConstraints<double> &supports,
+                const dealii::IndexSet                  &owned,
+                const MPI_Comm                           comm);
+
+  /** Whether the supports hold every right-face partner of @p line
+   * (@p held, from held_tie_dofs()). */
+  bool
+  partners_held(const TieLine                                   &line,
+                const std::set<dealii::types::global_dof_index> &held);
+
+  /**
+   * A tie component whose DoF a support holds (@p held, from
+   * held_tie_dofs()) is redundant where the support holds its partners too
+   * and the faces are not apart in that component (|reference gap| below
+   * @p tolerance): the support already keeps the two ends together, and
+   * the line is removed from @p lines.  Where the support holds the DoF
+   * but not the partners, or keeps the faces apart, the two contradict:
+   * those lines are returned (and kept).
+   */
+  std::vector<TieLine>
+  drop_held_ties(std::vector<TieLine>                            &lines,
+                 const std::set<dealii::types::global_dof_index> &held,
+                 const double                                     tolerance);
 
   void
   add_tie_constraints(

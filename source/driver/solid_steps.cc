@@ -1,0 +1,309 @@
+// The Solid's load steps and its state: the constraints of a step, the
+// equilibrium iterations and their cuts, and the vectors the state is
+// read and carried in.
+
+#include <deal.II/base/mpi.h>
+
+#include <suture/driver/run_quantities.h>
+#include <suture/driver/solid.h>
+#include <suture/input/parameters.h>
+
+#include <iomanip>
+#include <sstream>
+
+namespace Suture
+{
+  using namespace dealii;
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::make_step_constraints(const double               t_a,
+                                        const double               t_b,
+                                        AffineConstraints<double> &step,
+                                        AffineConstraints<double> &correction)
+  {
+    if (loads)
+      loads->set_load(t_b);
+    if (prescribed_dofs.empty())
+      {
+        stitches.step_constraints(
+          t_a, t_b, solution, ghosted_solution(), base, step, correction);
+        return;
+      }
+    // the prescribed displacements' increments from the current state
+    AffineConstraints<double> step_base;
+    step_base.copy_from(base);
+    const auto        values = loads->prescribed_values(mapping, dof_handler);
+    const VectorType &u      = ghosted_solution();
+    for (const auto dof : prescribed_dofs)
+      step_base.set_inhomogeneity(dof, values.at(dof) - u(dof));
+    stitches.step_constraints(
+      t_a, t_b, solution, u, base, step, correction, &step_base);
+  }
+
+  template <int dim, class LA>
+  StepReport
+  Solid<dim, LA>::solve_step(const AffineConstraints<double> &step,
+                             const AffineConstraints<double> &correction,
+                             const VectorType                *held_residual)
+  {
+    std::ostream *log =
+      (vout.is_active() && !test_mode) ? &vout.get_stream() : nullptr;
+    StepReport report;
+    {
+      TimerOutput::Scope t(timer, "equilibrium iterations");
+      report = solve_load_step(*system,
+                               linear_solver,
+                               step,
+                               correction,
+                               parameters.solver,
+                               solution,
+                               log,
+                               &reaction_dofs,
+                               held_residual);
+    }
+    counters.increment_iterations += report.iterations;
+    counters.assembly_time += report.assembly_time;
+    counters.solve_time += report.solve_time;
+    counters.assemblies += report.assemblies;
+    if (report.converged)
+      {
+        last_step = report;
+        // the tangent of the last iteration: at (nearly) the converged state
+        if (linear_solver.statistics().last_indefinite)
+          ++counters.unstable_steps;
+      }
+    return report;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::march(
+    const double                                     a,
+    const double                                     b,
+    const std::string                               &what,
+    const std::function<StepReport(double, double)> &attempt,
+    const std::function<void(const StepReport &, double, double, unsigned int)>
+      &give_up)
+  {
+    std::ostream discard(nullptr); // quiet: the messages go nowhere
+    counters.increment_cuts += march_load_steps(
+      a,
+      b,
+      what,
+      parameters.solver,
+      pcout.is_active() ? pcout.get_stream() : discard,
+      [&](const double t_a, const double t_b) {
+        const VectorType converged = solution;
+        const StepReport report    = attempt(t_a, t_b);
+        if (!report.converged)
+          solution = converged; // never keep a state that did not converge
+        return report;
+      },
+      give_up);
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::advance(const unsigned int increment,
+                          const double       t_a,
+                          const double       t_b)
+  {
+    march(
+      t_a,
+      t_b,
+      "increment " + std::to_string(increment),
+      [&](const double a, const double b) {
+        AffineConstraints<double> step, correction;
+        make_step_constraints(a, b, step, correction);
+        return solve_step(step, correction);
+      },
+      [&](const StepReport  &report,
+          const double       a,
+          const double       b,
+          const unsigned int cuts) {
+        std::ostringstream history;
+        for (const double r : report.residuals)
+          history << ' ' << std::setprecision(3) << r;
+        std::ostringstream m;
+        m << "increment " << increment << " of "
+          << stitches.load().n_increments() << " failed at load "
+          << std::setprecision(10) << b << " (load step from " << a
+          << std::setprecision(6) << ", after " << cuts
+          << " cuts): " << report.failure
+          << ". Residual history:" << history.str()
+          << "; min det F = " << report.state.min_det_F << ". Increments 0.."
+          << increment - 1 << " converged and are "
+          << "written" << (run_directory.empty() ? "" : " in ") << run_directory
+          << ".";
+        m << material_diagnosis(view, report);
+        throw SolveFailure(m.str());
+      });
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::solve_afresh(const unsigned int last)
+  {
+    solution = 0;
+    stitches.clear_states();
+    for (unsigned int i = 1; i <= last; ++i)
+      advance(i, stitches.load().time(i - 1), stitches.load().time(i));
+  }
+
+  template <int dim, class LA>
+  std::vector<typename Solid<dim, LA>::VectorType>
+  Solid<dim, LA>::carried_fields(std::vector<unsigned int> &carried_sites) const
+  {
+    std::vector<VectorType> fields(1, ghosted_solution());
+    carried_sites.clear();
+    for (const auto &[k, v] : stitches.insertion_states())
+      {
+        if constexpr (LA::distributed)
+          {
+            fields.emplace_back(owned, relevant, comm);
+            fields.back() = v;
+          }
+        else
+          fields.push_back(v);
+        carried_sites.push_back(k);
+      }
+    return fields;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::take_carried_fields(
+    const std::vector<VectorType>   &fields,
+    const std::vector<unsigned int> &carried_sites)
+  {
+    AssertDimension(fields.size(), 1 + carried_sites.size());
+    solution = fields[0];
+    stitches.take_states(carried_sites,
+                         std::vector<VectorType>(fields.begin() + 1,
+                                                 fields.end()),
+                         [this](const VectorType &v) -> const VectorType & {
+                           if constexpr (LA::distributed)
+                             {
+                               ghosted = v;
+                               return ghosted;
+                             }
+                           else
+                             return v;
+                         });
+  }
+
+  template <int dim, class LA>
+  const typename Solid<dim, LA>::VectorType &
+  Solid<dim, LA>::ghosted_solution() const
+  {
+    if constexpr (LA::distributed)
+      {
+        ghosted = solution;
+        return ghosted;
+      }
+    else
+      return solution;
+  }
+
+  template <int dim, class LA>
+  const Vector<double> &
+  Solid<dim, LA>::localized_solution() const
+  {
+    if constexpr (LA::distributed)
+      {
+        // gathered with MPI itself: deal.II's localizing copy of a Trilinos
+        // vector (Vector<double>(solution)) leaves the later Amesos KLU
+        // solves of a 2-rank run failing (error -22)
+        std::vector<double> mine;
+        mine.reserve(owned.n_elements());
+        for (const auto i : owned)
+          mine.push_back(solution(i));
+        const auto indices = Utilities::MPI::all_gather(comm, owned);
+        const auto values  = Utilities::MPI::all_gather(comm, mine);
+        localized.reinit(dof_handler.n_dofs());
+        for (unsigned int r = 0; r < indices.size(); ++r)
+          {
+            unsigned int k = 0;
+            for (const auto i : indices[r])
+              localized(i) = values[r][k++];
+          }
+        return localized;
+      }
+    else
+      return solution;
+  }
+
+  template <int dim, class LA>
+  typename Solid<dim, LA>::VectorType
+  Solid<dim, LA>::condensed_force() const
+  {
+    const VectorType &f = system->internal_force;
+    if constexpr (LA::distributed)
+      {
+        // writable at the relevant DoFs of other ranks: a hanging node's
+        // parents may be owned elsewhere
+        VectorType sum;
+        sum.reinit(owned, relevant, comm, true);
+        std::vector<types::global_dof_index> rows;
+        std::vector<double>                  values;
+        for (const auto i : owned)
+          if (const auto *entries = hanging.get_constraint_entries(i))
+            for (const auto &[p, w] : *entries)
+              {
+                rows.push_back(p);
+                values.push_back(w * f(i));
+              }
+          else
+            {
+              rows.push_back(i);
+              values.push_back(f(i));
+            }
+        sum.add(rows, values);
+        sum.compress(VectorOperation::add);
+        VectorType out(owned, relevant, comm);
+        out = sum;
+        return out;
+      }
+    else
+      {
+        VectorType force = f;
+        hanging.condense(force);
+        return force;
+      }
+  }
+
+#define SUTURE_INSTANTIATE(dim, LA)                                          \
+  template void Solid<dim, LA>::make_step_constraints(                       \
+    const double,                                                            \
+    const double,                                                            \
+    AffineConstraints<double> &,                                             \
+    AffineConstraints<double> &);                                            \
+  template StepReport Solid<dim, LA>::solve_step(                            \
+    const AffineConstraints<double> &,                                       \
+    const AffineConstraints<double> &,                                       \
+    const LA::Vector *);                                                     \
+  template void Solid<dim, LA>::march(                                       \
+    const double,                                                            \
+    const double,                                                            \
+    const std::string &,                                                     \
+    const std::function<StepReport(double, double)> &,                       \
+    const std::function<void(const StepReport &, double, double, unsigned)>  \
+      &);                                                                    \
+  template void Solid<dim, LA>::advance(const unsigned int,                  \
+                                        const double,                        \
+                                        const double);                       \
+  template void Solid<dim, LA>::solve_afresh(const unsigned int);            \
+  template std::vector<LA::Vector> Solid<dim, LA>::carried_fields(           \
+    std::vector<unsigned int> &) const;                                      \
+  template void Solid<dim, LA>::take_carried_fields(                         \
+    const std::vector<LA::Vector> &, const std::vector<unsigned int> &);     \
+  template const LA::Vector     &Solid<dim, LA>::ghosted_solution() const;   \
+  template const Vector<double> &Solid<dim, LA>::localized_solution() const; \
+  template LA::Vector            Solid<dim, LA>::condensed_force() const;
+  SUTURE_INSTANTIATE(2, SerialAlgebra)
+  SUTURE_INSTANTIATE(3, SerialAlgebra)
+  SUTURE_INSTANTIATE(2, DistributedAlgebra)
+  SUTURE_INSTANTIATE(3, DistributedAlgebra)
+#undef SUTURE_INSTANTIATE
+} // namespace Suture
