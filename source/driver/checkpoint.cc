@@ -38,7 +38,7 @@ namespace Suture
 
   namespace
   {
-    const std::string magic = "suture checkpoint 5";
+    const std::string magic = "suture checkpoint 6";
 
     /** CRC-32 of @p n bytes at @p data. */
     std::uint32_t
@@ -334,10 +334,12 @@ namespace Suture
           ar << l << d << i << n << mesh << sums << mesh_source << inserted;
           serialize_history(ar, solid.output->history());
           serialize_step(ar, solid.last_step);
-          ar << c.total_iterations << solid.output->max_overlap()
-             << c.assembly_time << c.solve_time << c.assemblies
-             << solid.linear_solver.statistics() << solid.contact_active
-             << solid.output->table() << solid.output->series().records();
+          ar << c.total_iterations << c.work.converged << c.work.failed
+             << c.work.converged_time << c.work.failed_time
+             << solid.output->max_overlap() << c.assembly_time << c.solve_time
+             << c.assemblies << solid.linear_solver.statistics()
+             << solid.contact_active << solid.output->table()
+             << solid.output->series().records();
         }
         // the archive behind a header with its size and CRC-32
         const std::string  bytes = payload.str();
@@ -477,10 +479,11 @@ namespace Suture
         RunCounters &c = solid.counters;
         serialize_history(ar, solid.output->history());
         serialize_step(ar, solid.last_step);
-        ar >> c.total_iterations >> solid.output->max_overlap() >>
-          c.assembly_time >> c.solve_time >> c.assemblies >>
-          solid.linear_solver.statistics() >> solid.contact_active >>
-          solid.output->table() >> records;
+        ar >> c.total_iterations >> c.work.converged >> c.work.failed >>
+          c.work.converged_time >> c.work.failed_time >>
+          solid.output->max_overlap() >> c.assembly_time >> c.solve_time >>
+          c.assemblies >> solid.linear_solver.statistics() >>
+          solid.contact_active >> solid.output->table() >> records;
         if (solid.output->table().n_rows() != increment + 1 ||
             (solid.parameters.output.write_vtu &&
              records.size() != increment + 1))

@@ -159,11 +159,11 @@ namespace Suture
       [&](const StepReport  &report,
           const double       a,
           const double       b,
-          const unsigned int cuts) {
+          const std::string &why) {
         std::ostringstream m;
         m << "re-equilibration after mesh refinement at load " << t
-          << " failed on the pseudo-load step " << a << " .. " << b << " after "
-          << cuts << " cuts: " << report.failure << "."
+          << " failed on the pseudo-load step " << a << " .. " << b << " ("
+          << why << "): " << report.failure << "."
           << material_diagnosis(solid.view, report);
         throw SolveFailure(m.str());
       });

@@ -192,10 +192,13 @@ namespace Suture
 
   template <int dim, class LA>
   std::string
-  indefinite_location(const RunView<dim, LA> &run)
+  indefinite_location(const RunView<dim, LA>       &run,
+                      const types::global_dof_index mode_dof)
   {
     const types::global_dof_index dof =
-      run.linear_solver().statistics().indefinite_dof;
+      mode_dof != numbers::invalid_dof_index ?
+        mode_dof :
+        run.linear_solver().statistics().indefinite_dof;
     std::ostringstream where;
     where << "at DoF " << dof;
     if constexpr (!LA::distributed)
@@ -222,12 +225,23 @@ namespace Suture
   {
     std::ostringstream m;
     if (report.indefinite_tangents > 0)
-      m << " The tangent was not positive definite in "
-        << report.indefinite_tangents << " of the step's " << report.iterations
-        << " solves (the last time " << indefinite_location(run)
-        << "): the state has lost stability there (a buckling or creasing "
-           "mode, or a softening material), where equilibrium is no longer "
-           "unique.";
+      {
+        m << " The tangent was not positive definite in "
+          << report.indefinite_tangents << " of the step's "
+          << report.iterations << " solves (the last time "
+          << indefinite_location(run)
+          << "): the state has lost stability there (a buckling or creasing "
+             "mode, or a softening material), where equilibrium is no "
+             "longer unique.";
+        if (report.unstable_mode_dof != numbers::invalid_dof_index)
+          m << " Its most unstable mode (curvature " << std::setprecision(3)
+            << report.unstable_mode_curvature << " of the diagonal) is "
+            << "largest " << indefinite_location(run, report.unstable_mode_dof)
+            << "." << std::setprecision(6);
+        m << " To pass it: contact between the wound faces ('Contact/Mode = "
+             "on') if they fold onto each other there, a finer mesh there, "
+             "or another stitch site or insertion order.";
+      }
     if (run.material().name() != "st_venant_kirchhoff" ||
         !(report.state.min_stretch < 0.7))
       return m.str();
@@ -260,7 +274,8 @@ namespace Suture
                                          const Vector<double> &);              \
   template Tensor<1, dim> corner_displacement(const RunView<dim, LA> &,        \
                                               const Vector<double> &);         \
-  template std::string    indefinite_location(const RunView<dim, LA> &);       \
+  template std::string    indefinite_location(const RunView<dim, LA> &,        \
+                                              const types::global_dof_index);  \
   template std::string    material_diagnosis(const RunView<dim, LA> &,         \
                                              const StepReport &);
   SUTURE_INSTANTIATE(2, SerialAlgebra)

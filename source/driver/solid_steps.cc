@@ -83,8 +83,7 @@ namespace Suture
     const double                                     b,
     const std::string                               &what,
     const std::function<StepReport(double, double)> &attempt,
-    const std::function<void(const StepReport &, double, double, unsigned int)>
-      &give_up)
+    const GiveUp                                    &give_up)
   {
     std::ostream discard(nullptr); // quiet: the messages go nowhere
     counters.increment_cuts += march_load_steps(
@@ -92,6 +91,7 @@ namespace Suture
       b,
       what,
       parameters.solver,
+      counters.work,
       pcout.is_active() ? pcout.get_stream() : discard,
       [&](const double t_a, const double t_b) {
         const VectorType converged = solution;
@@ -121,7 +121,7 @@ namespace Suture
       [&](const StepReport  &report,
           const double       a,
           const double       b,
-          const unsigned int cuts) {
+          const std::string &why) {
         std::ostringstream history;
         for (const double r : report.residuals)
           history << ' ' << std::setprecision(3) << r;
@@ -129,8 +129,7 @@ namespace Suture
         m << "increment " << increment << " of "
           << stitches.load().n_increments() << " failed at load "
           << std::setprecision(10) << b << " (load step from " << a
-          << std::setprecision(6) << ", after " << cuts
-          << " cuts): " << report.failure
+          << std::setprecision(6) << ", " << why << "): " << report.failure
           << ". Residual history:" << history.str()
           << "; min det F = " << report.state.min_det_F << ". Increments 0.."
           << increment - 1 << " converged and are "
@@ -288,8 +287,7 @@ namespace Suture
     const double,                                                            \
     const std::string &,                                                     \
     const std::function<StepReport(double, double)> &,                       \
-    const std::function<void(const StepReport &, double, double, unsigned)>  \
-      &);                                                                    \
+    const GiveUp &);                                                         \
   template void Solid<dim, LA>::advance(const unsigned int,                  \
                                         const double,                        \
                                         const double);                       \

@@ -364,7 +364,40 @@ namespace Suture
         else
           return false;
         report.failure = m.str();
+        if (report.indefinite_tangents > 0)
+          locate_unstable_mode();
         return true;
+      }
+
+      /** Where the most unstable mode of the last tangent is largest, for
+       * the message of a failed step (30 back-solves on its factor). */
+      void
+      locate_unstable_mode()
+      {
+        if (!parameters.shift_indefinite ||
+            !linear_solver.statistics().last_indefinite)
+          return;
+        Timer        timer;
+        VectorType   v = du;
+        const double theta =
+          linear_solver.negative_curvature(system.tangent,
+                                           v,
+                                           correction_constraints);
+        report.solve_time += timer.wall_time();
+        if (!(theta < 0))
+          return;
+        // the largest entry over all ranks, and the lowest DoF holding it
+        const double            largest = v.linfty_norm();
+        types::global_dof_index at      = numbers::invalid_dof_index;
+        for (const auto i : v.locally_owned_elements())
+          if (std::abs(v(i)) >= largest * (1 - 1e-12))
+            {
+              at = i;
+              break;
+            }
+        report.unstable_mode_dof =
+          Utilities::MPI::min(at, system.get_communicator());
+        report.unstable_mode_curvature = theta;
       }
 
       /** Energy and slope of the correction just solved, for the line
@@ -606,15 +639,14 @@ namespace Suture
   }
 
   unsigned int
-  march_load_steps(
-    const double                                     a,
-    const double                                     b,
-    const std::string                               &what,
-    const Parameters::Solver                        &p,
-    std::ostream                                    &out,
-    const std::function<StepReport(double, double)> &attempt,
-    const std::function<void(const StepReport &, double, double, unsigned int)>
-      &give_up)
+  march_load_steps(const double                                     a,
+                   const double                                     b,
+                   const std::string                               &what,
+                   const Parameters::Solver                        &p,
+                   StepWork                                        &work,
+                   std::ostream                                    &out,
+                   const std::function<StepReport(double, double)> &attempt,
+                   const GiveUp                                    &give_up)
   {
     const double whole = b - a;
     // loads to 10 digits: a step cut many times is short
@@ -632,6 +664,8 @@ namespace Suture
         const StepReport report = attempt(t, t_next);
         if (report.converged)
           {
+            work.converged += report.iterations;
+            work.converged_time += report.assembly_time + report.solve_time;
             in_a_row = 0;
             // grow only where the rest of the step needs more than dt
             if (dt < whole && b - t_next > dt * (1 + 1e-9) &&
@@ -647,13 +681,49 @@ namespace Suture
             t = t_next;
             continue;
           }
+        work.failed += report.iterations;
+        work.failed_time += report.assembly_time + report.solve_time;
+        const std::string after =
+          "after " + std::to_string(in_a_row) + " cuts" +
+          (cuts > in_a_row ? " in a row, " + std::to_string(cuts) + " in all" :
+                             std::string());
         if (in_a_row >= p.max_increment_cuts)
-          give_up(report, t, t_next, in_a_row);
+          give_up(report, t, t_next, after);
+        const double half = 0.5 * (t_next - t);
+        if (half < p.min_step_fraction * whole)
+          {
+            std::ostringstream why;
+            why << after << "; the next would make the sub-step "
+                << std::setprecision(3) << half / whole
+                << " of the step, below 'Min step fraction' = "
+                << p.min_step_fraction;
+            give_up(report, t, t_next, why.str());
+          }
+        // one failed step of 'Max Newton iterations' at the pace of the
+        // converged solves is allowed beyond the multiple
+        const double allowance =
+          work.converged > 0 ?
+            p.max_newton_iterations * work.converged_time / work.converged :
+            0;
+        if (p.max_cut_work > 0 && work.converged_time > 0 &&
+            work.failed_time > p.max_cut_work * work.converged_time + allowance)
+          {
+            std::ostringstream why;
+            why << after << std::setprecision(3)
+                << "; the run's failed sub-steps have taken "
+                << work.failed_time << " s (" << work.failed
+                << " linear solves), more than 'Max cut work' = "
+                << p.max_cut_work << " times the " << work.converged_time
+                << " s of its converged ones (" << work.converged
+                << "), plus one step's 'Max Newton iterations' = "
+                << p.max_newton_iterations << " at their pace";
+            give_up(report, t, t_next, why.str());
+          }
         ++in_a_row;
         ++cuts;
         out << "  " << what << ": " << report.failure << "; cutting the step "
             << at(t) << " .. " << at(t_next) << " in half" << std::endl;
-        dt = 0.5 * (t_next - t);
+        dt = half;
       }
     return cuts;
   }

@@ -76,6 +76,25 @@ namespace Suture
                           "load step is halved and retried, at most this "
                           "many times in a row; then the run stops with a "
                           "message, keeping every converged increment.");
+        prm.declare_entry(
+          "Min step fraction",
+          "1e-4",
+          Patterns::Double(0, 1),
+          "Fail fast: a cut that would make a sub-step shorter than this "
+          "fraction of its increment is not tried; the run stops (exit 3), "
+          "saying where the tangent lost definiteness and what to try. "
+          "Bounds the creep of cuts that converge once and fail again "
+          "(a limit point). 0: only 'Max increment cuts' bounds the cuts.");
+        prm.declare_entry(
+          "Max cut work",
+          "2",
+          Patterns::Double(0),
+          "Fail fast: when the run's failed sub-steps have taken more "
+          "wall time (assembly and linear solves) than this multiple of "
+          "its converged ones, plus one step of 'Max Newton iterations' at "
+          "their pace, the run stops (exit 3). Before any sub-step has "
+          "converged, 'Max increment cuts' and 'Min step fraction' bound "
+          "the cuts. 0: no bound.");
         prm.declare_entry("Easy step iterations",
                           "5",
                           Patterns::Integer(0, 100),
@@ -129,6 +148,8 @@ namespace Suture
                    " (Newton stops at either): " + precision);
         max_newton_iterations  = prm.get_integer("Max Newton iterations");
         max_increment_cuts     = prm.get_integer("Max increment cuts");
+        min_step_fraction      = prm.get_double("Min step fraction");
+        max_cut_work           = prm.get_double("Max cut work");
         easy_step_iterations   = prm.get_integer("Easy step iterations");
         min_admissible_stretch = prm.get_double("Min admissible stretch");
         line_search            = prm.get_bool("Line search");

@@ -100,10 +100,13 @@ namespace Suture
                       const dealii::Vector<double> &all);
 
   /** Where the last tangent that was not positive definite failed its
-   * Cholesky factorisation: the DoF and its reference position. */
+   * Cholesky factorisation (or DoF @p dof): the DoF and its reference
+   * position. */
   template <int dim, class LA>
   std::string
-  indefinite_location(const RunView<dim, LA> &run);
+  indefinite_location(const RunView<dim, LA>               &run,
+                      const dealii::types::global_dof_index dof =
+                        dealii::numbers::invalid_dof_index);
 
   /**
    * Why a failed step likely failed, when there is evidence: tangents

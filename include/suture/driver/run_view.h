@@ -46,6 +46,9 @@ namespace Suture
     unsigned int total_iterations = 0;
     unsigned int assemblies       = 0;
     double       assembly_time = 0, solve_time = 0;
+    /** over the run: the cost of the load steps that converged and of
+     * those that failed (the fail-fast guard's measure) */
+    StepWork work;
 
     /** the linear solves so far, those of the current increment too */
     unsigned int

@@ -185,16 +185,16 @@ namespace Suture
                const VectorType *held_residual = nullptr);
     /**
      * march_load_steps() from @p a to @p b, the solution restored after
-     * every failed @p attempt; the cuts are counted in the increment's.  On
-     * return the solution is the converged state at @p b.
+     * every failed @p attempt; the cuts are counted in the increment's and
+     * the cost in the run's.  On return the solution is the converged
+     * state at @p b.
      */
     void
     march(const double                                     a,
           const double                                     b,
           const std::string                               &what,
           const std::function<StepReport(double, double)> &attempt,
-          const std::function<
-            void(const StepReport &, double, double, unsigned int)> &give_up);
+          const GiveUp                                    &give_up);
     /** Solve the load step [t_a, t_b] of @p increment with march(). */
     void
     advance(const unsigned int increment, const double t_a, const double t_b);

@@ -66,6 +66,16 @@ namespace Suture
     /** solves whose tangent the Cholesky factorisation found not positive
      * definite (a loss of stability; counted by 'Direct solver = cholmod') */
     unsigned int indefinite_tangents = 0;
+    /**
+     * of a step that failed on a tangent that was not positive definite:
+     * the DoF where its most unstable mode (LinearSolver::
+     * negative_curvature()) is largest, and that mode's curvature over the
+     * diagonal (negative); invalid and 0 if not known (a positive definite
+     * last tangent, or no shifted Cholesky factor: AMG, UMFPACK, KLU)
+     */
+    dealii::types::global_dof_index unstable_mode_dof =
+      dealii::numbers::invalid_dof_index;
+    double unstable_mode_curvature = 0;
 
     /** the out-of-balance force left at the end of the step */
     double
@@ -117,25 +127,49 @@ namespace Suture
       nullptr);
 
   /**
+   * What a run's load steps have cost, in the sub-steps that converged and
+   * in those that failed (and were cut): linear solves, and their wall
+   * time in assembly and linear solves [s], the fail-fast guard's measure.
+   */
+  struct StepWork
+  {
+    unsigned int converged = 0, failed = 0;
+    double       converged_time = 0, failed_time = 0;
+  };
+
+  /**
+   * Called when march_load_steps() gives up, with the last report, the
+   * failed sub-step a .. b and why the march stops there; it throws.
+   */
+  using GiveUp = std::function<
+    void(const StepReport &, double a, double b, const std::string &why)>;
+
+  /**
    * Go from @p a to @p b (a load, or a closure fraction) in sub-steps,
    * each solved by @p attempt, which restores the converged state when it
    * fails: the whole step first; a sub-step that fails is halved and
-   * retried, at most 'Max increment cuts' times in a row, printing why to
-   * @p out; after a sub-step that converged within 'Easy step iterations'
-   * the next is doubled (up to the whole step).  When the cuts run out,
-   * @p give_up is called with the last report, the failed sub-step and the
-   * cuts in a row; it throws.  Returns the cuts made.
+   * retried; after a sub-step that converged within 'Easy step iterations'
+   * the next is doubled (up to the whole step).  The march gives up (calls
+   * @p give_up, which throws) as soon as one of these holds (fail fast):
+   * - 'Max increment cuts' sub-steps in a row have failed;
+   * - the next cut would make the sub-step shorter than 'Min step
+   *   fraction' of b - a (cuts that succeed once and fail again creep);
+   * - the run's failed sub-steps have taken more than 'Max cut work' times
+   *   the time (assembly and linear solves) of its converged ones, plus
+   *   one step of 'Max Newton iterations' at their pace (so that a step
+   *   may fail once), once one has converged: counted in @p work, which
+   *   the march adds its own sub-steps to (the reports' times).
+   * Prints why each cut is made to @p out.  Returns the cuts made.
    */
   unsigned int
-  march_load_steps(
-    const double                                     a,
-    const double                                     b,
-    const std::string                               &what,
-    const Parameters::Solver                        &parameters,
-    std::ostream                                    &out,
-    const std::function<StepReport(double, double)> &attempt,
-    const std::function<void(const StepReport &, double, double, unsigned int)>
-      &give_up);
+  march_load_steps(const double                                     a,
+                   const double                                     b,
+                   const std::string                               &what,
+                   const Parameters::Solver                        &parameters,
+                   StepWork                                        &work,
+                   std::ostream                                    &out,
+                   const std::function<StepReport(double, double)> &attempt,
+                   const GiveUp                                    &give_up);
 } // namespace Suture
 
 #endif

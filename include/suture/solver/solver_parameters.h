@@ -31,6 +31,13 @@ namespace Suture
       double       update_tolerance;
       unsigned int max_newton_iterations;
       unsigned int max_increment_cuts;
+      /**
+       * fail fast: no sub-step shorter than this fraction of its step, and
+       * no more time in failed sub-steps than this multiple of the
+       * converged ones' (0: no bound)
+       */
+      double min_step_fraction = 1e-4;
+      double max_cut_work      = 2;
       /** a sub-step this easy (linear solves) doubles the next; 0: never */
       unsigned int easy_step_iterations = 5;
       /** converged states below this principal stretch are rejected */
