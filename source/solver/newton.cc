@@ -699,12 +699,13 @@ namespace Suture
                 << p.min_step_fraction;
             give_up(report, t, t_next, why.str());
           }
-        // one failed step of 'Max Newton iterations' at the pace of the
-        // converged solves is allowed beyond the multiple
-        const double allowance =
-          work.converged > 0 ?
-            p.max_newton_iterations * work.converged_time / work.converged :
-            0;
+        // beyond the multiple: the cuts one step may make, each of 'Max
+        // Newton iterations' at the pace of the converged solves
+        const double allowance = work.converged > 0 ?
+                                   (p.max_increment_cuts + 1.0) *
+                                     p.max_newton_iterations *
+                                     work.converged_time / work.converged :
+                                   0;
         if (p.max_cut_work > 0 && work.converged_time > 0 &&
             work.failed_time > p.max_cut_work * work.converged_time + allowance)
           {
@@ -715,8 +716,10 @@ namespace Suture
                 << " linear solves), more than 'Max cut work' = "
                 << p.max_cut_work << " times the " << work.converged_time
                 << " s of its converged ones (" << work.converged
-                << "), plus one step's 'Max Newton iterations' = "
-                << p.max_newton_iterations << " at their pace";
+                << "), plus 'Max increment cuts' + 1 = "
+                << p.max_increment_cuts + 1 << " steps of 'Max Newton "
+                << "iterations' = " << p.max_newton_iterations
+                << " at their pace";
             give_up(report, t, t_next, why.str());
           }
         ++in_a_row;

@@ -91,7 +91,8 @@ namespace Suture
           Patterns::Double(0),
           "Fail fast: when the run's failed sub-steps have taken more "
           "wall time (assembly and linear solves) than this multiple of "
-          "its converged ones, plus one step of 'Max Newton iterations' at "
+          "its converged ones, plus the 'Max increment cuts' + 1 failed "
+          "sub-steps one step may take, each of 'Max Newton iterations' at "
           "their pace, the run stops (exit 3). Before any sub-step has "
           "converged, 'Max increment cuts' and 'Min step fraction' bound "
           "the cuts. 0: no bound.");

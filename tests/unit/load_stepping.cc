@@ -13,10 +13,10 @@
 //    a limit point).  With 'Min step fraction' = 1e-4 the march stops
 //    before it tries a sub-step shorter than 1e-4 of the step; with 'Max
 //    cut work' = 2 it stops as soon as the failed sub-steps have taken more
-//    than twice the time of the converged ones plus one step of 'Max
-//    Newton iterations' (25) at their pace (2.5 s), that is within one
-//    failed sub-step (3 s) of that bound.  Either way it stops short of
-//    0.5; with neither guard it would never stop.
+//    than twice the time of the converged ones plus 'Max increment cuts'
+//    + 1 = 5 steps of 'Max Newton iterations' = 25 at their pace (12.5 s),
+//    that is within one failed sub-step (3 s) of that bound.  Either way it
+//    stops short of 0.5; with neither guard it would never stop.
 //  - A step that fails once and then converges in halves is not stopped,
 //    and reaches the end exactly.
 
@@ -135,10 +135,10 @@ main()
   const Outcome c = march(solver(0, 2), limit);
   std::cout << "limit point, 'Max cut work' = 2: stopped " << yes(c.stopped)
             << " by it " << yes(says(c, "Max cut work"))
-            << ", its failed time beyond twice the converged plus 2.5 s "
-            << yes(c.work.failed_time > 2 * c.work.converged_time + 2.5)
+            << ", its failed time beyond twice the converged plus 12.5 s "
+            << yes(c.work.failed_time > 2 * c.work.converged_time + 12.5)
             << " by at most one failed sub-step "
-            << yes(c.work.failed_time <= 2 * c.work.converged_time + 2.5 + 3)
+            << yes(c.work.failed_time <= 2 * c.work.converged_time + 12.5 + 3)
             << ", solves counted "
             << yes(c.work.failed == 10 * (c.attempts - c.work.converged / 3) &&
                    c.work.converged % 3 == 0)

@@ -156,9 +156,10 @@ namespace Suture
    *   fraction' of b - a (cuts that succeed once and fail again creep);
    * - the run's failed sub-steps have taken more than 'Max cut work' times
    *   the time (assembly and linear solves) of its converged ones, plus
-   *   one step of 'Max Newton iterations' at their pace (so that a step
-   *   may fail once), once one has converged: counted in @p work, which
-   *   the march adds its own sub-steps to (the reports' times).
+   *   the 'Max increment cuts' + 1 failed sub-steps one step may take, of
+   *   'Max Newton iterations' at their pace, once one has converged:
+   *   counted in @p work, which the march adds its own sub-steps to (the
+   *   reports' times).
    * Prints why each cut is made to @p out.  Returns the cuts made.
    */
   unsigned int
