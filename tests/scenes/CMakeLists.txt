@@ -326,13 +326,16 @@ set_tests_properties(scenes/hard_wide_wound_cuts_agrees PROPERTIES
 
 # Hard cases that must stop with their documented message, keeping every
 # converged increment: St. Venant-Kirchhoff on the wide wound collapses at
-# the apex (stretch far below its limit point 1/sqrt(3)), and with 'Min
-# admissible stretch = 0.6' the run stops where the stretch reaches 0.6.
+# the apex (stretch far below its limit point 1/sqrt(3)): its cuts creep
+# toward the load 6.466 and the fail-fast guard stops them there, before a
+# sub-step below 1e-4 of the increment; and with 'Min admissible stretch =
+# 0.6' the run stops where the stretch reaches 0.6.
 add_test(NAME scenes/hard_svk_wide_wound
   COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
     ${_scene_dir}/svk_wide_wound ${_src}/failure/svk_wide_wound.prm
     runs/svk_wide_wound 6
-    "increment 7 of 7 failed at load 6.46" "after 4 cuts" "Newton stagnates"
+    "increment 7 of 7 failed at load 6.46"
+    "below 'Min step fraction' = 0.0001"
     "St. Venant-Kirchhoff softens in compression" "Increments 0..6 converged")
 add_test(NAME scenes/hard_admissible_stretch
   COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
