@@ -249,6 +249,43 @@ namespace Suture
         gap += (xs[c] - r.x[c]) * n[c];
       return gap;
     }
+
+    /**
+     * The closest-point projection of @p xs onto the face with nodes at
+     * @p x (Newton on the projection equation from the face's centre, to
+     * a step below @p tolerance): false if it does not converge or leaves
+     * the face, else its parameters in @p xi.
+     */
+    template <int dim>
+    bool
+    project(const std::vector<double>                            &grid,
+            const std::vector<std::array<unsigned int, dim - 1>> &index,
+            const std::vector<Coordinates<double, dim>>          &x,
+            const Coordinates<double, dim>                       &xs,
+            const double                                          tolerance,
+            Parameters<double, dim>                              &xi)
+    {
+      xi.fill(0.5);
+      bool converged = false, inside = true;
+      for (unsigned int it = 0; it < 30 && !converged && inside; ++it)
+        {
+          Parameters<double, dim> step;
+          if (!projection_step<double, dim>(
+                xs, face_surface<double, dim>(grid, index, x, xi), step))
+            break;
+          converged = true;
+          for (int k = 0; k < dim - 1; ++k)
+            {
+              xi[k] += step[k];
+              converged = converged && std::abs(step[k]) < tolerance;
+              inside    = inside && xi[k] > -0.5 && xi[k] < 1.5;
+            }
+        }
+      return converged &&
+             std::none_of(xi.begin(), xi.end(), [](const double t) {
+               return t < -1e-12 || t > 1 + 1e-12;
+             });
+    }
   } // namespace
 
   template <int dim>
@@ -258,14 +295,16 @@ namespace Suture
                                 const types::boundary_id second,
                                 const double             penalty_factor,
                                 const double             modulus,
-                                const unsigned int       n_points)
+                                const unsigned int       n_points,
+                                const bool               self_contact)
     : ContactPair(mapping,
                   dof_handler,
                   std::vector<types::boundary_id>{first},
                   std::vector<types::boundary_id>{second},
                   penalty_factor,
                   modulus,
-                  n_points)
+                  n_points,
+                  self_contact)
   {}
 
   template <int dim>
@@ -275,7 +314,9 @@ namespace Suture
                                 const std::vector<types::boundary_id> &second,
                                 const double       penalty_factor,
                                 const double       modulus,
-                                const unsigned int n_points)
+                                const unsigned int n_points,
+                                const bool         self_contact)
+    : self_contact(self_contact)
   {
     const auto in = [](const std::vector<types::boundary_id> &ids,
                        const types::boundary_id               id) {
@@ -307,6 +348,7 @@ namespace Suture
           const double h = std::pow(cell->face(f)->measure(), 1. / (dim - 1));
           const unsigned int surface = in(first, id) ? 0 : 1;
           // the face's quadrature points, kept out of the other surface
+          const unsigned int own = faces.size(), first_point = points.size();
           fe_face.reinit(cell, f);
           for (const unsigned int q : fe_face.quadrature_point_indices())
             {
@@ -317,11 +359,12 @@ namespace Suture
                   p.phi.push_back(fe_face.shape_value(i, q));
                   p.component.push_back(fe.system_to_component_index(i).first);
                 }
-              p.X       = fe_face.quadrature_point(q);
-              p.weight  = fe_face.JxW(q);
-              p.h       = h;
-              p.penalty = 0.5 * penalty_factor * modulus / h;
-              p.surface = surface;
+              p.X        = fe_face.quadrature_point(q);
+              p.weight   = fe_face.JxW(q);
+              p.h        = h;
+              p.penalty  = 0.5 * penalty_factor * modulus / h;
+              p.surface  = surface;
+              p.own_face = own;
               points.push_back(p);
             }
           // the face as the other surface's points see it: its nodes, each
@@ -386,6 +429,18 @@ namespace Suture
                 0 ?
               1. :
               -1.;
+          // each point's parameters on its own face, for its normal
+          for (unsigned int k = first_point; k < points.size(); ++k)
+            {
+              Coordinates<double, dim> xs;
+              for (unsigned int c = 0; c < dim; ++c)
+                xs[c] = points[k].X[c];
+              Parameters<double, dim> xi;
+              const bool              found =
+                project<dim>(face.grid, face.index, X, xs, 1e-12, xi);
+              AssertThrow(found, ExcInternalError());
+              std::copy(xi.begin(), xi.end(), points[k].xi_own.begin());
+            }
           faces.push_back(face);
         }
 
@@ -411,9 +466,15 @@ namespace Suture
         mine.push_back(face.surface);
       }
     faces.clear();
-    for (const auto &theirs : Utilities::MPI::all_gather(comm, mine))
-      for (std::size_t k = 0; k < theirs.size();)
+    // this rank's faces follow those of the ranks before it
+    const auto   all    = Utilities::MPI::all_gather(comm, mine);
+    unsigned int offset = 0;
+    for (unsigned int r = 0; r < all.size(); ++r)
+      for (std::size_t k = 0; k < all[r].size();)
         {
+          const std::vector<double> &theirs = all[r];
+          if (r == Utilities::MPI::this_mpi_process(comm) && k == 0)
+            offset = faces.size();
           Face               face;
           const unsigned int m = theirs[k++];
           face.dofs.resize(m);
@@ -440,6 +501,28 @@ namespace Suture
     std::sort(surface_dofs.begin(), surface_dofs.end());
     surface_dofs.erase(std::unique(surface_dofs.begin(), surface_dofs.end()),
                        surface_dofs.end());
+    for (SurfacePoint &p : points)
+      p.own_face += offset;
+    // the faces meeting at each node (named by its first DoF), and so the
+    // faces each face touches
+    std::map<types::global_dof_index, std::vector<unsigned int>> at_node;
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      for (const auto &node : faces[f].dofs)
+        at_node[node[0]].push_back(f);
+    for (Face &face : faces)
+      {
+        for (const auto &node : face.dofs)
+          {
+            const auto &meeting = at_node[node[0]];
+            face.touching.insert(face.touching.end(),
+                                 meeting.begin(),
+                                 meeting.end());
+          }
+        std::sort(face.touching.begin(), face.touching.end());
+        face.touching.erase(std::unique(face.touching.begin(),
+                                        face.touching.end()),
+                            face.touching.end());
+      }
   }
 
   template <int dim>
@@ -473,6 +556,144 @@ namespace Suture
   }
 
   template <int dim>
+  template <class VectorType>
+  typename ContactPair<dim>::Nearest
+  ContactPair<dim>::nearest_face(const SurfacePoint &p,
+                                 const VectorType   &u,
+                                 const bool          proximity) const
+  {
+    Nearest near;
+    // the deformed point
+    auto &xs = near.xs;
+    for (unsigned int c = 0; c < dim; ++c)
+      xs[c] = p.X[c];
+    for (unsigned int k = 0; k < p.dofs.size(); ++k)
+      xs[p.component[k]] += p.phi[k] * u[p.dofs[k]];
+    // the round-off of its coordinates, eps max|x| (the projection's
+    // tolerance below)
+    for (unsigned int c = 0; c < dim; ++c)
+      near.round_off = std::max(near.round_off, std::abs(xs[c]));
+    near.round_off *= std::numeric_limits<double>::epsilon();
+    const Face &own      = faces[p.own_face];
+    const auto  deformed = [&](const Face &face) {
+      std::vector<Coordinates<double, dim>> x(face.X.size());
+      for (unsigned int a = 0; a < face.X.size(); ++a)
+        for (unsigned int c = 0; c < dim; ++c)
+          x[a][c] = face.X[a][c] + u[face.dofs[a][c]];
+      return x;
+    };
+    // the point's own outward normal, against which a fold's faces are
+    // measured (only with self contact)
+    Coordinates<double, dim> n_own{};
+    if (self_contact)
+      {
+        Parameters<double, dim> xi;
+        std::copy(p.xi_own.begin(), p.xi_own.end(), xi.begin());
+        n_own = unit_normal<double, dim>(
+          own.sign,
+          face_surface<double, dim>(own.grid, own.index, deformed(own), xi));
+      }
+    // its closest-point projection onto each face it may meet, the
+    // nearest one kept
+    for (unsigned int f = 0; f < faces.size(); ++f)
+      {
+        const Face &face = faces[f];
+        const bool  touching =
+          std::binary_search(own.touching.begin(), own.touching.end(), f);
+        const bool fold = face.surface == p.surface;
+        // its own surface only across a fold, never the faces beside its
+        // own; for the proximity of closest_approach() not the faces that
+        // meet its own at a node of both surfaces either (the apex)
+        if ((fold && (!self_contact || touching)) || (proximity && touching))
+          continue;
+        const std::vector<Coordinates<double, dim>> x = deformed(face);
+        const unsigned int                          m = x.size();
+        Coordinates<double, dim>                    lo, hi;
+        lo.fill(std::numeric_limits<double>::max());
+        hi.fill(-std::numeric_limits<double>::max());
+        for (unsigned int a = 0; a < m; ++a)
+          for (unsigned int c = 0; c < dim; ++c)
+            {
+              lo[c] = std::min(lo[c], x[a][c]);
+              hi[c] = std::max(hi[c], x[a][c]);
+            }
+        // a face farther from the point than p.h (beyond the bulge of a
+        // curved face over its nodes' box) would not put it in contact
+        // even as the nearest face, so that skipping it changes nothing
+        double outside2 = 0, diagonal2 = 0;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            const double e = std::max({lo[c] - xs[c], xs[c] - hi[c], 0.});
+            outside2 += e * e;
+            diagonal2 += (hi[c] - lo[c]) * (hi[c] - lo[c]);
+          }
+        const double reach = p.h + 0.5 * std::sqrt(diagonal2);
+        if (outside2 > reach * reach)
+          continue;
+        // Converged when the step is below the round-off of xi: the
+        // coordinates' own round-off over the face's size (1e-13 for a
+        // 40 um face 5 cm from the origin; a fixed 1e-14 was out of reach
+        // there, so that a point in contact dropped out of it between
+        // Newton iterations, at random).  The AD step of assemble(), one
+        // more Newton step, makes xi exact to its square.
+        const double xi_tolerance =
+          std::max(1e-14, 1e3 * near.round_off / std::sqrt(diagonal2));
+        Parameters<double, dim> xi;
+        if (!project<dim>(face.grid, face.index, x, xs, xi_tolerance, xi))
+          continue;
+        const SurfaceDerivatives<double, dim> r =
+          face_surface<double, dim>(face.grid, face.index, x, xi);
+        // A face folded onto itself has no normal at the fold: its
+        // tangent vanishes there (the tip of a crease pressed onto the
+        // other flank, which refinement to a micrometre at a bite end
+        // resolves).  The nearest point of such a face is the fold
+        // itself; the point is then left to the faces beside it.
+        const Coordinates<double, dim> n  = normal_direction<double, dim>(r);
+        double                         n2 = 0;
+        for (unsigned int c = 0; c < dim; ++c)
+          n2 += n[c] * n[c];
+        const double degenerate = 1e-8 * std::pow(diagonal2, 0.5 * (dim - 1));
+        if (!(n2 > degenerate * degenerate))
+          continue;
+        const Coordinates<double, dim> normal =
+          normalise<double, dim>(face.sign, n);
+        // Across a fold the two parts face each other: their normals
+        // within 45 degrees of opposite.  A wedge of the tissue (the beak
+        // a tie pulls at a bite end) has points behind the line of its
+        // other side too, but there the normals open by 180 degrees less
+        // the wedge's angle: a wedge sharper than 45 degrees is a fold.
+        if (fold)
+          {
+            double cosine = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              cosine += normal[c] * n_own[c];
+            if (!(cosine < -std::sqrt(0.5)))
+              continue;
+          }
+        const double g = signed_gap<double, dim>(xs, r, normal);
+        if (near.face == nullptr || std::abs(g) < std::abs(near.gap))
+          {
+            near.face = &face;
+            near.gap  = g;
+            std::copy(xi.begin(), xi.end(), near.xi.begin());
+          }
+      }
+    return near;
+  }
+
+  template <int dim>
+  template <class VectorType>
+  double
+  ContactPair<dim>::closest_approach(const VectorType &u) const
+  {
+    double closest = std::numeric_limits<double>::infinity();
+    for (const SurfacePoint &p : points)
+      if (const Nearest near = nearest_face(p, u, true); near.face != nullptr)
+        closest = std::min(closest, near.gap / p.h);
+    return Utilities::MPI::min(closest, comm);
+  }
+
+  template <int dim>
   template <class MatrixType, class VectorType>
   ContactSummary<dim>
   ContactPair<dim>::assemble(const VectorType                &u,
@@ -493,111 +714,10 @@ namespace Suture
 
     for (const SurfacePoint &p : points)
       {
-        // the deformed point
-        Coordinates<double, dim> xs;
-        for (unsigned int c = 0; c < dim; ++c)
-          xs[c] = p.X[c];
-        for (unsigned int k = 0; k < p.dofs.size(); ++k)
-          xs[p.component[k]] += p.phi[k] * u[p.dofs[k]];
-        // the round-off of its coordinates, eps max|x| (the projection's
-        // tolerance below)
-        double round_off = 0;
-        for (unsigned int c = 0; c < dim; ++c)
-          round_off = std::max(round_off, std::abs(xs[c]));
-        round_off *= std::numeric_limits<double>::epsilon();
-        // its closest-point projection onto each face of the other surface
-        // (Newton on the projection equation), the nearest one kept
-        const Face             *nearest = nullptr;
-        double                  gap     = 0;
-        Parameters<double, dim> xi_nearest{};
-        for (const Face &face : faces)
-          {
-            if (face.surface == p.surface)
-              continue;
-            const unsigned int                    m = face.X.size();
-            std::vector<Coordinates<double, dim>> x(m);
-            Coordinates<double, dim>              lo, hi;
-            lo.fill(std::numeric_limits<double>::max());
-            hi.fill(-std::numeric_limits<double>::max());
-            for (unsigned int a = 0; a < m; ++a)
-              for (unsigned int c = 0; c < dim; ++c)
-                {
-                  x[a][c] = face.X[a][c] + u[face.dofs[a][c]];
-                  lo[c]   = std::min(lo[c], x[a][c]);
-                  hi[c]   = std::max(hi[c], x[a][c]);
-                }
-            // a face farther from the point than p.h (beyond the bulge of
-            // a curved face over its nodes' box) would not put it in
-            // contact even as the nearest face, so that skipping it changes
-            // nothing
-            double outside2 = 0, diagonal2 = 0;
-            for (unsigned int c = 0; c < dim; ++c)
-              {
-                const double e = std::max({lo[c] - xs[c], xs[c] - hi[c], 0.});
-                outside2 += e * e;
-                diagonal2 += (hi[c] - lo[c]) * (hi[c] - lo[c]);
-              }
-            const double reach = p.h + 0.5 * std::sqrt(diagonal2);
-            if (outside2 > reach * reach)
-              continue;
-            // Converged when the step is below the round-off of xi: the
-            // coordinates' own round-off over the face's size (1e-13 for a
-            // 40 um face 5 cm from the origin; a fixed 1e-14 was out of
-            // reach there, so that a point in contact dropped out of it
-            // between Newton iterations, at random).  The AD step below,
-            // one more Newton step, makes xi exact to its square.
-            const double xi_tolerance =
-              std::max(1e-14, 1e3 * round_off / std::sqrt(diagonal2));
-            Parameters<double, dim> xi;
-            xi.fill(0.5);
-            bool converged = false, inside = true;
-            for (unsigned int it = 0; it < 30 && !converged && inside; ++it)
-              {
-                Parameters<double, dim> step;
-                if (!projection_step<double, dim>(
-                      xs,
-                      face_surface<double, dim>(face.grid, face.index, x, xi),
-                      step))
-                  break;
-                converged = true;
-                for (int k = 0; k < dim - 1; ++k)
-                  {
-                    xi[k] += step[k];
-                    converged = converged && std::abs(step[k]) < xi_tolerance;
-                    inside    = inside && xi[k] > -0.5 && xi[k] < 1.5;
-                  }
-              }
-            if (!converged ||
-                std::any_of(xi.begin(), xi.end(), [](const double t) {
-                  return t < -1e-12 || t > 1 + 1e-12;
-                }))
-              continue;
-            const SurfaceDerivatives<double, dim> r =
-              face_surface<double, dim>(face.grid, face.index, x, xi);
-            // A face folded onto itself has no normal at the fold: its
-            // tangent vanishes there (the tip of a crease pressed onto the
-            // other flank, which refinement to a micrometre at a bite end
-            // resolves).  The nearest point of such a face is the fold
-            // itself; the point is then left to the faces beside it.
-            const Coordinates<double, dim> n = normal_direction<double, dim>(r);
-            double                         n2 = 0;
-            for (unsigned int c = 0; c < dim; ++c)
-              n2 += n[c] * n[c];
-            const double degenerate =
-              1e-8 * std::pow(diagonal2, 0.5 * (dim - 1));
-            if (!(n2 > degenerate * degenerate))
-              continue;
-            const double g =
-              signed_gap<double, dim>(xs,
-                                      r,
-                                      normalise<double, dim>(face.sign, n));
-            if (nearest == nullptr || std::abs(g) < std::abs(gap))
-              {
-                nearest    = &face;
-                gap        = g;
-                xi_nearest = xi;
-              }
-          }
+        const Nearest near = nearest_face(p, u, false);
+        const double  gap = near.gap, round_off = near.round_off;
+        const Face   *nearest = near.face;
+        const auto   &xs      = near.xs;
         // in contact: inside the other body by more than the gap's
         // round-off, but not deeper than a face (a point far behind the
         // surface belongs to another part).  A point that only touches
@@ -646,7 +766,7 @@ namespace Suture
             }
         Parameters<AD1, dim> xi;
         for (int k = 0; k < dim - 1; ++k)
-          xi[k] = xi_nearest[k];
+          xi[k] = near.xi[k];
         {
           Parameters<AD1, dim> step;
           projection_step<AD1, dim>(
@@ -693,7 +813,7 @@ namespace Suture
             force[slot[k]] += f_k;
             // the force the contact exerts on each surface
             const unsigned int c  = var[k] % dim;
-            const unsigned int on = k < n_s ? p.surface : 1 - p.surface;
+            const unsigned int on = k < n_s ? p.surface : nearest->surface;
             (on == 0 ? summary.on_first : summary.on_second)[c] -= f_k;
             if (with_tangent)
               for (unsigned int j = 0; j < n; ++j)
@@ -725,6 +845,8 @@ namespace Suture
         summary.max_relative_penetration =
           std::max(summary.max_relative_penetration, -gap / p.h);
         ++summary.active_points;
+        if (nearest->surface == p.surface)
+          ++summary.fold_points;
       }
     summary.energy    = Utilities::MPI::sum(summary.energy, comm);
     summary.on_first  = Utilities::MPI::sum(summary.on_first, comm);
@@ -734,6 +856,7 @@ namespace Suture
     summary.max_relative_penetration =
       Utilities::MPI::max(summary.max_relative_penetration, comm);
     summary.active_points = Utilities::MPI::sum(summary.active_points, comm);
+    summary.fold_points   = Utilities::MPI::sum(summary.fold_points, comm);
     return summary;
   }
 
@@ -749,7 +872,8 @@ namespace Suture
     LA::Vector &,                                          \
     LA::Vector &,                                          \
     const std::vector<LA::Vector> *,                       \
-    std::vector<LA::Vector> *) const;
+    std::vector<LA::Vector> *) const;                      \
+  template double ContactPair<dim>::closest_approach(const LA::Vector &) const;
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)
   SUTURE_INSTANTIATE(2, DistributedAlgebra)

@@ -23,9 +23,23 @@ namespace Suture
           "Frictionless contact between the wound faces. 'off': the seed "
           "paper's model, in which the flanks may pass through each other "
           "near the apex (the run reports by how much); 'on': penalty "
-          "contact throughout; 'auto': the run starts without contact and, "
-          "when an increment ends with the flanks crossing, switches contact "
-          "on and solves that increment again, saying so.");
+          "contact throughout; 'auto': the run starts without contact and "
+          "switches it on, saying so, before tissue passes through tissue: "
+          "after an increment that brings the wound faces within a quarter "
+          "of a face of each other (or of themselves, across a fold), and "
+          "for the increment again when one ends with the flanks crossing "
+          "or fails without contact.");
+        prm.declare_entry(
+          "Self contact",
+          "false",
+          Patterns::Bool(),
+          "Whether a wound face that folds meets itself too (the corners of "
+          "the pockets a U-shaped floor's stitches pull shut): a point then "
+          "meets the faces of its own surface that face it, normals within "
+          "45 degrees of opposite, except the faces next to its own. "
+          "Off by default: a wedge of tissue sharper than 45 degrees (the "
+          "beak a tie pulls at a bite end) is taken for a fold and pushed "
+          "open. 'false': each face only meets the other one.");
         prm.declare_entry(
           "Surfaces",
           "left_flank, right_flank",
@@ -72,6 +86,7 @@ namespace Suture
         slave          = id(names[0]);
         master         = id(names[1]);
         penalty_factor = prm.get_double("Penalty factor");
+        self_contact   = prm.get_bool("Self contact");
       }
       prm.leave_subsection();
     }

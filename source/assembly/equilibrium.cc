@@ -746,6 +746,7 @@ namespace Suture
         summary.max_penetration          = c.max_penetration;
         summary.max_relative_penetration = c.max_relative_penetration;
         summary.contact_points           = c.active_points;
+        summary.fold_points              = c.fold_points;
       }
     if (with_tangent)
       tangent.compress(VectorOperation::add);

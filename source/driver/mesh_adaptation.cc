@@ -160,11 +160,16 @@ namespace Suture
           const double       a,
           const double       b,
           const std::string &why) {
+        StepReport located = report;
+        locate_unstable_mode(*solid.system,
+                             solid.linear_solver,
+                             correction,
+                             located);
         std::ostringstream m;
         m << "re-equilibration after mesh refinement at load " << t
           << " failed on the pseudo-load step " << a << " .. " << b << " ("
           << why << "): " << report.failure << "."
-          << material_diagnosis(solid.view, report);
+          << material_diagnosis(solid.view, located);
         throw SolveFailure(m.str());
       });
   }

@@ -238,9 +238,12 @@ namespace Suture
             << report.unstable_mode_curvature << " of the diagonal) is "
             << "largest " << indefinite_location(run, report.unstable_mode_dof)
             << "." << std::setprecision(6);
-        m << " To pass it: contact between the wound faces ('Contact/Mode = "
-             "on') if they fold onto each other there, a finer mesh there, "
-             "or another stitch site or insertion order.";
+        m << " To pass it: "
+          << (run.contact_active() ?
+                "" :
+                "contact between the wound faces ('Contact/Mode = on') if "
+                "they fold onto each other there, ")
+          << "a finer mesh there, or another stitch site or insertion order.";
       }
     if (run.material().name() != "st_venant_kirchhoff" ||
         !(report.state.min_stretch < 0.7))

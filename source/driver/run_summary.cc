@@ -470,8 +470,11 @@ namespace Suture
     // a component below 1e-12 of |F| is round-off (e.g. where the mirror
     // symmetry holds it at 0): written as 0
     const double F = std::hypot(f[0], f[1], f[2]);
-    pcout << "  contact between the flanks: " << q.contact_points
-          << " points, force on the left flank (" << std::setprecision(6);
+    pcout << "  contact between the flanks: " << q.contact_points << " points"
+          << (q.fold_points > 0 ? " (" + std::to_string(q.fold_points) +
+                                    " of them where a face folds onto itself)" :
+                                  std::string())
+          << ", force on the left flank (" << std::setprecision(6);
     for (unsigned int d = 0; d < dim; ++d)
       pcout << (d > 0 ? ", " : "") << (std::abs(f[d]) < 1e-12 * F ? 0. : f[d]);
     pcout << ") " << unit << ", |F| " << F << " " << unit

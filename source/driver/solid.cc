@@ -14,6 +14,7 @@
 #include <suture/io/run_folder.h>
 
 #include <iomanip>
+#include <sstream>
 
 namespace Suture
 {
@@ -169,22 +170,10 @@ namespace Suture
     const unsigned int n          = load.n_increments();
     counters.increment_iterations = 0;
     counters.increment_cuts       = 0;
-    const VectorType start        = solution;
-    advance(i, load.time(i - 1), load.time(i));
-    if (contact != nullptr && !contact_active)
-      if (const double crossing = flank_crossing(view, localized_solution());
-          crossing > 0)
-        {
-          pcout << "  increment " << i << ": the flanks cross by "
-                << std::setprecision(3) << crossing * 1e3
-                << " mm; contact on ('Contact/Mode = auto'), solving "
-                   "the increment again"
-                << std::setprecision(6) << std::endl;
-          contact_active = true;
-          system->enable_contact(true);
-          solution = start;
-          advance(i, load.time(i - 1), load.time(i));
-        }
+    if (contact == nullptr || contact_active)
+      advance(i, load.time(i - 1), load.time(i));
+    else
+      advance_until_contact(i);
     if (adaptivity.mode == Parameters::AdaptiveRefinement::between_increments &&
         i < n)
       adaptation.refine(i);
@@ -204,6 +193,52 @@ namespace Suture
     const unsigned int every = parameters.output.checkpoint_every;
     if (every > 0 && (i % every == 0 || i == n))
       checkpoint.write(i);
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::advance_until_contact(const unsigned int i)
+  {
+    const auto        &load  = stitches.load();
+    const VectorType   start = solution;
+    const StepWork     work  = counters.work;
+    std::ostringstream why;
+    bool               again = false;
+    try
+      {
+        advance(i, load.time(i - 1), load.time(i));
+        if (const double crossing = flank_crossing(view, localized_solution());
+            crossing > 0)
+          {
+            why << "the flanks cross by " << std::setprecision(3)
+                << crossing * 1e3 << " mm";
+            again = true;
+          }
+        else if (const double approach =
+                   contact->closest_approach(ghosted_solution());
+                 approach < 0.25)
+          why << "the wound faces have come within " << std::setprecision(3)
+              << std::max(approach, 0.) << " of a face of each other";
+      }
+    catch (const SolveFailure &)
+      {
+        why << "no equilibrium without contact";
+        again = true;
+      }
+    if (why.str().empty())
+      return;
+    pcout << "  increment " << i << ": " << why.str()
+          << "; contact on ('Contact/Mode = auto')"
+          << (again ? ", solving the increment again" : " from the next one")
+          << std::setprecision(6) << std::endl;
+    contact_active = true;
+    system->enable_contact(true);
+    if (!again)
+      return;
+    // the model changed: its cuts start anew
+    solution      = start;
+    counters.work = work;
+    advance(i, load.time(i - 1), load.time(i));
   }
 
   template <int dim, class LA>

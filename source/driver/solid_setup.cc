@@ -349,7 +349,8 @@ namespace Suture
                                               second,
                                               parameters.contact.penalty_factor,
                                               E1,
-                                              dofs.get_fe().degree + 1);
+                                              dofs.get_fe().degree + 1,
+                                              parameters.contact.self_contact);
   }
 
   template <int dim, class LA>

@@ -109,12 +109,13 @@ namespace Suture
                           const double       t_a,
                           const double       t_b)
   {
+    // the last attempt's: a failure is diagnosed on its correction space
+    AffineConstraints<double> step, correction;
     march(
       t_a,
       t_b,
       "increment " + std::to_string(increment),
       [&](const double a, const double b) {
-        AffineConstraints<double> step, correction;
         make_step_constraints(a, b, step, correction);
         return solve_step(step, correction);
       },
@@ -135,7 +136,9 @@ namespace Suture
           << increment - 1 << " converged and are "
           << "written" << (run_directory.empty() ? "" : " in ") << run_directory
           << ".";
-        m << material_diagnosis(view, report);
+        StepReport located = report;
+        locate_unstable_mode(*system, linear_solver, correction, located);
+        m << material_diagnosis(view, located);
         throw SolveFailure(m.str());
       });
   }

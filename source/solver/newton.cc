@@ -364,40 +364,7 @@ namespace Suture
         else
           return false;
         report.failure = m.str();
-        if (report.indefinite_tangents > 0)
-          locate_unstable_mode();
         return true;
-      }
-
-      /** Where the most unstable mode of the last tangent is largest, for
-       * the message of a failed step (30 back-solves on its factor). */
-      void
-      locate_unstable_mode()
-      {
-        if (!parameters.shift_indefinite ||
-            !linear_solver.statistics().last_indefinite)
-          return;
-        Timer        timer;
-        VectorType   v = du;
-        const double theta =
-          linear_solver.negative_curvature(system.tangent,
-                                           v,
-                                           correction_constraints);
-        report.solve_time += timer.wall_time();
-        if (!(theta < 0))
-          return;
-        // the largest entry over all ranks, and the lowest DoF holding it
-        const double            largest = v.linfty_norm();
-        types::global_dof_index at      = numbers::invalid_dof_index;
-        for (const auto i : v.locally_owned_elements())
-          if (std::abs(v(i)) >= largest * (1 - 1e-12))
-            {
-              at = i;
-              break;
-            }
-        report.unstable_mode_dof =
-          Utilities::MPI::min(at, system.get_communicator());
-        report.unstable_mode_curvature = theta;
       }
 
       /** Energy and slope of the correction just solved, for the line
@@ -638,6 +605,38 @@ namespace Suture
       }
   }
 
+  template <int dim, class LA>
+  void
+  locate_unstable_mode(const EquilibriumSystem<dim, LA> &system,
+                       const LinearSolver               &linear_solver,
+                       const AffineConstraints<double>  &correction,
+                       StepReport                       &report)
+  {
+    if (report.indefinite_tangents == 0 ||
+        !linear_solver.statistics().last_indefinite)
+      return;
+    Timer timer;
+    auto  v = system.rhs;
+    v       = 0; // the search starts from all ones
+    const double theta =
+      linear_solver.negative_curvature(system.tangent, v, correction);
+    report.solve_time += timer.wall_time();
+    if (!(theta < 0))
+      return;
+    // the largest entry over all ranks, and the lowest DoF holding it
+    const double            largest = v.linfty_norm();
+    types::global_dof_index at      = numbers::invalid_dof_index;
+    for (const auto i : v.locally_owned_elements())
+      if (std::abs(v(i)) >= largest * (1 - 1e-12))
+        {
+          at = i;
+          break;
+        }
+    report.unstable_mode_dof =
+      Utilities::MPI::min(at, system.get_communicator());
+    report.unstable_mode_curvature = theta;
+  }
+
   unsigned int
   march_load_steps(const double                                     a,
                    const double                                     b,
@@ -687,41 +686,34 @@ namespace Suture
           "after " + std::to_string(in_a_row) + " cuts" +
           (cuts > in_a_row ? " in a row, " + std::to_string(cuts) + " in all" :
                              std::string());
+        std::ostringstream why;
+        const double       half = 0.5 * (t_next - t);
         if (in_a_row >= p.max_increment_cuts)
-          give_up(report, t, t_next, after);
-        const double half = 0.5 * (t_next - t);
-        if (half < p.min_step_fraction * whole)
-          {
-            std::ostringstream why;
-            why << after << "; the next would make the sub-step "
-                << std::setprecision(3) << half / whole
-                << " of the step, below 'Min step fraction' = "
-                << p.min_step_fraction;
-            give_up(report, t, t_next, why.str());
-          }
+          why << after;
+        else if (half < p.min_step_fraction * whole)
+          why << after << "; the next would make the sub-step "
+              << std::setprecision(3) << half / whole
+              << " of the step, below 'Min step fraction' = "
+              << p.min_step_fraction;
         // beyond the multiple: the cuts one step may make, each of 'Max
         // Newton iterations' at the pace of the converged solves
-        const double allowance = work.converged > 0 ?
-                                   (p.max_increment_cuts + 1.0) *
-                                     p.max_newton_iterations *
-                                     work.converged_time / work.converged :
-                                   0;
-        if (p.max_cut_work > 0 && work.converged_time > 0 &&
-            work.failed_time > p.max_cut_work * work.converged_time + allowance)
-          {
-            std::ostringstream why;
-            why << after << std::setprecision(3)
-                << "; the run's failed sub-steps have taken "
-                << work.failed_time << " s (" << work.failed
-                << " linear solves), more than 'Max cut work' = "
-                << p.max_cut_work << " times the " << work.converged_time
-                << " s of its converged ones (" << work.converged
-                << "), plus 'Max increment cuts' + 1 = "
-                << p.max_increment_cuts + 1 << " steps of 'Max Newton "
-                << "iterations' = " << p.max_newton_iterations
-                << " at their pace";
-            give_up(report, t, t_next, why.str());
-          }
+        else if (p.max_cut_work > 0 && work.converged > 0 &&
+                 work.failed_time > p.max_cut_work * work.converged_time +
+                                      (p.max_increment_cuts + 1.0) *
+                                        p.max_newton_iterations *
+                                        work.converged_time / work.converged)
+          why << after << std::setprecision(3)
+              << "; the run's failed sub-steps have taken " << work.failed_time
+              << " s (" << work.failed
+              << " linear solves), more than 'Max cut work' = "
+              << p.max_cut_work << " times the " << work.converged_time
+              << " s of its converged ones (" << work.converged
+              << "), plus 'Max increment cuts' + 1 = "
+              << p.max_increment_cuts + 1 << " steps of 'Max Newton "
+              << "iterations' = " << p.max_newton_iterations
+              << " at their pace";
+        if (!why.str().empty())
+          give_up(report, t, t_next, why.str()); // throws
         ++in_a_row;
         ++cuts;
         out << "  " << what << ": " << report.failure << "; cutting the step "
@@ -731,17 +723,21 @@ namespace Suture
     return cuts;
   }
 
-#define SUTURE_INSTANTIATE(dim, LA)                    \
-  template StepReport solve_load_step(                 \
-    EquilibriumSystem<dim, LA> &,                      \
-    LinearSolver &,                                    \
-    const AffineConstraints<double> &,                 \
-    const AffineConstraints<double> &,                 \
-    const Parameters::Solver &,                        \
-    typename EquilibriumSystem<dim, LA>::VectorType &, \
-    std::ostream *,                                    \
-    const std::vector<bool> *,                         \
-    const typename EquilibriumSystem<dim, LA>::VectorType *);
+#define SUTURE_INSTANTIATE(dim, LA)                                      \
+  template StepReport solve_load_step(                                   \
+    EquilibriumSystem<dim, LA> &,                                        \
+    LinearSolver &,                                                      \
+    const AffineConstraints<double> &,                                   \
+    const AffineConstraints<double> &,                                   \
+    const Parameters::Solver &,                                          \
+    typename EquilibriumSystem<dim, LA>::VectorType &,                   \
+    std::ostream *,                                                      \
+    const std::vector<bool> *,                                           \
+    const typename EquilibriumSystem<dim, LA>::VectorType *);            \
+  template void locate_unstable_mode(const EquilibriumSystem<dim, LA> &, \
+                                     const LinearSolver &,               \
+                                     const AffineConstraints<double> &,  \
+                                     StepReport &);
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)
   SUTURE_INSTANTIATE(2, DistributedAlgebra)

@@ -355,8 +355,11 @@ add_test(NAME scenes/restart
 # quadratic, the contact forces on
 # the two flanks cancel, the flanks no longer cross (0.305 mm without
 # contact; the penalty leaves a penetration of p / (alpha E') of a face),
-# and 'auto' switches contact on and reaches the same final state.
-foreach(_scene v_wound_contact v_wound_contact_auto)
+# and 'auto' switches contact on before the flanks meet (after increment
+# 4, when they have come within 0.12 of a face; no point is in contact at
+# the first increment with it) and reaches the same final state.
+foreach(_scene v_wound_contact v_wound_contact_auto
+    v_wound_contact_auto_at_once)
   set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
 endforeach()
 suture_hard_checks(v_wound_contact "rows == 29" ${_equilibrium}
@@ -370,7 +373,8 @@ suture_hard_checks(v_wound_contact "rows == 29" ${_equilibrium}
   "min(newton_rate[1:]) >= 1.0")
 suture_hard_checks(v_wound_contact_auto "rows == 29" ${_equilibrium}
   "max(contact_balance) <= 1e-10" "max(flank_overlap) <= 1e-5"
-  "contact_on[0] == 0" "final('contact_on') == 1")
+  "contact_on[0] == 0" "final('contact_on') == 1"
+  "contact_points[np.argmax(contact_on == 1)] == 0")
 suture_scene_run_dir(_contact v_wound_contact)
 suture_scene_run_dir(_contact_auto v_wound_contact_auto)
 add_test(NAME scenes/v_wound_contact_auto_agrees
@@ -378,6 +382,12 @@ add_test(NAME scenes/v_wound_contact_auto_agrees
     ${_contact_auto} 1e-6 ${_stitch_columns} contact_force)
 set_tests_properties(scenes/v_wound_contact_auto_agrees PROPERTIES
   FIXTURES_REQUIRED "scene_v_wound_contact;scene_v_wound_contact_auto")
+suture_scene_run_dir(_contact_at_once v_wound_contact_auto_at_once)
+add_test(NAME scenes/v_wound_contact_auto_at_once_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_contact}
+    ${_contact_at_once} 1e-6 ${_stitch_columns} contact_force)
+set_tests_properties(scenes/v_wound_contact_auto_at_once_agrees PROPERTIES
+  FIXTURES_REQUIRED "scene_v_wound_contact;scene_v_wound_contact_auto_at_once")
 # The energy line search where it helps: on the St. Venant-Kirchhoff wide
 # wound it carries increment 7 from a load of 6.466 to 6.70 before the
 # same material failure.
@@ -404,13 +414,16 @@ suture_hard_checks(hard_nearly_incompressible "rows == 8" ${_equilibrium}
 set_property(TEST scenes/v_wound_3d_sutures.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_3d_sutures)
 set_property(TEST scenes/v_wound_3d_sutures.mpirun=2.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_3d_sutures_two_ranks)
 suture_hard_checks(v_wound_3d_sutures "rows == 4" ${_equilibrium})
-# 3D contact: the faces near the apex cross at the ninth
-# stitch, and contact keeps them apart from there on
+# 3D contact: 'auto' switches it on after the first increment, when the
+# faces near the apex have come within 0.185 of a face of each other and
+# before any point meets the other face (without contact they would cross
+# at the ninth stitch), and contact keeps them apart from there on
 set_property(TEST scenes/v_wound_3d_contact.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_3d_contact)
 suture_hard_checks(v_wound_3d_contact "rows == 11" ${_equilibrium}
   "max(contact_balance) <= 1e-10" "max(flank_overlap) <= 1e-5"
   "max(relative_penetration) <= 2e-3" "final('contact_force') > 0"
-  "contact_on[8] == 0" "contact_on[9] == 1" "final('contact_on') == 1")
+  "contact_on[0] == 0" "contact_on[1] == 1" "final('contact_on') == 1"
+  "contact_points[1] == 0")
 
 # the stiffening law in the solver
 set_property(TEST scenes/v_wound_demiray.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_demiray)

@@ -44,6 +44,11 @@
 // contact, as without the fold, and the forces and the tangent are finite
 // (a NaN normal at the tip once made the whole residual NaN, or dropped the
 // points whose nearest candidate it was).
+// Self contact (a face that folds meets itself): the 2D cases and the 3D
+// Q2 non-matching one again with both faces in one surface, met through
+// self contact, must give the two-surface solution to 1e-10; and one
+// block whose whole boundary is one surface, compressed and sheared (its
+// convex corners, its opposite sides), has no point in contact.
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -138,11 +143,12 @@ namespace
   }
 
   template <int dim>
-  void
+  Vector<double>
   patch_test(const unsigned int degree,
              const unsigned int upper_cells,
-             const double       scale  = 1,
-             const double       offset = 0)
+             const double       scale       = 1,
+             const double       offset      = 0,
+             const bool         one_surface = false)
   {
     constexpr unsigned int    up = dim - 1;
     Triangulation<dim>        lower, upper, tria;
@@ -221,9 +227,18 @@ namespace
     const AffineConstraints<double> step = constraints(-strain * 2 * scale),
                                     correction = constraints(0);
 
-    const double     E1 = E / (1 - nu * nu);
-    ContactPair<dim> contact(
-      mapping, dof_handler, lower_face, upper_face, alpha, E1, degree + 1);
+    const double E1 = E / (1 - nu * nu);
+    // one surface: both faces in the first, met through self contact
+    using Ids = std::vector<types::boundary_id>;
+    const ContactPair<dim> contact(mapping,
+                                   dof_handler,
+                                   one_surface ? Ids{lower_face, upper_face} :
+                                                 Ids{lower_face},
+                                   one_surface ? Ids{} : Ids{upper_face},
+                                   alpha,
+                                   E1,
+                                   degree + 1,
+                                   one_surface);
     EquilibriumSystem<dim> system(dof_handler, quadrature, *material);
     system.set_contact(&contact);
     system.reinit(step);
@@ -241,6 +256,8 @@ namespace
     Vector<double>   u(dof_handler.n_dofs());
     const StepReport report =
       solve_load_step(system, linear_solver, step, correction, p, u, nullptr);
+    if (one_surface)
+      return u;
 
     // the stress at every quadrature point
     FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
@@ -308,7 +325,7 @@ namespace
                   << yes(balance < 1e-6) << std::endl
                   << "  penetration = |P_yy| h / (alpha E') (1e-6): "
                   << yes(law < 1e-6) << std::endl;
-        return;
+        return u;
       }
     std::cout << (dim == 3 ? "3D " : "") << "Q" << degree
               << (matching ? " matching" : " non-matching") << " meshes (3 and "
@@ -328,6 +345,92 @@ namespace
     if (matching)
       std::cout << "  penetration = |P_yy| h / (alpha E') (1e-6): "
                 << yes(law < 1e-6) << std::endl;
+    return u;
+  }
+
+  /**
+   * Self contact: the patch test with both faces in one surface, so that
+   * the blocks meet only as a face folded onto itself would, must give the
+   * two-surface solution (the same faces are candidates: those of the other
+   * block face the point, those of its own block touch its face or face
+   * the same way).  Without self contact the blocks pass through each
+   * other, with a wrong exclusion (the point's own face or its
+   * neighbours) they push themselves apart.
+   */
+  template <int dim>
+  void
+  one_surface_patch(const unsigned int degree, const unsigned int upper_cells)
+  {
+    const Vector<double> pair = patch_test<dim>(degree, upper_cells),
+                         one = patch_test<dim>(degree, upper_cells, 1, 0, true);
+    Vector<double> difference = one;
+    difference -= pair;
+    std::cout << "  one surface with self contact = the pair (1e-10): "
+              << yes(difference.linfty_norm() < 1e-10 * pair.linfty_norm())
+              << std::endl;
+  }
+
+  /**
+   * A surface that does not fold does not meet itself: the whole boundary
+   * of one block as one surface, self contact on, compressed by 10% and
+   * sheared by 10% (points near each convex corner lie on the line of the
+   * other side there, at right angles; the opposite sides face each other
+   * a block's height apart, beyond any face's reach).  No point may be in
+   * contact, and the contact adds no force.
+   */
+  void
+  convex_block()
+  {
+    constexpr int      dim = 2;
+    Triangulation<dim> tria;
+    GridGenerator::subdivided_hyper_rectangle(tria,
+                                              {3, 3},
+                                              Point<dim>(),
+                                              Point<dim>(1, 1));
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          face->set_boundary_id(lower_face);
+    const FESystem<dim> fe(FE_Q<dim>(2), dim);
+    DoFHandler<dim>     dof_handler(tria);
+    dof_handler.distribute_dofs(fe);
+    const MappingQ1<dim>                          mapping;
+    std::map<types::global_dof_index, Point<dim>> X;
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+    const ContactPair<dim> contact(mapping,
+                                   dof_handler,
+                                   std::vector<types::boundary_id>{lower_face},
+                                   std::vector<types::boundary_id>{},
+                                   alpha,
+                                   E,
+                                   3,
+                                   true);
+    // u = (0.1 y, -0.1 y): the component of each DoF from its cell
+    Vector<double>                       u(dof_handler.n_dofs());
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(dofs);
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          u(dofs[i]) = 0.1 *
+                       (fe.system_to_component_index(i).first == 0 ? 1 : -1) *
+                       X.at(dofs[i])[1];
+      }
+    const AffineConstraints<double> none;
+    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
+    contact.add_couplings(dsp, none);
+    SparsityPattern sparsity;
+    sparsity.copy_from(dsp);
+    SparseMatrix<double> K(sparsity);
+    Vector<double>       rhs(u.size()), f(u.size());
+    const auto summary = contact.assemble(u, none, true, true, K, rhs, f);
+    std::cout << "2D Q2, one block's whole boundary as one surface with self "
+                 "contact, compressed and sheared:"
+              << std::endl
+              << "  points in contact " << summary.active_points << ", force "
+              << f.l2_norm() << ": "
+              << yes(summary.active_points == 0 && f.l2_norm() == 0)
+              << std::endl;
   }
 
   void
@@ -418,13 +521,17 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   for (const unsigned int degree : {1u, 2u})
     for (const unsigned int upper_cells : {3u, 5u})
-      patch_test<2>(degree, upper_cells);
+      one_surface_patch<2>(degree, upper_cells);
   // small faces far from the origin: the closest-point projection must
   // converge to the round-off of its coordinates there (1e-13 in xi, not
   // 1e-14), else points in contact drop out of it
   patch_test<2>(2, 3, 1.2e-4, 0.05);
   for (const unsigned int degree : {1u, 2u})
     for (const unsigned int upper_cells : {3u, 5u})
-      patch_test<3>(degree, upper_cells);
+      if (degree == 2 && upper_cells == 5)
+        one_surface_patch<3>(degree, upper_cells);
+      else
+        patch_test<3>(degree, upper_cells);
   folded_face();
+  convex_block();
 }

@@ -51,6 +51,26 @@
  * parameters.  On a distributed mesh
  * each rank samples its own cells' faces and sees every face of the other
  * surface (gathered at construction).
+ *
+ * Self contact: a wound face that folds meets itself (the floor of a
+ * U-shaped wound, pulled shut by stitches on its arc, creases at the
+ * corners of the pockets between them, and one flank's surface is pressed
+ * onto the same flank's surface).  With it, a point meets the faces of its
+ * own surface too, except its own face and those that share a node with
+ * it, and only where the two face each other, their outward normals within
+ * 45 degrees of opposite: a part of the surface that has turned round.
+ * That keeps a smooth surface (whose nearby faces point the same way) and
+ * a wedge of tissue blunter than 45 degrees out of contact with
+ * themselves.  A sharper wedge looks like a fold to it: near the tip of
+ * the beak a tie pulls, points of one side lie behind the line of the
+ * other through the tissue, and are pushed out.  Measured: on the coarse
+ * contact scene of scenes/error_estimate_contact (0.5 mm bites, Q2) the
+ * solution is unchanged, but the enriched error estimate, whose step moves
+ * the bite ends strongly, goes from -28.7 to -190 N/m with self contact.
+ * Telling the two apart needs the path (a fold's points were in front of
+ * the face before they met it, a wedge's never were), so self contact is
+ * off by default.  Depth alone does not tell them apart: a fold is
+ * pierced deeply by a Newton predictor (6% of a face in the patch test).
  */
 namespace Suture
 {
@@ -65,8 +85,9 @@ namespace Suture
     dealii::Tensor<1, dim> on_first, on_second;
     /** the largest penetration -g [m] and the largest -g / h */
     double max_penetration = 0, max_relative_penetration = 0;
-    /** quadrature points in contact */
-    unsigned int active_points = 0;
+    /** quadrature points in contact, and those of them in contact with
+     * their own surface (self contact, across a fold) */
+    unsigned int active_points = 0, fold_points = 0;
   };
 
   template <int dim>
@@ -78,7 +99,9 @@ namespace Suture
      * @p second, penalty eps = @p penalty_factor
      * @p modulus / (2 h) (h the size of the face of the point:
      * its length, or the square root of its area in 3D).  Every
-     * face is sampled with @p n_points Gauss points.
+     * face is sampled with @p n_points Gauss points.  With
+     * @p self_contact each surface's points meet its own faces too where
+     * it folds onto itself (see the class documentation).
      */
     ContactPair(const dealii::Mapping<dim>      &mapping,
                 const dealii::DoFHandler<dim>   &dof_handler,
@@ -86,7 +109,8 @@ namespace Suture
                 const dealii::types::boundary_id second,
                 const double                     penalty_factor,
                 const double                     modulus,
-                const unsigned int               n_points);
+                const unsigned int               n_points,
+                const bool                       self_contact = false);
 
     /** Contact between the faces with any of the ids @p first and those
      * with any of @p second (the left and the right faces of several
@@ -97,7 +121,8 @@ namespace Suture
                 const std::vector<dealii::types::boundary_id> &second,
                 const double                                   penalty_factor,
                 const double                                   modulus,
-                const unsigned int                             n_points);
+                const unsigned int                             n_points,
+                const bool self_contact = false);
 
     /**
      * Couple every DoF of both surfaces (and the DoFs they are constrained
@@ -131,6 +156,18 @@ namespace Suture
              const std::vector<VectorType>           *lifts = nullptr,
              std::vector<VectorType>                 *loads = nullptr) const;
 
+    /**
+     * How close the surfaces have come at @p u (ghosted like for
+     * assemble()): the smallest signed gap over a point's face size, over
+     * the points of every rank that see a face they could meet (the
+     * faces that touch the point's own face by construction, at a shared
+     * node, left out); +infinity if none does.  Below zero a point is in
+     * contact.
+     */
+    template <class VectorType>
+    double
+    closest_approach(const VectorType &u) const;
+
     /** Every DoF of both surfaces: the ghosts a rank needs. */
     dealii::IndexSet
     surface_dof_set() const;
@@ -149,6 +186,9 @@ namespace Suture
       double weight, penalty, h;
       /** 0: the first surface, 1: the second */
       unsigned int surface;
+      /** its own face (an index into faces) and its parameters there */
+      unsigned int                own_face;
+      std::array<double, dim - 1> xi_own;
     };
     /** A face of a surface as the other surface's points see it. */
     struct Face
@@ -166,10 +206,35 @@ namespace Suture
        * in 2D (R the rotation by +90 degrees) and x_0 x x_1 in 3D */
       double       sign;
       unsigned int surface;
+      /** the faces of either surface that share a node with this one,
+       * itself included (sorted indices into faces) */
+      std::vector<unsigned int> touching;
     };
+
+    /** The face of the other surface (or, with self contact, of its own,
+     * across a fold) nearest to a point: its signed gap and parameters. */
+    struct Nearest
+    {
+      const Face                 *face = nullptr;
+      double                      gap  = 0;
+      std::array<double, dim - 1> xi{};
+      /** the deformed point, and the round-off of its coordinates */
+      std::array<double, dim> xs{};
+      double                  round_off = 0;
+    };
+
+    /** The nearest face to @p p at @p u (none: face is nullptr); with
+     * @p proximity the faces touching the point's own face are left out
+     * (closest_approach()). */
+    template <class VectorType>
+    Nearest
+    nearest_face(const SurfacePoint &p,
+                 const VectorType   &u,
+                 const bool          proximity) const;
 
     std::vector<SurfacePoint> points;
     std::vector<Face>         faces;
+    bool                      self_contact;
     /** every DoF of both surfaces */
     std::vector<dealii::types::global_dof_index> surface_dofs;
     dealii::types::global_dof_index              n_dofs;

@@ -22,7 +22,8 @@ namespace Suture
       off,
       /** penalty contact from the first increment */
       on,
-      /** off until the flanks cross, then on (the increment re-solved) */
+      /** off until the faces come close, cross or an increment fails
+       * without it, then on */
       automatic
     };
 
@@ -34,6 +35,8 @@ namespace Suture
       dealii::types::boundary_id slave = 6, master = 7;
       /** eps = factor E' / h */
       double penalty_factor = 100;
+      /** a face that folds meets itself too */
+      bool self_contact = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -61,7 +61,7 @@ namespace Suture
      * (absolute and per face length) and points in contact */
     std::array<double, 3> contact_on_first{}, contact_on_second{};
     double                max_penetration = 0, max_relative_penetration = 0;
-    unsigned int          contact_points = 0;
+    unsigned int          contact_points = 0, fold_points = 0;
 
     /** det F <= 0 somewhere: the state is not admissible */
     bool

@@ -115,6 +115,12 @@ namespace Suture
     /** Solve, refine, sample, write and checkpoint increment @p i. */
     void
     solve_increment(const unsigned int i);
+    /** Increment @p i with 'Contact/Mode = auto' before contact: contact
+     * on (saying why) once the wound faces come within a quarter of a face
+     * of each other, and the increment solved again with it if the flanks
+     * cross or it fails without. */
+    void
+    advance_until_contact(const unsigned int i);
     /** The summary, the fresh-solve comparison and the costs. */
     void
     finish();

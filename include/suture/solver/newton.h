@@ -67,11 +67,12 @@ namespace Suture
      * definite (a loss of stability; counted by 'Direct solver = cholmod') */
     unsigned int indefinite_tangents = 0;
     /**
-     * of a step that failed on a tangent that was not positive definite:
-     * the DoF where its most unstable mode (LinearSolver::
-     * negative_curvature()) is largest, and that mode's curvature over the
-     * diagonal (negative); invalid and 0 if not known (a positive definite
-     * last tangent, or no shifted Cholesky factor: AMG, UMFPACK, KLU)
+     * of a step that failed on a tangent that was not positive definite,
+     * set by locate_unstable_mode() when the run gives up: the DoF where
+     * its most unstable mode (LinearSolver::negative_curvature()) is
+     * largest, and that mode's curvature over the diagonal (negative);
+     * invalid and 0 if not known (a positive definite last tangent, or no
+     * shifted Cholesky factor: AMG, UMFPACK, KLU)
      */
     dealii::types::global_dof_index unstable_mode_dof =
       dealii::numbers::invalid_dof_index;
@@ -125,6 +126,23 @@ namespace Suture
     const std::vector<bool>                         *reaction_dofs = nullptr,
     const typename EquilibriumSystem<dim, LA>::VectorType *held_residual =
       nullptr);
+
+  /**
+   * For the message of a run that gives up after the failed step
+   * @p report: where the most unstable mode of its last tangent is largest
+   * (inverse iteration, 30 back-solves on the shifted factor that
+   * @p linear_solver still holds, with the step's homogeneous
+   * @p correction constraints), in report.unstable_mode_dof and
+   * unstable_mode_curvature.  Nothing if that tangent was positive
+   * definite or no shifted factor exists.  Only at the end: on every
+   * failed step it would cost each cut a refactorisation's worth.
+   */
+  template <int dim, class LA>
+  void
+  locate_unstable_mode(const EquilibriumSystem<dim, LA>        &system,
+                       const LinearSolver                      &linear_solver,
+                       const dealii::AffineConstraints<double> &correction,
+                       StepReport                              &report);
 
   /**
    * What a run's load steps have cost, in the sub-steps that converged and
