@@ -376,18 +376,14 @@ suture_hard_checks(v_wound_contact_auto "rows == 29" ${_equilibrium}
   "contact_on[0] == 0" "final('contact_on') == 1"
   "contact_points[np.argmax(contact_on == 1)] == 0")
 suture_scene_run_dir(_contact v_wound_contact)
-suture_scene_run_dir(_contact_auto v_wound_contact_auto)
-add_test(NAME scenes/v_wound_contact_auto_agrees
-  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_contact}
-    ${_contact_auto} 1e-6 ${_stitch_columns} contact_force)
-set_tests_properties(scenes/v_wound_contact_auto_agrees PROPERTIES
-  FIXTURES_REQUIRED "scene_v_wound_contact;scene_v_wound_contact_auto")
-suture_scene_run_dir(_contact_at_once v_wound_contact_auto_at_once)
-add_test(NAME scenes/v_wound_contact_auto_at_once_agrees
-  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_contact}
-    ${_contact_at_once} 1e-6 ${_stitch_columns} contact_force)
-set_tests_properties(scenes/v_wound_contact_auto_at_once_agrees PROPERTIES
-  FIXTURES_REQUIRED "scene_v_wound_contact;scene_v_wound_contact_auto_at_once")
+foreach(_auto v_wound_contact_auto v_wound_contact_auto_at_once)
+  suture_scene_run_dir(_auto_dir ${_auto})
+  add_test(NAME scenes/${_auto}_agrees
+    COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_contact}
+      ${_auto_dir} 1e-6 ${_stitch_columns} contact_force)
+  set_tests_properties(scenes/${_auto}_agrees PROPERTIES
+    FIXTURES_REQUIRED "scene_v_wound_contact;scene_${_auto}")
+endforeach()
 # The energy line search where it helps: on the St. Venant-Kirchhoff wide
 # wound it carries increment 7 from a load of 6.466 to 6.70 before the
 # same material failure.

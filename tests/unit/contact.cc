@@ -348,6 +348,26 @@ namespace
     return u;
   }
 
+  /** The contact's forces and tangent alone at @p u, no constraints. */
+  template <int dim>
+  ContactSummary<dim>
+  contact_alone(const ContactPair<dim> &contact,
+                const DoFHandler<dim>  &dof_handler,
+                const Vector<double>   &u,
+                Vector<double>         &f,
+                SparseMatrix<double>   &K,
+                SparsityPattern        &sparsity)
+  {
+    const AffineConstraints<double> none;
+    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
+    contact.add_couplings(dsp, none);
+    sparsity.copy_from(dsp);
+    K.reinit(sparsity);
+    Vector<double> rhs(u.size());
+    f.reinit(u.size());
+    return contact.assemble(u, none, true, true, K, rhs, f);
+  }
+
   /**
    * Self contact: the patch test with both faces in one surface, so that
    * the blocks meet only as a face folded onto itself would, must give the
@@ -416,14 +436,10 @@ namespace
                        (fe.system_to_component_index(i).first == 0 ? 1 : -1) *
                        X.at(dofs[i])[1];
       }
-    const AffineConstraints<double> none;
-    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
-    contact.add_couplings(dsp, none);
-    SparsityPattern sparsity;
-    sparsity.copy_from(dsp);
-    SparseMatrix<double> K(sparsity);
-    Vector<double>       rhs(u.size()), f(u.size());
-    const auto summary = contact.assemble(u, none, true, true, K, rhs, f);
+    SparsityPattern      sparsity;
+    SparseMatrix<double> K;
+    Vector<double>       f;
+    const auto summary = contact_alone(contact, dof_handler, u, f, K, sparsity);
     std::cout << "2D Q2, one block's whole boundary as one surface with self "
                  "contact, compressed and sheared:"
               << std::endl
@@ -490,19 +506,15 @@ namespace
         }
       return u;
     };
-    const AffineConstraints<double> none;
-    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
-    contact.add_couplings(dsp, none);
-    SparsityPattern sparsity;
-    sparsity.copy_from(dsp);
     unsigned int points[2];
     bool         finite = true;
     for (const bool fold : {false, true})
       {
-        SparseMatrix<double> K(sparsity);
-        Vector<double>       rhs(dof_handler.n_dofs()), f(dof_handler.n_dofs());
+        SparsityPattern      sparsity;
+        SparseMatrix<double> K;
+        Vector<double>       f;
         const auto           summary =
-          contact.assemble(state(fold), none, true, true, K, rhs, f);
+          contact_alone(contact, dof_handler, state(fold), f, K, sparsity);
         points[fold] = summary.active_points;
         finite       = finite && std::isfinite(f.l2_norm()) &&
                  std::isfinite(K.frobenius_norm());
