@@ -430,7 +430,8 @@ namespace Suture
               1. :
               -1.;
           // each point's parameters on its own face, for its normal
-          for (unsigned int k = first_point; k < points.size(); ++k)
+          for (unsigned int k = first_point; self_contact && k < points.size();
+               ++k)
             {
               Coordinates<double, dim> xs;
               for (unsigned int c = 0; c < dim; ++c)
@@ -470,34 +471,36 @@ namespace Suture
     const auto   all    = Utilities::MPI::all_gather(comm, mine);
     unsigned int offset = 0;
     for (unsigned int r = 0; r < all.size(); ++r)
-      for (std::size_t k = 0; k < all[r].size();)
-        {
-          const std::vector<double> &theirs = all[r];
-          if (r == Utilities::MPI::this_mpi_process(comm) && k == 0)
-            offset = faces.size();
-          Face               face;
-          const unsigned int m = theirs[k++];
-          face.dofs.resize(m);
-          face.X.resize(m);
-          face.index.resize(m);
-          for (unsigned int a = 0; a < m; ++a)
-            {
-              for (unsigned int c = 0; c < dim; ++c)
-                face.dofs[a][c] = types::global_dof_index(theirs[k++]);
-              for (unsigned int c = 0; c < dim; ++c)
-                face.X[a][c] = theirs[k++];
-              for (unsigned int d = 0; d < dim - 1; ++d)
-                face.index[a][d] = theirs[k++];
-            }
-          face.grid.resize(theirs[k++]);
-          for (double &t : face.grid)
-            t = theirs[k++];
-          face.sign    = theirs[k++];
-          face.surface = theirs[k++];
-          for (const auto &node : face.dofs)
-            surface_dofs.insert(surface_dofs.end(), node.begin(), node.end());
-          faces.push_back(face);
-        }
+      {
+        if (r == Utilities::MPI::this_mpi_process(comm))
+          offset = faces.size();
+        const std::vector<double> &theirs = all[r];
+        for (std::size_t k = 0; k < theirs.size();)
+          {
+            Face               face;
+            const unsigned int m = theirs[k++];
+            face.dofs.resize(m);
+            face.X.resize(m);
+            face.index.resize(m);
+            for (unsigned int a = 0; a < m; ++a)
+              {
+                for (unsigned int c = 0; c < dim; ++c)
+                  face.dofs[a][c] = types::global_dof_index(theirs[k++]);
+                for (unsigned int c = 0; c < dim; ++c)
+                  face.X[a][c] = theirs[k++];
+                for (unsigned int d = 0; d < dim - 1; ++d)
+                  face.index[a][d] = theirs[k++];
+              }
+            face.grid.resize(theirs[k++]);
+            for (double &t : face.grid)
+              t = theirs[k++];
+            face.sign    = theirs[k++];
+            face.surface = theirs[k++];
+            for (const auto &node : face.dofs)
+              surface_dofs.insert(surface_dofs.end(), node.begin(), node.end());
+            faces.push_back(face);
+          }
+      }
     std::sort(surface_dofs.begin(), surface_dofs.end());
     surface_dofs.erase(std::unique(surface_dofs.begin(), surface_dofs.end()),
                        surface_dofs.end());
@@ -661,7 +664,8 @@ namespace Suture
         // within 45 degrees of opposite.  A wedge of the tissue (the beak
         // a tie pulls at a bite end) has points behind the line of its
         // other side too, but there the normals open by 180 degrees less
-        // the wedge's angle: a wedge sharper than 45 degrees is a fold.
+        // the wedge's angle: only a wedge sharper than 45 degrees is
+        // taken for a fold (see the class documentation).
         if (fold)
           {
             double cosine = 0;

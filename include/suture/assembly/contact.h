@@ -186,7 +186,8 @@ namespace Suture
       double weight, penalty, h;
       /** 0: the first surface, 1: the second */
       unsigned int surface;
-      /** its own face (an index into faces) and its parameters there */
+      /** its own face (an index into faces) and, with self contact, its
+       * parameters there */
       unsigned int                own_face;
       std::array<double, dim - 1> xi_own;
     };
