@@ -144,7 +144,39 @@ namespace Suture
     , directory(directory)
     , vtu(directory, "solution")
     , rows((std::filesystem::path(directory) / "increments.txt").string())
+    , path((std::filesystem::path(directory) / "path.txt").string())
   {}
+
+  template <int dim, class LA>
+  void
+  IncrementOutput<dim, LA>::write_path_point(const unsigned int increment,
+                                             const double       t)
+  {
+    TimerOutput::Scope  timing(view.timer(), "output");
+    const VectorType   &u = view.ghosted_solution();
+    const StateSummary &q = view.last_step().state;
+    path.add("step", ++path_steps);
+    path.add("increment", increment);
+    path.add("load", t, 10);
+    if (const SceneLoads<dim> *loads = view.loads())
+      path.add("load_factor", loads->factor(), 10);
+    const char *axis   = "xyz";
+    const auto &probes = view.parameters().output.probe_points;
+    for (std::size_t k = 0; k < probes.size(); ++k)
+      {
+        const Vector<double> up = probe_displacement(view, k, u);
+        for (unsigned int d = 0; d < dim; ++d)
+          path.add("probe_" + std::to_string(k + 1) + "_u" + axis[d],
+                   up[d],
+                   10,
+                   "m");
+      }
+    path.add("energy", q.energy, 10, dim == 2 ? "J/m" : "J");
+    path.add("min_det_F", q.min_det_F, 6);
+    path.add("iterations", view.last_step().iterations);
+    if (writing_rank())
+      path.write();
+  }
 
   template <int dim, class LA>
   OutputSeries &

@@ -246,6 +246,25 @@ namespace Suture
   Solid<dim, LA>::finish()
   {
     summary.print_final_state(output->max_overlap());
+    if (parameters.solver.path_following ==
+        Parameters::PathFollowing::arc_length)
+      {
+        pcout << "Path following: arc-length, " << arc_steps
+              << " arc steps (rows of path.txt); ";
+        if (limit_points.empty())
+          pcout << "no limit point passed";
+        else
+          {
+            pcout << limit_points.size() << " limit point"
+                  << (limit_points.size() == 1 ? "" : "s")
+                  << " passed, near load";
+            for (std::size_t k = 0; k < limit_points.size(); ++k)
+              pcout << (k == 0 ? " " : ", ") << std::setprecision(4)
+                    << limit_points[k];
+            pcout << std::setprecision(6);
+          }
+        pcout << std::endl;
+      }
     if (parameters.adaptivity.compare_fresh_solve &&
         parameters.adaptivity.mode != Parameters::AdaptiveRefinement::none)
       adaptation.compare_with_fresh_solve();

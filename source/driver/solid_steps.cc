@@ -62,6 +62,14 @@ namespace Suture
                                &reaction_dofs,
                                held_residual);
     }
+    count_step(report);
+    return report;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::count_step(const StepReport &report)
+  {
     counters.increment_iterations += report.iterations;
     counters.assembly_time += report.assembly_time;
     counters.solve_time += report.solve_time;
@@ -73,7 +81,6 @@ namespace Suture
         if (linear_solver.statistics().last_indefinite)
           ++counters.unstable_steps;
       }
-    return report;
   }
 
   template <int dim, class LA>
@@ -111,36 +118,135 @@ namespace Suture
   {
     // the last attempt's: a failure is diagnosed on its correction space
     AffineConstraints<double> step, correction;
-    march(
-      t_a,
-      t_b,
-      "increment " + std::to_string(increment),
-      [&](const double a, const double b) {
-        make_step_constraints(a, b, step, correction);
-        return solve_step(step, correction);
-      },
-      [&](const StepReport  &report,
-          const double       a,
-          const double       b,
-          const std::string &why) {
-        std::ostringstream history;
-        for (const double r : report.residuals)
-          history << ' ' << std::setprecision(3) << r;
-        std::ostringstream m;
-        m << "increment " << increment << " of "
-          << stitches.load().n_increments() << " failed at load "
-          << std::setprecision(10) << b << " (load step from " << a
-          << std::setprecision(6) << ", " << why << "): " << report.failure
-          << ". Residual history:" << history.str()
-          << "; min det F = " << report.state.min_det_F << ". Increments 0.."
-          << increment - 1 << " converged and are "
-          << "written" << (run_directory.empty() ? "" : " in ") << run_directory
-          << ".";
-        StepReport located = report;
-        locate_unstable_mode(*system, linear_solver, correction, located);
-        m << material_diagnosis(view, located);
-        throw SolveFailure(m.str());
-      });
+    const GiveUp              give_up = [&](const StepReport  &report,
+                               const double       a,
+                               const double       b,
+                               const std::string &why) {
+      std::ostringstream history;
+      for (const double r : report.residuals)
+        history << ' ' << std::setprecision(3) << r;
+      std::ostringstream m;
+      m << "increment " << increment << " of " << stitches.load().n_increments()
+        << " failed at load " << std::setprecision(10) << b
+        << " (load step from " << a << std::setprecision(6) << ", " << why
+        << "): " << report.failure << ". Residual history:" << history.str()
+        << "; min det F = " << report.state.min_det_F << ". Increments 0.."
+        << increment - 1 << " converged and are "
+        << "written" << (run_directory.empty() ? "" : " in ") << run_directory
+        << ".";
+      StepReport located = report;
+      locate_unstable_mode(*system, linear_solver, correction, located);
+      m << material_diagnosis(view, located);
+      throw SolveFailure(m.str());
+    };
+    if (parameters.solver.path_following ==
+        Parameters::PathFollowing::arc_length)
+      follow_path(increment, t_a, t_b, step, correction, give_up);
+    else
+      march(
+        t_a,
+        t_b,
+        "increment " + std::to_string(increment),
+        [&](const double a, const double b) {
+          make_step_constraints(a, b, step, correction);
+          return solve_step(step, correction);
+        },
+        give_up);
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::follow_path(const unsigned int         increment,
+                              const double               t_a,
+                              const double               t_b,
+                              AffineConstraints<double> &step,
+                              AffineConstraints<double> &correction,
+                              const GiveUp              &give_up)
+  {
+    std::ostream *log =
+      (vout.is_active() && !test_mode) ? &vout.get_stream() : nullptr;
+    // the ties are linear in the load back to where the piece of the
+    // load path began (a scene without stitches: its start)
+    const double lowest =
+      stitches.n_sites() == 0 ? 0.0 : stitches.load().piece_start(t_a);
+    VectorType direction, lift, lift_ghosted;
+    bool       has_direction = false;
+    const auto attempt       = [&](const double t, const double radius) {
+      const VectorType before = solution;
+      make_step_constraints(t, t_b, step, correction);
+      lift = solution;
+      lift = 0;
+      step.distribute(lift);
+      if constexpr (LA::distributed)
+        {
+          lift_ghosted.reinit(owned, relevant, comm);
+          lift_ghosted = lift;
+        }
+      ArcStep<VectorType> arc;
+      arc.lift         = &lift;
+      arc.lift_ghosted = LA::distributed ? &lift_ghosted : &lift;
+      arc.direction    = has_direction ? &direction : nullptr;
+      arc.radius       = radius;
+      if (loads && loads->has_forces())
+        arc.set_load = [&, t](const double tau) {
+          loads->set_load(t + tau * (t_b - t));
+        };
+      ArcOutcome o;
+      {
+        TimerOutput::Scope timing(timer, "equilibrium iterations");
+        o.report = solve_arc_length_step(*system,
+                                         linear_solver,
+                                         correction,
+                                         parameters.solver,
+                                         solution,
+                                         arc,
+                                         log,
+                                         &reaction_dofs);
+      }
+      o.radius = arc.radius;
+      o.t_end  = t + arc.tau * (t_b - t);
+      count_step(o.report);
+      if (arc.passed_end || (o.report.converged && o.t_end > t_b))
+        {
+          // the arc would pass the increment's end: land on it
+          const StepReport arc_report = o.report;
+          solution                    = before;
+          make_step_constraints(t, t_b, step, correction);
+          o.report = solve_step(step, correction);
+          o.report.iterations += arc_report.iterations;
+          o.report.assembly_time += arc_report.assembly_time;
+          o.report.solve_time += arc_report.solve_time;
+          o.t_end = t_b;
+        }
+      if (!o.report.converged)
+        {
+          solution = before;
+          return o;
+        }
+      direction = solution;
+      direction -= before;
+      has_direction = true;
+      ++arc_steps;
+      if (loads)
+        loads->set_load(o.t_end);
+      if (output)
+        output->write_path_point(increment, o.t_end);
+      return o;
+    };
+    std::ostream discard(nullptr);
+    counters.increment_cuts +=
+      march_arc_length(t_a,
+                       t_b,
+                       lowest,
+                       "increment " + std::to_string(increment),
+                       parameters.solver,
+                       counters.work,
+                       pcout.is_active() ? pcout.get_stream() : discard,
+                       attempt,
+                       give_up,
+                       limit_points);
+    if (loads)
+      loads->set_load(t_b);
   }
 
   template <int dim, class LA>
@@ -294,6 +400,13 @@ namespace Suture
   template void Solid<dim, LA>::advance(const unsigned int,                  \
                                         const double,                        \
                                         const double);                       \
+  template void Solid<dim, LA>::count_step(const StepReport &);              \
+  template void Solid<dim, LA>::follow_path(const unsigned int,              \
+                                            const double,                    \
+                                            const double,                    \
+                                            AffineConstraints<double> &,     \
+                                            AffineConstraints<double> &,     \
+                                            const GiveUp &);                 \
   template void Solid<dim, LA>::solve_afresh(const unsigned int);            \
   template std::vector<LA::Vector> Solid<dim, LA>::carried_fields(           \
     std::vector<unsigned int> &) const;                                      \

@@ -50,30 +50,6 @@ namespace Suture
       return std::min(0.1, std::max(eta, p.krylov_tolerance));
     }
 
-    /** |f| over the DoFs @p constraints constrain: the reactions (over
-     * all ranks) */
-    template <class VectorType>
-    double
-    reaction_norm(const VectorType                &f,
-                  const AffineConstraints<double> &constraints,
-                  const std::vector<bool>         *reaction_dofs,
-                  const MPI_Comm                   comm)
-    {
-      const IndexSet owned = f.locally_owned_elements();
-      double         s     = 0;
-      if (reaction_dofs != nullptr)
-        {
-          for (const auto i : owned)
-            if ((*reaction_dofs)[i])
-              s += f[i] * f[i];
-        }
-      else
-        for (const auto &line : constraints.get_lines())
-          if (owned.is_element(line.index))
-            s += f[line.index] * f[line.index];
-      return std::sqrt(Utilities::MPI::sum(s, comm));
-    }
-
     /**
      * log(r_k / r_k-1) / log(r_k-1 / r_k-2) of the last three residuals
      * above the round-off floor @p floor
@@ -586,10 +562,10 @@ namespace Suture
         if (newton && parameters.line_search && !report.residuals.empty() &&
             !system.has_follower_loads())
           step.line_search();
-        report.reaction_norm = reaction_norm(system.internal_force,
-                                             correction_constraints,
-                                             reaction_dofs,
-                                             system.get_communicator());
+        report.reaction_norm = reaction_force_norm(system.internal_force,
+                                                   correction_constraints,
+                                                   reaction_dofs,
+                                                   system.get_communicator());
         report.residuals.push_back(system.rhs.l2_norm());
         const double floor = 1e-13 * report.reaction_norm;
         if (newton)
@@ -637,6 +613,45 @@ namespace Suture
     report.unstable_mode_curvature = theta;
   }
 
+  std::string
+  cut_stop_reason(const unsigned int        in_a_row,
+                  const unsigned int        cuts,
+                  const double              next_fraction,
+                  const std::string        &shrinking,
+                  const std::string        &of_what,
+                  const Parameters::Solver &p,
+                  const StepWork           &work)
+  {
+    const std::string after =
+      "after " + std::to_string(in_a_row) + " cuts" +
+      (cuts > in_a_row ? " in a row, " + std::to_string(cuts) + " in all" :
+                         std::string());
+    std::ostringstream why;
+    if (in_a_row >= p.max_increment_cuts)
+      why << after;
+    else if (next_fraction < p.min_step_fraction)
+      why << after << "; the next would make " << shrinking << " "
+          << std::setprecision(3) << next_fraction << " " << of_what
+          << ", below 'Min step fraction' = " << p.min_step_fraction;
+    // beyond the multiple: the cuts one step may make, each of 'Max
+    // Newton iterations' at the pace of the converged solves
+    else if (p.max_cut_work > 0 && work.converged > 0 &&
+             work.failed_time > p.max_cut_work * work.converged_time +
+                                  (p.max_increment_cuts + 1.0) *
+                                    p.max_newton_iterations *
+                                    work.converged_time / work.converged)
+      why << after << std::setprecision(3)
+          << "; the run's failed sub-steps have taken " << work.failed_time
+          << " s (" << work.failed
+          << " linear solves), more than 'Max cut work' = " << p.max_cut_work
+          << " times the " << work.converged_time
+          << " s of its converged ones (" << work.converged
+          << "), plus 'Max increment cuts' + 1 = " << p.max_increment_cuts + 1
+          << " steps of 'Max Newton iterations' = " << p.max_newton_iterations
+          << " at their pace";
+    return why.str();
+  }
+
   unsigned int
   march_load_steps(const double                                     a,
                    const double                                     b,
@@ -682,38 +697,11 @@ namespace Suture
           }
         work.failed += report.iterations;
         work.failed_time += report.assembly_time + report.solve_time;
-        const std::string after =
-          "after " + std::to_string(in_a_row) + " cuts" +
-          (cuts > in_a_row ? " in a row, " + std::to_string(cuts) + " in all" :
-                             std::string());
-        std::ostringstream why;
-        const double       half = 0.5 * (t_next - t);
-        if (in_a_row >= p.max_increment_cuts)
-          why << after;
-        else if (half < p.min_step_fraction * whole)
-          why << after << "; the next would make the sub-step "
-              << std::setprecision(3) << half / whole
-              << " of the step, below 'Min step fraction' = "
-              << p.min_step_fraction;
-        // beyond the multiple: the cuts one step may make, each of 'Max
-        // Newton iterations' at the pace of the converged solves
-        else if (p.max_cut_work > 0 && work.converged > 0 &&
-                 work.failed_time > p.max_cut_work * work.converged_time +
-                                      (p.max_increment_cuts + 1.0) *
-                                        p.max_newton_iterations *
-                                        work.converged_time / work.converged)
-          why << after << std::setprecision(3)
-              << "; the run's failed sub-steps have taken " << work.failed_time
-              << " s (" << work.failed
-              << " linear solves), more than 'Max cut work' = "
-              << p.max_cut_work << " times the " << work.converged_time
-              << " s of its converged ones (" << work.converged
-              << "), plus 'Max increment cuts' + 1 = "
-              << p.max_increment_cuts + 1 << " steps of 'Max Newton "
-              << "iterations' = " << p.max_newton_iterations
-              << " at their pace";
-        if (!why.str().empty())
-          give_up(report, t, t_next, why.str()); // throws
+        const double      half = 0.5 * (t_next - t);
+        const std::string why  = cut_stop_reason(
+          in_a_row, cuts, half / whole, "the sub-step", "of the step", p, work);
+        if (!why.empty())
+          give_up(report, t, t_next, why); // throws
         ++in_a_row;
         ++cuts;
         out << "  " << what << ": " << report.failure << "; cutting the step "

@@ -103,6 +103,32 @@ namespace Suture
                           "this many linear solves (the predictor included) "
                           "doubles the next sub-step, up to the whole "
                           "increment; 0 keeps the cut size.");
+        prm.declare_entry(
+          "Path following",
+          "load control",
+          Patterns::Selection("load control|arc-length"),
+          "'load control': each sub-step prescribes its load (the stitch "
+          "closure, a scene's load factor) and Newton finds the state; "
+          "where the load passes a limit point (the largest load a state "
+          "nearby can bear: a snap-through, a fold) no state exists and "
+          "the cuts fail. 'arc-length': Crisfield's cylindrical arc-length "
+          "method, in which the load of a sub-step is an unknown and the "
+          "length of its displacement step is prescribed, so that the steps "
+          "follow the path round a limit point, the load falling and "
+          "rising again; each increment still ends at its load, reached "
+          "by a last load-controlled step. Every arc step is a row of "
+          "<run folder>/path.txt, and each limit point passed is reported. "
+          "Needs a direct linear solver past a limit point (the tangent is "
+          "indefinite there): the shifted tangent of 'Indefinite tangent' "
+          "is not used.");
+        prm.declare_entry("Arc-length steps",
+                          "10",
+                          Patterns::Integer(1, 100000),
+                          "With 'Path following = arc-length': the first "
+                          "arc step of an increment is this fraction of "
+                          "its linear predictor's length; a step that "
+                          "fails is halved, one that converges easily "
+                          "doubles the next, up to that length.");
         prm.declare_entry("Min admissible stretch",
                           "0",
                           Patterns::Double(0, 1),
@@ -155,6 +181,17 @@ namespace Suture
         min_admissible_stretch = prm.get_double("Min admissible stretch");
         line_search            = prm.get_bool("Line search");
         line_search_steps      = prm.get_integer("Line search steps");
+        path_following         = prm.get("Path following") == "arc-length" ?
+                                   PathFollowing::arc_length :
+                                   PathFollowing::load_control;
+        arc_length_steps       = prm.get_integer("Arc-length steps");
+        if (path_following == PathFollowing::arc_length &&
+            mode != SolutionMode::newton)
+          reject("Solver",
+                 "Path following",
+                 "arc-length",
+                 "needs 'Solution mode' = newton: the arc-length steps "
+                 "iterate to equilibrium, the incremental scheme does not");
       }
       prm.leave_subsection();
     }

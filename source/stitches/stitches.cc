@@ -161,6 +161,15 @@ namespace Suture
     return s;
   }
 
+  double
+  LoadSequence::piece_start(const double t) const
+  {
+    // the windows of the stitches are [start + k, start + k + 1] and the
+    // loading phase is [0, 1]: the pieces begin at whole loads (the same
+    // snap of round-off as progress())
+    return std::max(0.0, std::floor(t + 1e-12));
+  }
+
   namespace
   {
     /** Left-flank DoFs: (dof, (component, reference support point)). */

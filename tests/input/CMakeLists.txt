@@ -92,6 +92,8 @@ suture_input_test(restart_without_checkpoint --restart
   "--restart" "there is no checkpoint" "Output/Checkpoint every")
 suture_input_test(contact_incremental ${_dir}/contact_incremental.prm
   "Contact/Mode" "= on" "Solution mode = newton")
+suture_input_test(arc_length_incremental ${_dir}/arc_length_incremental.prm
+  "Solver/Path following" "arc-length" "Solution mode' = newton")
 suture_input_test(contact_half_domain ${_dir}/contact_half_domain.prm
   "Contact/Mode" "= auto" "Domain = full")
 suture_input_test(mixed_svk ${_dir}/mixed_svk.prm

@@ -857,3 +857,31 @@ add_test(NAME scenes/orientation_study_ellipse_checks
     columns 2 tolerance 1e-6 mirror 30 -30)
 set_tests_properties(scenes/orientation_study_ellipse_checks PROPERTIES
   FIXTURES_REQUIRED scene_orientation_study_ellipse)
+
+# Snap-through of the clamped shallow arch by arc-length steps: every arc
+# step on shallow-arch theory's closed form Q(xi) (scenes/shallow_arch.prm
+# says why each bound holds), on 1 and 2 ranks (whose fixtures the
+# two-rank loop above sets).
+foreach(_ranks one two)
+  if(_ranks STREQUAL "one")
+    set(_arch ${_scene_dir}/shallow_arch.${SUTURE_BUILD_SUFFIX}/runs/shallow_arch)
+    set(_fixture scene_shallow_arch_one_rank)
+  else()
+    set(_arch ${_scene_dir}/shallow_arch.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/shallow_arch)
+    set(_fixture scene_shallow_arch_two_ranks)
+  endif()
+  add_test(NAME scenes/shallow_arch_path_${_ranks}_rank
+    COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_arch}/path.txt
+      "(xi := 5.5 + probe_1_uy / (1e-3 / 12 ** 0.5)) is not None"
+      "(Q := (5.5 - xi) + xi * (5.5 ** 2 - xi ** 2) / 16) is not None"
+      "rows >= 40"
+      "max(abs(10 * load_factor - Q)) <= 0.005 * 6.794"
+      "abs(max(load_factor[xi > 0]) / 0.67940 - 1) <= 0.005"
+      "abs(min(load_factor[xi < 0]) / 0.42060 - 1) <= 0.005"
+      "all(np.diff(xi) < 0) and max(-np.diff(xi)) <= 0.5"
+      "abs(final('load_factor') - 1) <= 1e-12"
+      "abs(xi[-1] / -5.287 - 1) <= 0.005"
+      "all(min_det_F > 0)")
+  set_tests_properties(scenes/shallow_arch_path_${_ranks}_rank PROPERTIES
+    FIXTURES_REQUIRED ${_fixture})
+endforeach()

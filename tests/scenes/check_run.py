@@ -2,6 +2,7 @@
 """Check a run's table (increments.txt) against conditions on its columns.
 
   check_run.py <run dir> <condition>...
+  check_run.py <run dir>/path.txt <condition>...   (another table)
 
 Each condition is a Python expression over the table's columns as numpy
 arrays (e.g. "max(max_closed_gap) <= 1e-11"); `rows` is the number of rows,
@@ -41,7 +42,9 @@ def read_table(path):
 
 def main():
     directory, conditions = sys.argv[1], sys.argv[2:]
-    table, n = read_table(os.path.join(directory, "increments.txt"))
+    file = directory if directory.endswith(".txt") else \
+        os.path.join(directory, "increments.txt")
+    table, n = read_table(file)
     scope = dict(table)
     scope.update(rows=n, np=np, final=lambda c: table[c][-1],
                  column=lambda c: table[c],

@@ -33,6 +33,15 @@ namespace Suture
     void
     write(const unsigned int increment);
 
+    /**
+     * One converged arc step ('Path following = arc-length') of
+     * @p increment, at load @p t: its row of <run folder>/path.txt (the
+     * load, the loads' factor, the probes, the energy, min det F), the
+     * equilibrium path the steps trace, limit points included (collective).
+     */
+    void
+    write_path_point(const unsigned int increment, const double t);
+
     /** The VTU series, the table and the history so far, and the largest
      * crossing of the flanks seen (a checkpoint saves and restores them). */
     OutputSeries &
@@ -79,8 +88,12 @@ namespace Suture
     const std::string       directory;
     OutputSeries            vtu;
     RunTable                rows;
-    RunHistory              run_history;
-    double                  largest_overlap = 0;
+    /** the arc steps' path (not kept by a checkpoint: after a restart it
+     * holds the steps since) */
+    RunTable     path;
+    unsigned int path_steps = 0;
+    RunHistory   run_history;
+    double       largest_overlap = 0;
   };
 } // namespace Suture
 

@@ -29,6 +29,7 @@
 #include <suture/io/diagnostics.h>
 #include <suture/material/material.h>
 #include <suture/mesh/scene.h>
+#include <suture/solver/arc_length.h>
 #include <suture/solver/linear_algebra.h>
 #include <suture/solver/linear_solver.h>
 #include <suture/solver/newton.h>
@@ -201,9 +202,27 @@ namespace Suture
           const std::string                               &what,
           const std::function<StepReport(double, double)> &attempt,
           const GiveUp                                    &give_up);
-    /** Solve the load step [t_a, t_b] of @p increment with march(). */
+    /** Count a load step's iterations and times; a converged @p report
+     * becomes the state's. */
+    void
+    count_step(const StepReport &report);
+    /** Solve the load step [t_a, t_b] of @p increment with march(), or
+     * with march_arc_length() ('Path following = arc-length'). */
     void
     advance(const unsigned int increment, const double t_a, const double t_b);
+    /**
+     * advance()'s arc-length march over [t_a, t_b], with the step's
+     * constraints in @p step and @p correction (the last attempt's): each
+     * converged arc step a row of the path table, a step that would pass
+     * t_b replaced by a load-controlled one to t_b.
+     */
+    void
+    follow_path(const unsigned int                 increment,
+                const double                       t_a,
+                const double                       t_b,
+                dealii::AffineConstraints<double> &step,
+                dealii::AffineConstraints<double> &correction,
+                const GiveUp                      &give_up);
     /** Solve increments 1..@p last from the undeformed state on the
      * current mesh (the stitches' insertion states cleared). */
     void
@@ -317,6 +336,10 @@ namespace Suture
     std::unique_ptr<NodalGeometry<dim>>         nodes;
     StepReport                                  last_step;
     RunCounters                                 counters;
+    /** 'Path following = arc-length': the loads of the limit points
+     * passed, and the arc steps taken */
+    std::vector<double> limit_points;
+    unsigned int        arc_steps = 0;
     /** @} */
 
     /** @name The parts that report and those that act on the run */

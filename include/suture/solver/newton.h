@@ -1,6 +1,7 @@
 #ifndef suture_solver_newton_h
 #define suture_solver_newton_h
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
@@ -11,6 +12,7 @@
 #include <suture/solver/linear_solver_parameters.h>
 #include <suture/solver/solver_parameters.h>
 
+#include <cmath>
 #include <functional>
 #include <ostream>
 #include <stdexcept>
@@ -82,6 +84,33 @@ namespace Suture
     double
     residual() const;
   };
+
+  /**
+   * |f| over the DoFs @p reaction_dofs marks, or else over those
+   * @p constraints constrain (over all ranks): the reactions, the force
+   * scale of a load step's relative tolerance.
+   */
+  template <class VectorType>
+  double
+  reaction_force_norm(const VectorType                        &f,
+                      const dealii::AffineConstraints<double> &constraints,
+                      const std::vector<bool>                 *reaction_dofs,
+                      const MPI_Comm                           comm)
+  {
+    const dealii::IndexSet owned = f.locally_owned_elements();
+    double                 s     = 0;
+    if (reaction_dofs != nullptr)
+      {
+        for (const auto i : owned)
+          if ((*reaction_dofs)[i])
+            s += f[i] * f[i];
+      }
+    else
+      for (const auto &line : constraints.get_lines())
+        if (owned.is_element(line.index))
+          s += f[line.index] * f[line.index];
+    return std::sqrt(dealii::Utilities::MPI::sum(s, comm));
+  }
 
   /**
    * One load step from the converged state @p u.  The first solve uses
@@ -161,6 +190,22 @@ namespace Suture
    */
   using GiveUp = std::function<
     void(const StepReport &, double a, double b, const std::string &why)>;
+
+  /**
+   * Why a march stops instead of cutting again (empty: it cuts), by the
+   * fail-fast rules of march_load_steps(): @p in_a_row failed sub-steps
+   * in a row (@p cuts in all), the next would be @p next_fraction of the
+   * first ("<shrinking> 0.001 <of_what>"), or the run's failed work in
+   * @p work exceeds its allowance.
+   */
+  std::string
+  cut_stop_reason(const unsigned int        in_a_row,
+                  const unsigned int        cuts,
+                  const double              next_fraction,
+                  const std::string        &shrinking,
+                  const std::string        &of_what,
+                  const Parameters::Solver &parameters,
+                  const StepWork           &work);
 
   /**
    * Go from @p a to @p b (a load, or a closure fraction) in sub-steps,

@@ -22,6 +22,16 @@ namespace Suture
       newton
     };
 
+    /** How a load step moves along the equilibrium path. */
+    enum class PathFollowing
+    {
+      /** the load parameter prescribed, sub-steps cut where Newton fails */
+      load_control,
+      /** Crisfield's cylindrical arc-length: the load parameter an unknown,
+       * the step's length in displacement prescribed (round limit points) */
+      arc_length
+    };
+
     /** Non-linear and linear solver controls. */
     struct Solver
     {
@@ -52,6 +62,10 @@ namespace Suture
        * energy falls toward collapse)
        */
       bool shift_indefinite = true;
+      /** 'Path following', and the arc-length steps an increment's
+       * predictor is divided into */
+      PathFollowing path_following   = PathFollowing::load_control;
+      unsigned int  arc_length_steps = 10;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -101,6 +101,16 @@ namespace Suture
     double
     progress(const unsigned int site, const double t) const;
 
+    /**
+     * Where the piece of the load path holding @p t begins: the last load
+     * at or before it where a stitch is inserted or finished (or the
+     * loading phase ends), so that every stitch's progress is linear from
+     * there to the next such load.  Arc-length steps extrapolate the
+     * ties linearly, and go back no further.
+     */
+    double
+    piece_start(const double t) const;
+
   private:
     std::vector<unsigned int> order;
     unsigned int              increments_per_stitch;

@@ -1,0 +1,2 @@
+// parameters/shallow_arch.geo as shipped (scenes/shallow_arch).
+Include "../../parameters/shallow_arch.geo";
