@@ -150,7 +150,8 @@ namespace Suture
   template <int dim, class LA>
   void
   IncrementOutput<dim, LA>::write_path_point(const unsigned int increment,
-                                             const double       t)
+                                             const double       t,
+                                             const int          stable)
   {
     TimerOutput::Scope  timing(view.timer(), "output");
     const VectorType   &u = view.ghosted_solution();
@@ -173,6 +174,12 @@ namespace Suture
       }
     path.add("energy", q.energy, 10, dim == 2 ? "J/m" : "J");
     path.add("min_det_F", q.min_det_F, 6);
+    if (view.contact() != nullptr)
+      {
+        path.add("contact_points", q.contact_points);
+        path.add("max_penetration", q.max_penetration, 6, "m");
+      }
+    path.add("stable", std::to_string(stable));
     path.add("iterations", view.last_step().iterations);
     if (writing_rank())
       path.write();

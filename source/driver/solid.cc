@@ -246,8 +246,10 @@ namespace Suture
   Solid<dim, LA>::finish()
   {
     summary.print_final_state(output->max_overlap());
-    if (parameters.solver.path_following ==
-        Parameters::PathFollowing::arc_length)
+    if (parameters.solver.path_following !=
+          Parameters::PathFollowing::load_control &&
+        (arc_steps > 0 || parameters.solver.path_following ==
+                            Parameters::PathFollowing::arc_length))
       {
         pcout << "Path following: arc-length, " << arc_steps
               << " arc steps (rows of path.txt); ";

@@ -8,6 +8,7 @@
 #include <suture/driver/solid.h>
 #include <suture/input/parameters.h>
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -68,7 +69,7 @@ namespace Suture
 
   template <int dim, class LA>
   void
-  Solid<dim, LA>::count_step(const StepReport &report)
+  Solid<dim, LA>::count_step(const StepReport &report, const bool load_step)
   {
     counters.increment_iterations += report.iterations;
     counters.assembly_time += report.assembly_time;
@@ -78,7 +79,7 @@ namespace Suture
       {
         last_step = report;
         // the tangent of the last iteration: at (nearly) the converged state
-        if (linear_solver.statistics().last_indefinite)
+        if (load_step && linear_solver.statistics().last_indefinite)
           ++counters.unstable_steps;
       }
   }
@@ -139,10 +140,13 @@ namespace Suture
       m << material_diagnosis(view, located);
       throw SolveFailure(m.str());
     };
-    if (parameters.solver.path_following ==
-        Parameters::PathFollowing::arc_length)
-      follow_path(increment, t_a, t_b, step, correction, give_up);
-    else
+    const auto path = parameters.solver.path_following;
+    if (path == Parameters::PathFollowing::arc_length)
+      {
+        follow_path(increment, t_a, t_b, step, correction, give_up);
+        return;
+      }
+    const auto by_load = [&](const GiveUp &stop) {
       march(
         t_a,
         t_b,
@@ -151,7 +155,43 @@ namespace Suture
           make_step_constraints(a, b, step, correction);
           return solve_step(step, correction);
         },
-        give_up);
+        stop);
+    };
+    if (path == Parameters::PathFollowing::load_control)
+      {
+        by_load(give_up);
+        return;
+      }
+    // 'auto': where load control gives up, arc-length from the start of
+    // the increment, its cuts forgotten (another method's)
+    struct Stuck
+    {
+      std::string why;
+      double      at;
+    };
+    const VectorType start = solution;
+    const StepWork   work  = counters.work;
+    try
+      {
+        by_load([](const StepReport &,
+                   const double,
+                   const double       b,
+                   const std::string &why) {
+          throw Stuck{why, b};
+        });
+        return;
+      }
+    catch (const Stuck &stuck)
+      {
+        pcout << "  increment " << increment << ": load control stops at load "
+              << std::setprecision(6) << stuck.at << " (" << stuck.why
+              << "); the increment again by arc-length steps ('Path "
+                 "following = auto')"
+              << std::endl;
+      }
+    solution      = start;
+    counters.work = work;
+    follow_path(increment, t_a, t_b, step, correction, give_up);
   }
 
   template <int dim, class LA>
@@ -165,18 +205,28 @@ namespace Suture
   {
     std::ostream *log =
       (vout.is_active() && !test_mode) ? &vout.get_stream() : nullptr;
-    // the ties are linear in the load back to where the piece of the
-    // load path began (a scene without stitches: its start)
-    const double lowest =
-      stitches.n_sites() == 0 ? 0.0 : stitches.load().piece_start(t_a);
-    VectorType direction, lift, lift_ghosted;
-    bool       has_direction = false;
-    const auto attempt       = [&](const double t, const double radius) {
+    // The increment's constraints once, from its start (where a stitch is
+    // inserted): every arc step's are these scaled to what is left of it,
+    // so that the ties stay linear in the load on both sides of the
+    // increment, below its start too (the stitch then pulled less than at
+    // its insertion: pushing).  A step from t prescribes (t_b - t) /
+    // (t_b - t_a) of them.
+    make_step_constraints(t_a, t_b, step, correction);
+    VectorType whole = solution;
+    whole            = 0;
+    step.distribute(whole);
+    const double piece = stitches.load().piece_start(t_a);
+    // a whole closure back: the stitch would push the flanks apart by as
+    // much as it pulls them together
+    const double              lowest = std::max(0.0, piece - 1);
+    AffineConstraints<double> part;
+    VectorType                direction, lift, lift_ghosted;
+    bool                      has_direction = false, said_below = false;
+    const auto attempt = [&](const double t, const double radius) {
       const VectorType before = solution;
-      make_step_constraints(t, t_b, step, correction);
-      lift = solution;
-      lift = 0;
-      step.distribute(lift);
+      const double     share  = (t_b - t) / (t_b - t_a);
+      lift                    = whole;
+      lift *= share;
       if constexpr (LA::distributed)
         {
           lift_ghosted.reinit(owned, relevant, comm);
@@ -205,14 +255,42 @@ namespace Suture
       }
       o.radius = arc.radius;
       o.t_end  = t + arc.tau * (t_b - t);
-      count_step(o.report);
+      if (o.report.converged && !arc.passed_end && has_direction &&
+          o.t_end < t_b)
+        {
+          // A step that turns back along the path it came by (its
+          // displacement step against the last one's) has not passed a
+          // limit point, where the path in u goes on smoothly: its
+          // corrector fell back onto the branch behind (the radius too
+          // long for the bend there).  It is cut like a failed step.
+          VectorType step_taken = solution;
+          step_taken -= before;
+          const double turn = (step_taken * direction) /
+                              (step_taken.l2_norm() * direction.l2_norm());
+          if (!(turn > 0))
+            {
+              o.report.converged = false;
+              std::ostringstream m;
+              m << "the arc step turned back along the path it came by (at "
+                << std::setprecision(3)
+                << std::acos(std::max(-1.0, turn)) * 180 / numbers::PI
+                << " degrees to the last step)";
+              o.report.failure = m.str();
+            }
+        }
+      count_step(o.report, false);
       if (arc.passed_end || (o.report.converged && o.t_end > t_b))
         {
           // the arc would pass the increment's end: land on it
           const StepReport arc_report = o.report;
           solution                    = before;
-          make_step_constraints(t, t_b, step, correction);
-          o.report = solve_step(step, correction);
+          part.clear();
+          part.copy_from(step);
+          for (const auto &line : step.get_lines())
+            part.set_inhomogeneity(line.index, share * line.inhomogeneity);
+          if (loads)
+            loads->set_load(t_b);
+          o.report = solve_step(part, correction);
           o.report.iterations += arc_report.iterations;
           o.report.assembly_time += arc_report.assembly_time;
           o.report.solve_time += arc_report.solve_time;
@@ -227,10 +305,25 @@ namespace Suture
       direction -= before;
       has_direction = true;
       ++arc_steps;
+      if (o.t_end < piece && !said_below)
+        {
+          pcout << "  increment " << increment
+                << ": the path goes back below load " << piece
+                << ", where the stitch was inserted: beyond its limit "
+                   "point the equilibrium holds with less closure (the "
+                   "stitch pushing), a snap-back"
+                << std::endl;
+          said_below = true;
+        }
       if (loads)
         loads->set_load(o.t_end);
+      // CHOLMOD tells whether the last tangent was positive definite
+      const int stable =
+        linear_solver.name().find("CHOLMOD") == std::string::npos ?
+          -1 :
+          (linear_solver.statistics().last_indefinite ? 0 : 1);
       if (output)
-        output->write_path_point(increment, o.t_end);
+        output->write_path_point(increment, o.t_end, stable);
       return o;
     };
     std::ostream discard(nullptr);
@@ -400,7 +493,7 @@ namespace Suture
   template void Solid<dim, LA>::advance(const unsigned int,                  \
                                         const double,                        \
                                         const double);                       \
-  template void Solid<dim, LA>::count_step(const StepReport &);              \
+  template void Solid<dim, LA>::count_step(const StepReport &, const bool);  \
   template void Solid<dim, LA>::follow_path(const unsigned int,              \
                                             const double,                    \
                                             const double,                    \

@@ -87,6 +87,8 @@ namespace Suture
             (first.empty() ? std::string(" on another rank") : ": " + first);
           return false;
         }
+      report.indefinite_tangents +=
+        linear_solver.statistics().last_indefinite ? 1 : 0;
       correction.distribute(x[0]);
       correction.distribute(x[1]);
       du_r = x[0];
@@ -262,11 +264,11 @@ namespace Suture
                         t,
                         o.t_end,
                         "the path turns back below load " + at(lowest) +
-                          ", where this stitch was inserted (or the last "
-                          "finished): beyond its limit point the state "
-                          "needs less closure than the stitches already "
-                          "hold, a snap the ties cannot follow; try "
-                          "contact, another site or a finer mesh there");
+                          " (the start of the run, or a whole closure "
+                          "below the stitch's insertion): past its limit "
+                          "point the equilibrium path does not come back "
+                          "within reach; try contact, another site or a "
+                          "finer mesh there");
               }
             const int way = o.t_end > t ? 1 : (o.t_end < t ? -1 : rising);
             if (way != rising)

@@ -353,6 +353,11 @@ namespace Suture
         const bool         definite = cholesky->factorize(K);
         factor_shifted              = false;
         stats.analyses += cholesky->analyses - analyses;
+        // what the last factorisation found (an arc-length step's
+        // stability), not counted among the Newton solves' indefinite ones
+        stats.last_indefinite = !definite;
+        if (!definite)
+          stats.indefinite_dof = cholesky->pivot();
         if (definite)
           {
             for (unsigned int k = 0; k < b.size(); ++k)

@@ -106,7 +106,7 @@ namespace Suture
         prm.declare_entry(
           "Path following",
           "load control",
-          Patterns::Selection("load control|arc-length"),
+          Patterns::Selection("load control|arc-length|auto"),
           "'load control': each sub-step prescribes its load (the stitch "
           "closure, a scene's load factor) and Newton finds the state; "
           "where the load passes a limit point (the largest load a state "
@@ -120,7 +120,10 @@ namespace Suture
           "<run folder>/path.txt, and each limit point passed is reported. "
           "Needs a direct linear solver past a limit point (the tangent is "
           "indefinite there): the shifted tangent of 'Indefinite tangent' "
-          "is not used.");
+          "is not used. 'auto': load control, and where an increment's "
+          "cuts give up (the fail-fast rules), that increment again from "
+          "its start by arc-length steps, the next ones by load control "
+          "again.");
         prm.declare_entry("Arc-length steps",
                           "10",
                           Patterns::Integer(1, 100000),
@@ -181,15 +184,16 @@ namespace Suture
         min_admissible_stretch = prm.get_double("Min admissible stretch");
         line_search            = prm.get_bool("Line search");
         line_search_steps      = prm.get_integer("Line search steps");
-        path_following         = prm.get("Path following") == "arc-length" ?
-                                   PathFollowing::arc_length :
-                                   PathFollowing::load_control;
-        arc_length_steps       = prm.get_integer("Arc-length steps");
-        if (path_following == PathFollowing::arc_length &&
+        const std::string path = prm.get("Path following");
+        path_following   = path == "arc-length" ? PathFollowing::arc_length :
+                           path == "auto"       ? PathFollowing::automatic :
+                                                  PathFollowing::load_control;
+        arc_length_steps = prm.get_integer("Arc-length steps");
+        if (path_following != PathFollowing::load_control &&
             mode != SolutionMode::newton)
           reject("Solver",
                  "Path following",
-                 "arc-length",
+                 path,
                  "needs 'Solution mode' = newton: the arc-length steps "
                  "iterate to equilibrium, the incremental scheme does not");
       }

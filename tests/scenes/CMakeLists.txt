@@ -881,7 +881,30 @@ foreach(_ranks one two)
       "all(np.diff(xi) < 0) and max(-np.diff(xi)) <= 0.5"
       "abs(final('load_factor') - 1) <= 1e-12"
       "abs(xi[-1] / -5.287 - 1) <= 0.005"
-      "all(min_det_F > 0)")
+      "all(min_det_F > 0)"
+      # the equilibria between the limit points (xi = +-2.18) are unstable
+      # (CHOLMOD finds their tangent indefinite), those outside stable;
+      # KLU on 2 ranks cannot tell (-1)
+      "all(stable[abs(xi) < 2.0] == 0) and all(stable[abs(xi) > 2.4] == 1) if '${_ranks}' == 'one' else all(stable == -1)")
   set_tests_properties(scenes/shallow_arch_path_${_ranks}_rank PROPERTIES
     FIXTURES_REQUIRED ${_fixture})
 endforeach()
+# 'Path following = auto' on the same arch (scenes/shallow_arch_auto.prm).
+set_property(TEST scenes/shallow_arch_auto.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY
+  FIXTURES_SETUP scene_shallow_arch_auto)
+suture_scene_run_dir(_auto shallow_arch_auto)
+add_test(NAME scenes/shallow_arch_auto_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py
+    ${_scene_dir}/shallow_arch.${SUTURE_BUILD_SUFFIX}/runs/shallow_arch ${_auto}
+    1e-6 energy probe_1_uy "reaction_*" min_det_F)
+set_tests_properties(scenes/shallow_arch_auto_agrees PROPERTIES
+  FIXTURES_REQUIRED "scene_shallow_arch_one_rank;scene_shallow_arch_auto")
+add_test(NAME scenes/shallow_arch_auto_path
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_auto}/path.txt
+    "(xi := 5.5 + probe_1_uy / (1e-3 / 12 ** 0.5)) is not None"
+    "all(increment == 7)"
+    "abs(max(load_factor[xi > 0]) / 0.67940 - 1) <= 0.005"
+    "abs(min(load_factor[xi < 0]) / 0.42060 - 1) <= 0.005"
+    "abs(final('load_factor') - 0.7) <= 1e-12")
+set_tests_properties(scenes/shallow_arch_auto_path PROPERTIES
+  FIXTURES_REQUIRED scene_shallow_arch_auto)

@@ -19,7 +19,20 @@
 //    stops short of 0.5; with neither guard it would never stop.
 //  - A step that fails once and then converges in halves is not stopped,
 //    and reaches the end exactly.
+// And the arc-length march (march_arc_length) on a model path whose load
+// is t(s) = 4 s^3 - 6 s^2 + 2.5 s along its arc length s: the load rises
+// to a limit point t = 0.3180 at s = 0.2959, falls to 0.1820 at 0.7041
+// and rises again to the end t = 1; an arc step of radius ds goes from s
+// to s + ds, the first radius is 0.05.
+//  - Every step converges: both limit points are reported, within one
+//    step of the exact ones (the steps sample the path), and the march
+//    lands on 1 exactly, without a cut.
+//  - Steps longer than 0.02 fail: each is halved, and the march still
+//    lands on 1.
+//  - A path t(s) = 2.5 s - 6 s^2 that turns back below the lowest load 0
+//    stops the march, saying so.
 
+#include <suture/solver/arc_length.h>
 #include <suture/solver/newton.h>
 
 #include <cmath>
@@ -104,6 +117,61 @@ namespace
     return o;
   }
 
+  /** The arc-length march along the model path @p t(s), whose steps
+   * converge up to the radius @p largest. */
+  template <class Path>
+  Outcome
+  follow(const Path &t_of, const double largest, std::vector<double> &limits)
+  {
+    Outcome                  o;
+    std::ostream             quiet(nullptr);
+    const Parameters::Solver p = solver(1e-4, 0);
+    double                   s = 0;
+    struct Stop
+    {};
+    try
+      {
+        o.cuts = march_arc_length(
+          0,
+          1,
+          0,
+          "step",
+          p,
+          o.work,
+          quiet,
+          [&](const double, const double radius) {
+            ArcOutcome a;
+            ++o.attempts;
+            a.radius               = radius > 0 ? radius : 0.05;
+            a.report.converged     = a.radius <= largest;
+            a.report.iterations    = a.report.converged ? 3 : 10;
+            a.report.assembly_time = 0.1;
+            if (!a.report.converged)
+              {
+                a.report.failure = "no equilibrium";
+                return a;
+              }
+            s += a.radius;
+            a.t_end   = std::min(1.0, t_of(s));
+            o.reached = a.t_end;
+            if (o.attempts > 100000)
+              throw Stop();
+            return a;
+          },
+          [&](const StepReport &, double a, double b, const std::string &why) {
+            o.stopped = true;
+            o.why     = why;
+            o.a       = a;
+            o.b       = b;
+            throw Stop();
+          },
+          limits);
+      }
+    catch (const Stop &)
+      {}
+    return o;
+  }
+
   bool
   says(const Outcome &o, const std::string &what)
   {
@@ -150,4 +218,34 @@ main()
   std::cout << "fails once: not stopped " << yes(!r.stopped) << ", 1 cut "
             << yes(r.cuts == 1) << ", reached 1 exactly " << yes(r.reached == 1)
             << std::endl;
+
+  const auto cubic = [](const double x) {
+    return 4 * x * x * x - 6 * x * x + 2.5 * x;
+  };
+  // one step of 0.05 moves the load by at most |t'| 0.05 = 0.125 near s = 0
+  // and by 0.05^2 |t''| / 2 ~ 0.02 near a limit point
+  std::vector<double> limits;
+  const Outcome       f = follow(cubic, 1, limits);
+  std::cout << "arc-length, every step converges: 2 limit points "
+            << yes(limits.size() == 2) << " near 0.3180 and 0.1820 "
+            << yes(limits.size() == 2 && std::abs(limits[0] - 0.3180) < 0.01 &&
+                   std::abs(limits[1] - 0.1820) < 0.01)
+            << ", not stopped " << yes(!f.stopped) << ", no cut "
+            << yes(f.cuts == 0) << ", reached 1 exactly " << yes(f.reached == 1)
+            << std::endl;
+
+  limits.clear();
+  const Outcome h = follow(cubic, 0.02, limits);
+  std::cout << "arc-length, steps beyond 0.02 fail: cut " << yes(h.cuts >= 2)
+            << ", not stopped " << yes(!h.stopped) << ", 2 limit points "
+            << yes(limits.size() == 2) << ", reached 1 exactly "
+            << yes(h.reached == 1) << std::endl;
+
+  limits.clear();
+  const Outcome b =
+    follow([](const double x) { return 2.5 * x - 6 * x * x; }, 1, limits);
+  std::cout << "arc-length, a path back below the lowest load: stopped "
+            << yes(b.stopped) << " saying so "
+            << yes(says(b, "turns back below load 0")) << ", after its limit "
+            << "point " << yes(limits.size() == 1) << std::endl;
 }

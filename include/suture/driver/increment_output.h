@@ -36,11 +36,15 @@ namespace Suture
     /**
      * One converged arc step ('Path following = arc-length') of
      * @p increment, at load @p t: its row of <run folder>/path.txt (the
-     * load, the loads' factor, the probes, the energy, min det F), the
-     * equilibrium path the steps trace, limit points included (collective).
+     * load, the loads' factor, the probes, the energy, min det F, contact,
+     * and @p stable: 1 if its last tangent was positive definite, 0 if
+     * not, -1 if the linear solver cannot tell), the equilibrium path the
+     * steps trace, limit points included (collective).
      */
     void
-    write_path_point(const unsigned int increment, const double t);
+    write_path_point(const unsigned int increment,
+                     const double       t,
+                     const int          stable);
 
     /** The VTU series, the table and the history so far, and the largest
      * crossing of the flanks seen (a checkpoint saves and restores them). */

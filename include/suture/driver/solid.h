@@ -203,9 +203,11 @@ namespace Suture
           const std::function<StepReport(double, double)> &attempt,
           const GiveUp                                    &give_up);
     /** Count a load step's iterations and times; a converged @p report
-     * becomes the state's. */
+     * becomes the state's, and with @p load_step (not an arc step, whose
+     * path crosses unstable states on purpose) an unstable end state is
+     * counted. */
     void
-    count_step(const StepReport &report);
+    count_step(const StepReport &report, const bool load_step = true);
     /** Solve the load step [t_a, t_b] of @p increment with march(), or
      * with march_arc_length() ('Path following = arc-length'). */
     void

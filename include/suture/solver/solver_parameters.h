@@ -29,7 +29,10 @@ namespace Suture
       load_control,
       /** Crisfield's cylindrical arc-length: the load parameter an unknown,
        * the step's length in displacement prescribed (round limit points) */
-      arc_length
+      arc_length,
+      /** load control, and arc-length for an increment where its march
+       * gives up */
+      automatic
     };
 
     /** Non-linear and linear solver controls. */
