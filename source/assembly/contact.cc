@@ -289,14 +289,15 @@ namespace Suture
   } // namespace
 
   template <int dim>
-  ContactPair<dim>::ContactPair(const Mapping<dim>      &mapping,
-                                const DoFHandler<dim>   &dof_handler,
-                                const types::boundary_id first,
-                                const types::boundary_id second,
-                                const double             penalty_factor,
-                                const double             modulus,
-                                const unsigned int       n_points,
-                                const bool               self_contact)
+  ContactPair<dim>::ContactPair(const Mapping<dim>         &mapping,
+                                const DoFHandler<dim>      &dof_handler,
+                                const types::boundary_id    first,
+                                const types::boundary_id    second,
+                                const double                penalty_factor,
+                                const double                modulus,
+                                const unsigned int          n_points,
+                                const bool                  self_contact,
+                                const std::optional<double> mirror)
     : ContactPair(mapping,
                   dof_handler,
                   std::vector<types::boundary_id>{first},
@@ -304,7 +305,8 @@ namespace Suture
                   penalty_factor,
                   modulus,
                   n_points,
-                  self_contact)
+                  self_contact,
+                  mirror)
   {}
 
   template <int dim>
@@ -312,16 +314,21 @@ namespace Suture
                                 const DoFHandler<dim> &dof_handler,
                                 const std::vector<types::boundary_id> &first,
                                 const std::vector<types::boundary_id> &second,
-                                const double       penalty_factor,
-                                const double       modulus,
-                                const unsigned int n_points,
-                                const bool         self_contact)
+                                const double                penalty_factor,
+                                const double                modulus,
+                                const unsigned int          n_points,
+                                const bool                  self_contact,
+                                const std::optional<double> mirror)
     : self_contact(self_contact)
+    , mirror(mirror)
   {
     const auto in = [](const std::vector<types::boundary_id> &ids,
                        const types::boundary_id               id) {
       return std::find(ids.begin(), ids.end(), id) != ids.end();
     };
+    // with a mirror, the second surface is the first's image
+    const std::vector<types::boundary_id> others =
+      mirror ? std::vector<types::boundary_id>() : second;
     const FiniteElement<dim> &fe = dof_handler.get_fe();
     FEFaceValues<dim>         fe_face(mapping,
                               fe,
@@ -337,7 +344,7 @@ namespace Suture
           if (!cell->is_locally_owned() || !cell->face(f)->at_boundary())
             continue;
           const types::boundary_id id = cell->face(f)->boundary_id();
-          if (!in(first, id) && !in(second, id))
+          if (!in(first, id) && !in(others, id))
             continue;
           cell->get_dof_indices(dofs);
           std::vector<unsigned int> on_face;
@@ -506,17 +513,39 @@ namespace Suture
                        surface_dofs.end());
     for (SurfacePoint &p : points)
       p.own_face += offset;
-    // the faces meeting at each node (named by its first DoF), and so the
-    // faces each face touches
+    // the half model: the first surface's faces mirrored are the second
+    // (the reflection turns a face's parametrisation round: its sign too)
+    const auto on_plane = [&](const Point<dim> &X) {
+      return std::abs(X[0] - *mirror) <=
+             1e-10 * std::max(X.norm(), std::abs(*mirror));
+    };
+    if (mirror)
+      for (std::size_t f = 0, n_first = faces.size(); f < n_first; ++f)
+        {
+          Face image = faces[f];
+          for (Point<dim> &X : image.X)
+            X[0] = 2 * *mirror - X[0];
+          image.sign     = -image.sign;
+          image.surface  = 1;
+          image.mirrored = true;
+          faces.push_back(image);
+        }
+    // the faces meeting at each node (named by its first DoF, and for a
+    // mirrored node off the plane by that plus the number of DoFs), and
+    // so the faces each face touches
+    const auto node_name = [&](const Face &face, const unsigned int a) {
+      return face.dofs[a][0] +
+             (face.mirrored && !on_plane(face.X[a]) ? n_dofs : 0);
+    };
     std::map<types::global_dof_index, std::vector<unsigned int>> at_node;
     for (unsigned int f = 0; f < faces.size(); ++f)
-      for (const auto &node : faces[f].dofs)
-        at_node[node[0]].push_back(f);
+      for (unsigned int a = 0; a < faces[f].dofs.size(); ++a)
+        at_node[node_name(faces[f], a)].push_back(f);
     for (Face &face : faces)
       {
-        for (const auto &node : face.dofs)
+        for (unsigned int a = 0; a < face.dofs.size(); ++a)
           {
-            const auto &meeting = at_node[node[0]];
+            const auto &meeting = at_node[node_name(face, a)];
             face.touching.insert(face.touching.end(),
                                  meeting.begin(),
                                  meeting.end());
@@ -582,7 +611,7 @@ namespace Suture
       std::vector<Coordinates<double, dim>> x(face.X.size());
       for (unsigned int a = 0; a < face.X.size(); ++a)
         for (unsigned int c = 0; c < dim; ++c)
-          x[a][c] = face.X[a][c] + u[face.dofs[a][c]];
+          x[a][c] = face.X[a][c] + face.component_sign(c) * u[face.dofs[a][c]];
       return x;
     };
     // the point's own outward normal, against which a fold's faces are
@@ -751,7 +780,10 @@ namespace Suture
               factor[k] = p.phi[k];
             }
           else
-            var[k] = dim + (k - n_s);
+            {
+              var[k]    = dim + (k - n_s);
+              factor[k] = nearest->component_sign((k - n_s) % dim);
+            }
         // The gradient of g is analytic: with xi held (g is stationary in
         // it) and x_s - x parallel to n (so that the change of n drops
         // out), dg/dx_s = n and dg/dx_a = -N_a(xi) n for n the unit normal
@@ -766,7 +798,10 @@ namespace Suture
           for (unsigned int c = 0; c < dim; ++c)
             {
               const unsigned int j = dim + a * dim + c;
-              x[a][c] = AD1(n_v, j, nearest->X[a][c] + u[nearest->dofs[a][c]]);
+              x[a][c]              = AD1(n_v,
+                            j,
+                            nearest->X[a][c] + nearest->component_sign(c) *
+                                                 u[nearest->dofs[a][c]]);
             }
         Parameters<AD1, dim> xi;
         for (int k = 0; k < dim - 1; ++k)
@@ -815,10 +850,12 @@ namespace Suture
           {
             const double f_k = factor[k] * k_w * gap * grad_g[var[k]].val();
             force[slot[k]] += f_k;
-            // the force the contact exerts on each surface
+            // the force the contact exerts on each surface (on a node of a
+            // mirrored face: f_k times the sign of the DoF)
             const unsigned int c  = var[k] % dim;
             const unsigned int on = k < n_s ? p.surface : nearest->surface;
-            (on == 0 ? summary.on_first : summary.on_second)[c] -= f_k;
+            (on == 0 ? summary.on_first : summary.on_second)[c] -=
+              k < n_s ? f_k : f_k * factor[k];
             if (with_tangent)
               for (unsigned int j = 0; j < n; ++j)
                 matrix(slot[k], slot[j]) +=
@@ -855,6 +892,16 @@ namespace Suture
     summary.energy    = Utilities::MPI::sum(summary.energy, comm);
     summary.on_first  = Utilities::MPI::sum(summary.on_first, comm);
     summary.on_second = Utilities::MPI::sum(summary.on_second, comm);
+    if (mirror)
+      {
+        // the force on the flank: its own points' and, through the mirror,
+        // the image of the force on its image; the image's the image of it
+        Tensor<1, dim> reflected = summary.on_second;
+        reflected[0]             = -reflected[0];
+        summary.on_first += reflected;
+        summary.on_second    = summary.on_first;
+        summary.on_second[0] = -summary.on_second[0];
+      }
     summary.max_penetration =
       Utilities::MPI::max(summary.max_penetration, comm);
     summary.max_relative_penetration =

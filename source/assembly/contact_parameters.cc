@@ -5,6 +5,8 @@
 #include <suture/input/parameter_checks.h>
 #include <suture/mesh/boundary_ids.h>
 
+#include <set>
+
 namespace Suture
 {
   using namespace dealii;
@@ -104,12 +106,23 @@ namespace Suture
                    shown,
                    "needs 'Solver/Solution mode = newton' (the contact "
                    "forces are not linear in the increment)");
-          if (modelled == Domain::left_half)
+          // a surface as the entry names it
+          const auto entry_name = [](const types::boundary_id id) {
+            return Utilities::replace_in_string(BoundaryIds::name(id),
+                                                " ",
+                                                "_");
+          };
+          const bool flanks =
+            std::set<types::boundary_id>{slave, master} ==
+            std::set<types::boundary_id>{BoundaryIds::left_flank,
+                                         BoundaryIds::right_flank};
+          if (modelled == Domain::left_half && !flanks)
             reject("Contact",
-                   "Mode",
-                   shown,
-                   "needs 'Geometry/Domain = full' (the mirrored flank is "
-                   "not a surface of the half model)");
+                   "Surfaces",
+                   entry_name(slave) + ", " + entry_name(master),
+                   "must be left_flank, right_flank with 'Geometry/Domain = "
+                   "left_half' (the half model's flank meets its mirror "
+                   "image)");
           if (!(penalty_factor > 0))
             reject("Contact",
                    "Penalty factor",

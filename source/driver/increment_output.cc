@@ -82,8 +82,8 @@ namespace Suture
 
     /** How well the forces of a state balance: the largest gap of a
      * closed stitch, of the net force of the supports, the dead loads and
-     * (on a half domain) the stitches against their size, and of a tie's
-     * two ends. */
+     * (on a half domain) the stitches and the contact against their size,
+     * and of a tie's two ends. */
     struct Balance
     {
       double max_closed_gap = 0, supports = 0, ties = 0;
@@ -125,13 +125,22 @@ namespace Suture
           net[d] += q.applied_force[d];
           scale += std::abs(q.applied_force[d]);
         }
-      // on the half domain the stitches are external forces on the body
+      // on the half domain the stitches are external forces on the body,
+      // and so is the contact with the flank's mirror image
       if (mirrored)
-        for (const auto &s : forces)
-          {
-            net += s.on_left;
-            scale += s.on_left.norm();
-          }
+        {
+          for (const auto &s : forces)
+            {
+              net += s.on_left;
+              scale += s.on_left.norm();
+            }
+          if (view.contact_active())
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                net[d] += q.contact_on_first[d];
+                scale += std::abs(q.contact_on_first[d]);
+              }
+        }
       b.supports = scale > 0 ? net.norm() / scale : 0.0;
       return b;
     }

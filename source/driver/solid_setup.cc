@@ -343,6 +343,15 @@ namespace Suture
       for (auto *ids : {&first, &second})
         if (const int side = BoundaryIds::wound_side(ids->front()); side != 0)
           ids->push_back(BoundaryIds::wound_face(w, side == 2));
+    // the half model: its flank meets its own mirror image (the validation
+    // has checked that the surfaces are the two flanks)
+    std::optional<double> mirror;
+    if (scene->mirrored())
+      {
+        mirror = scene->mirror_plane();
+        first  = {BoundaryIds::left_flank};
+        second.clear();
+      }
     return std::make_unique<ContactPair<dim>>(mapping,
                                               dofs,
                                               first,
@@ -350,7 +359,8 @@ namespace Suture
                                               parameters.contact.penalty_factor,
                                               E1,
                                               dofs.get_fe().degree + 1,
-                                              parameters.contact.self_contact);
+                                              parameters.contact.self_contact,
+                                              mirror);
   }
 
   template <int dim, class LA>

@@ -72,15 +72,14 @@ namespace Suture
                    "mode = newton', 'Material/Kinematics = finite_strain' "
                    "and 'Adaptivity/Refinement = none'");
           for (const std::string &r : reductions)
-            if (contact != ContactMode::off &&
-                (r == "half_domain" || r == "incremental"))
+            if (contact != ContactMode::off && r == "incremental")
               reject("Model reductions",
                      "Reductions",
                      "'" + r + "'",
-                     "has no contact between the wound faces (the half "
-                     "model has one flank, the incremental scheme no "
-                     "Newton iterations); with 'Contact/Mode' on or auto "
-                     "compare small_strain only");
+                     "has no contact between the wound faces (the "
+                     "incremental scheme has no Newton iterations); with "
+                     "'Contact/Mode' on or auto compare small_strain and "
+                     "half_domain only");
         }
     }
   } // namespace Parameters

@@ -95,7 +95,7 @@ suture_input_test(contact_incremental ${_dir}/contact_incremental.prm
 suture_input_test(arc_length_incremental ${_dir}/arc_length_incremental.prm
   "Solver/Path following" "arc-length" "Solution mode' = newton")
 suture_input_test(contact_half_domain ${_dir}/contact_half_domain.prm
-  "Contact/Mode" "= auto" "Domain = full")
+  "Contact/Surfaces" "left_flank, bottom" "must be left_flank, right_flank")
 suture_input_test(mixed_svk ${_dir}/mixed_svk.prm
   "Material/Formulation" "= mixed" "Constitutive law = neo_hookean")
 suture_input_test(sutures_2d ${_dir}/sutures_2d.prm

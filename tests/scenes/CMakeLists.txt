@@ -268,6 +268,43 @@ set_tests_properties(scenes/half_domain_bite_checks
   scenes/half_domain_bite_displacements PROPERTIES
   FIXTURES_REQUIRED scene_half_domain_bite)
 
+# The half model with contact (its flank against its mirror image) equals
+# the whole section with contact between the flanks to solver tolerance:
+# stitch forces, energy, the contact force on the left flank, the corner,
+# and the stitch forces' error estimates; the flanks do press (derivation
+# in the .prm).
+set_property(TEST scenes/half_domain_contact.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_half_domain_contact)
+suture_scene_run_dir(_half_contact half_domain_contact)
+add_test(NAME scenes/half_domain_contact_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_half_contact}/half_domain
+    "rows == 3" "all(min_det_F > 0)" "max(support_balance) <= 1e-10"
+    "max(tie_balance) <= 1e-10" "final('contact_force') > 100"
+    "final('contact_points') > 0")
+# (each group compared to its own scale: N/m, J/m, m)
+add_test(NAME scenes/half_domain_contact_forces
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half_contact}/full
+    ${_half_contact}/half_domain 1e-8
+    "tension_*" contact_force contact_fx contact_fy)
+add_test(NAME scenes/half_domain_contact_energy
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half_contact}/full
+    ${_half_contact}/half_domain 1e-8 energy)
+add_test(NAME scenes/half_domain_contact_displacements
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_half_contact}/full
+    ${_half_contact}/half_domain 1e-8 corner_ux corner_uy)
+# (the half's estimates also bring the sum 5 times closer to the Q3 run of
+# the same mesh, as scenes/error_estimate_contact_checks asks of the full)
+add_test(NAME scenes/half_domain_contact_estimates
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
+    ${_half_contact}/half_domain --same-as ${_half_contact}/full
+    --enriched ${_contact_enriched}
+    --closer 5)
+set_tests_properties(scenes/half_domain_contact_checks
+  scenes/half_domain_contact_forces scenes/half_domain_contact_energy
+  scenes/half_domain_contact_displacements
+  PROPERTIES FIXTURES_REQUIRED scene_half_domain_contact)
+set_tests_properties(scenes/half_domain_contact_estimates PROPERTIES
+  FIXTURES_REQUIRED "scene_half_domain_contact;scene_error_estimate_contact_enriched")
+
 # AMG-CG with Eisenstat-Walker forcing against UMFPACK on the same scene.
 set_property(TEST scenes/v_wound_amg.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_v_wound_amg)
 suture_scene_run_dir(_amg v_wound_amg)

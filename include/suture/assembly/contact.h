@@ -12,6 +12,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 /**
@@ -71,6 +72,19 @@
  * the face before they met it, a wedge's never were), so self contact is
  * off by default.  Depth alone does not tell them apart: a fold is
  * pierced deeply by a Newton predictor (6% of a face in the patch test).
+ *
+ * The half model ('Geometry/Domain = left_half') has one flank: its
+ * contact is with the mirror image of that flank about the symmetry plane
+ * x = x_c, whose node at X' = (2 x_c - X_0, X_1, ...) moves by
+ * u' = (-u_0, u_1, ...) of its original node.  The second surface is then
+ * the first's faces mirrored, with their DoFs and the sign of the mirror
+ * component, and only the first surface's points are sampled (the second
+ * pass of the full model is the mirror image of the first).  So the half
+ * model's contact energy is half of the full model's in every symmetric
+ * state and its forces are the full model's on the left half, to round-off:
+ * the same gaps, penalty and tangent, rather than the flank against a rigid
+ * plane, whose gap differs from the pair's wherever the flank is not
+ * parallel to the plane (near the apex).
  */
 namespace Suture
 {
@@ -110,11 +124,14 @@ namespace Suture
                 const double                     penalty_factor,
                 const double                     modulus,
                 const unsigned int               n_points,
-                const bool                       self_contact = false);
+                const bool                       self_contact = false,
+                const std::optional<double>      mirror       = {});
 
     /** Contact between the faces with any of the ids @p first and those
      * with any of @p second (the left and the right faces of several
-     * wounds). */
+     * wounds).  With a @p mirror plane x = *mirror, @p second is not read:
+     * the faces of @p first meet their mirror images (the half model, see
+     * the class documentation). */
     ContactPair(const dealii::Mapping<dim>                    &mapping,
                 const dealii::DoFHandler<dim>                 &dof_handler,
                 const std::vector<dealii::types::boundary_id> &first,
@@ -122,7 +139,8 @@ namespace Suture
                 const double                                   penalty_factor,
                 const double                                   modulus,
                 const unsigned int                             n_points,
-                const bool self_contact = false);
+                const bool                  self_contact = false,
+                const std::optional<double> mirror       = {});
 
     /**
      * Couple every DoF of both surfaces (and the DoFs they are constrained
@@ -207,6 +225,16 @@ namespace Suture
        * in 2D (R the rotation by +90 degrees) and x_0 x x_1 in 3D */
       double       sign;
       unsigned int surface;
+      /** the mirror image of a face of the first surface (the half
+       * model): its nodes move by the mirror image of their DoFs' values */
+      bool mirrored = false;
+      /** the sign a DoF of component @p c enters the node's position
+       * with: -1 for the mirror component of a mirrored face */
+      double
+      component_sign(const unsigned int c) const
+      {
+        return mirrored && c == 0 ? -1. : 1.;
+      }
       /** the faces of either surface that share a node with this one,
        * itself included (sorted indices into faces) */
       std::vector<unsigned int> touching;
@@ -236,6 +264,8 @@ namespace Suture
     std::vector<SurfacePoint> points;
     std::vector<Face>         faces;
     bool                      self_contact;
+    /** the x of the mirror plane (the half model) */
+    std::optional<double> mirror;
     /** every DoF of both surfaces */
     std::vector<dealii::types::global_dof_index> surface_dofs;
     dealii::types::global_dof_index              n_dofs;
