@@ -3,6 +3,7 @@
 #include <deal.II/fe/fe.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
 
 #include <suture/assembly/contact.h>
 #include <suture/solver/linear_algebra.h>
@@ -737,7 +738,8 @@ namespace Suture
                              VectorType                      &rhs,
                              VectorType                      &internal_force,
                              const std::vector<VectorType>   *lifts,
-                             std::vector<VectorType>         *loads) const
+                             std::vector<VectorType>         *loads,
+                             const bool                       convex) const
   {
     Assert(lifts == nullptr || (with_tangent && loads != nullptr &&
                                 loads->size() == lifts->size()),
@@ -846,6 +848,28 @@ namespace Suture
           }
         Vector<double>     force(dofs.size()), local_rhs(dofs.size());
         FullMatrix<double> matrix(dofs.size(), dofs.size());
+        // the point's penalty Hessian in its coordinates (symmetrised: the
+        // AD derivative of the analytic gradient is symmetric to round-off)
+        FullMatrix<double> hessian(n_v, n_v);
+        for (unsigned int k = 0; with_tangent && k < n_v; ++k)
+          for (unsigned int j = 0; j < n_v; ++j)
+            hessian(k, j) =
+              k_w * (grad_g[k].val() * grad_g[j].val() +
+                     0.5 * gap * (grad_g[k].dx(j) + grad_g[j].dx(k)));
+        if (with_tangent && convex)
+          {
+            // its negative eigenvalues left out
+            LAPACKFullMatrix<double> h(n_v, n_v);
+            h = hessian;
+            Vector<double>     lambda;
+            FullMatrix<double> v;
+            h.compute_eigenvalues_symmetric(
+              -std::numeric_limits<double>::max(), 0, 0, lambda, v);
+            for (unsigned int e = 0; e < lambda.size(); ++e)
+              for (unsigned int k = 0; k < n_v; ++k)
+                for (unsigned int j = 0; j < n_v; ++j)
+                  hessian(k, j) -= lambda[e] * v(k, e) * v(j, e);
+          }
         for (unsigned int k = 0; k < n; ++k)
           {
             const double f_k = factor[k] * k_w * gap * grad_g[var[k]].val();
@@ -859,9 +883,7 @@ namespace Suture
             if (with_tangent)
               for (unsigned int j = 0; j < n; ++j)
                 matrix(slot[k], slot[j]) +=
-                  factor[k] * factor[j] * k_w *
-                  (grad_g[var[k]].val() * grad_g[var[j]].val() +
-                   gap * grad_g[var[k]].dx(var[j]));
+                  factor[k] * factor[j] * hessian(var[k], var[j]);
           }
         internal_force.add(dofs, force);
         for (unsigned int k = 0; k < dofs.size(); ++k)
@@ -923,7 +945,8 @@ namespace Suture
     LA::Vector &,                                          \
     LA::Vector &,                                          \
     const std::vector<LA::Vector> *,                       \
-    std::vector<LA::Vector> *) const;                      \
+    std::vector<LA::Vector> *,                             \
+    const bool) const;                                     \
   template double ContactPair<dim>::closest_approach(const LA::Vector &) const;
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)

@@ -216,6 +216,20 @@ namespace Suture
     contact_on = on;
   }
 
+  template <int dim, class LA>
+  void
+  EquilibriumSystem<dim, LA>::set_convex_contact(const bool convex)
+  {
+    convex_contact = convex;
+  }
+
+  template <int dim, class LA>
+  bool
+  EquilibriumSystem<dim, LA>::contact_enabled() const
+  {
+    return contact_on;
+  }
+
   namespace
   {
     /** Per-thread work space of the assembly (WorkStream's scratch). */
@@ -734,7 +748,8 @@ namespace Suture
                                                         rhs,
                                                         internal_force,
                                                         lifts,
-                                                        loads);
+                                                        loads,
+                                                        convex_contact);
         // summed over the ranks below with the cells' energy
         if (Utilities::MPI::this_mpi_process(get_communicator()) == 0)
           summary.energy += c.energy;

@@ -207,10 +207,11 @@ namespace Suture
   }
 
   void
-  LinearSolver::solve_directly(const SparseMatrix<double> &K,
-                               Vector<double>             &x,
-                               const Vector<double>       &b,
-                               const bool                  descent)
+  LinearSolver::solve_directly(const SparseMatrix<double>  &K,
+                               Vector<double>              &x,
+                               const Vector<double>        &b,
+                               const bool                   descent,
+                               const std::function<bool()> &convexify)
   {
     ++stats.direct_solves;
     // fault injection for the test of a failed linear solve
@@ -226,6 +227,14 @@ namespace Suture
         const unsigned int analyses = cholesky->analyses;
         bool               definite = cholesky->factorize(K);
         factor_shifted              = false;
+        // the tangent without the contact's curvature, if that was what
+        // made it indefinite
+        if (!definite && descent && convexify && convexify())
+          {
+            definite = cholesky->factorize(K);
+            if (definite)
+              ++stats.convexified;
+          }
         stats.analyses += cholesky->analyses - analyses;
         stats.last_indefinite = !definite;
         if (!definite)
@@ -305,17 +314,18 @@ namespace Suture
   }
 
   void
-  LinearSolver::solve(const SparseMatrix<double> &K,
-                      Vector<double>             &x,
-                      const Vector<double>       &b,
-                      const double                relative_tolerance,
-                      const bool                  descent)
+  LinearSolver::solve(const SparseMatrix<double>  &K,
+                      Vector<double>              &x,
+                      const Vector<double>        &b,
+                      const double                 relative_tolerance,
+                      const bool                   descent,
+                      const std::function<bool()> &convexify)
   {
     ++stats.solves;
     if (use_amg)
       solve_iteratively(K, x, b, relative_tolerance);
     else
-      solve_directly(K, x, b, descent);
+      solve_directly(K, x, b, descent, convexify);
   }
 
   void
@@ -323,7 +333,8 @@ namespace Suture
                       TrilinosWrappers::MPI::Vector        &x,
                       const TrilinosWrappers::MPI::Vector  &b,
                       const double                          relative_tolerance,
-                      const bool)
+                      const bool,
+                      const std::function<bool()> &)
   {
     ++stats.solves;
     if (use_amg)
@@ -488,6 +499,10 @@ namespace Suture
       out << ", " << stats.fallbacks << " CG solves repeated";
     if (stats.analyses > 0)
       out << "; " << stats.analyses << " symbolic analyses";
+    if (stats.convexified > 0)
+      out << "; " << stats.convexified
+          << " tangents positive definite once the contact's curvature was "
+             "left out";
     if (stats.indefinite > 0)
       out << "; " << stats.indefinite << " tangents not positive definite ("
           << stats.shifted << " solved shifted, "

@@ -150,7 +150,10 @@ namespace Suture
                const bool                       with_residual)
       {
         Timer t;
+        last_with_residual = with_residual;
+        system.set_convex_contact(convex_contact);
         report.state = system.assemble(u, c, with_tangent, with_residual);
+        system.set_convex_contact(false);
         if (held_residual != nullptr && with_residual)
           {
             // r(u) - r0 with r = -dW/du: the merit of the held pseudo load
@@ -170,6 +173,19 @@ namespace Suture
       {
         Timer              t;
         const unsigned int indefinite = linear_solver.statistics().indefinite;
+        // where the tangent is not positive definite: the same state's
+        // tangent with the contact's convex part only (the penalty's
+        // curvature makes the sliding of one face over the other look
+        // unstable: ContactPair::assemble()), and so for the rest of the
+        // step (iterations that alternated between the two tangents were
+        // measured to cycle)
+        const auto convexify = [&]() {
+          if (!system.contact_enabled() || convex_contact)
+            return false;
+          convex_contact = true;
+          assemble(c, true, last_with_residual);
+          return true;
+        };
         try
           {
             linear_solver.solve(system.tangent,
@@ -178,7 +194,8 @@ namespace Suture
                                 forcing,
                                 parameters.mode ==
                                     Parameters::SolutionMode::newton &&
-                                  parameters.shift_indefinite);
+                                  parameters.shift_indefinite,
+                                convexify);
           }
         catch (const std::exception &e)
           {
@@ -354,9 +371,21 @@ namespace Suture
         slope = -(system.rhs * du);
       }
 
+      /** whether the contact's tangent is its convex part */
+      bool
+      convex_contact_tangent() const
+      {
+        return convex_contact;
+      }
+
       StepReport report;
 
     private:
+      /** whether the last assembly had the residual */
+      bool last_with_residual = true;
+      /** whether the contact's tangent is its convex part (from the
+       * first tangent of the step that was not positive definite) */
+      bool convex_contact = false;
       /** The energy of the last assembled state, with the potential of
        * the dead loads and of a held residual: the line search's merit
        * function. */
@@ -559,8 +588,12 @@ namespace Suture
                  << " inverted elements: backtracked to " << alpha << " of it"
                  << std::endl;
         // (follower pressures have no potential: no energy to search on)
-        if (newton && parameters.line_search && !report.residuals.empty() &&
-            !system.has_follower_loads())
+        // (and on the contact's convex tangent, a descent direction whose
+        // full steps were measured to cycle, a point in and out of contact
+        // each iteration, where the shifted ones did not)
+        if (newton &&
+            (parameters.line_search || step.convex_contact_tangent()) &&
+            !report.residuals.empty() && !system.has_follower_loads())
           step.line_search();
         report.reaction_norm = reaction_force_norm(system.internal_force,
                                                    correction_constraints,

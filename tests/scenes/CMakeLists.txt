@@ -221,6 +221,16 @@ add_test(NAME scenes/error_estimate_contact_checks
 add_test(NAME scenes/error_estimate_contact_enriched_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_contact_enriched}
     ${_equilibrium} "final('contact_force') > 100")
+# Where the exact tangent is not positive definite (the penalty's
+# curvature in the flanks' relative sliding), Newton goes on with the
+# contact's convex tangent and the energy line search: the second increment
+# converges without a cut in at most 8 iterations (measured 6; on the
+# shifted tangent it stagnated, was cut once and took 22).
+add_test(NAME scenes/error_estimate_contact_newton
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_contact_estimate}
+    "rows == 3" "max(cuts) == 0" "max(iterations) <= 8")
+set_tests_properties(scenes/error_estimate_contact_newton PROPERTIES
+  FIXTURES_REQUIRED scene_error_estimate_contact)
 set_tests_properties(scenes/error_estimate_contact_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_contact;scene_error_estimate_contact_enriched")
 set_tests_properties(scenes/error_estimate_contact_enriched_checks PROPERTIES

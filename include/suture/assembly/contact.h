@@ -161,6 +161,20 @@ namespace Suture
      * @p lifts (ghosted like @p u; only with the tangent), each point's
      * -K l_k is added to (*@p loads)[k] too, as
      * EquilibriumSystem::assemble_with_lifts() does for the cells.
+     *
+     * With @p convex each point's tangent is its penalty Hessian
+     * eps w (grad g grad g^T + g H_g) with its negative eigenvalues left
+     * out (in the point's dim + m dim coordinates): positive semidefinite.
+     * The curvature term g H_g is negative where a penetrating point
+     * slides over the other face (it is an energy of the overlap, which
+     * sliding can lower): in the whole section the two flanks' relative
+     * sliding, an antisymmetric motion, makes the tangent indefinite in
+     * the iterations that press the faces deep into each other (measured
+     * on the contact scene: 25 of 68 solves), where the half model, whose
+     * flank slides with its mirror image, has none.  That is the penalty's
+     * artefact, not a loss of stability, and the Newton iteration uses
+     * this tangent where the exact one is not positive definite
+     * (LinearSolver::solve()).
      */
     template <class MatrixType, class VectorType>
     ContactSummary<dim>
@@ -171,8 +185,9 @@ namespace Suture
              MatrixType                              &tangent,
              VectorType                              &rhs,
              VectorType                              &internal_force,
-             const std::vector<VectorType>           *lifts = nullptr,
-             std::vector<VectorType>                 *loads = nullptr) const;
+             const std::vector<VectorType>           *lifts  = nullptr,
+             std::vector<VectorType>                 *loads  = nullptr,
+             const bool                               convex = false) const;
 
     /**
      * How close the surfaces have come at @p u (ghosted like for

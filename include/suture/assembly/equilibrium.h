@@ -168,6 +168,13 @@ namespace Suture
     set_contact(const ContactPair<dim> *contact);
     void
     enable_contact(const bool on);
+    /** Whether the contact's tangent is its convex part (see
+     * ContactPair::assemble()); the exact Hessian by default. */
+    void
+    set_convex_contact(const bool convex);
+    /** whether contact forces are assembled */
+    bool
+    contact_enabled() const;
 
     /**
      * Assemble at displacement @p u.  Always: the out-of-balance force
@@ -225,12 +232,13 @@ namespace Suture
     const std::map<dealii::types::boundary_id,
                    const dealii::TensorFunction<1, dim> *> *tractions = nullptr;
     const std::map<dealii::types::boundary_id, const dealii::Function<dim> *>
-                                             *pressures    = nullptr;
-    const std::vector<const Material<dim> *> *laws         = nullptr;
-    bool                                      small_strain = false;
-    const ContactPair<dim>                   *contact      = nullptr;
-    const DilatationProjection<dim>          *mixed        = nullptr;
-    bool                                      contact_on   = false;
+                                             *pressures      = nullptr;
+    const std::vector<const Material<dim> *> *laws           = nullptr;
+    bool                                      small_strain   = false;
+    const ContactPair<dim>                   *contact        = nullptr;
+    const DilatationProjection<dim>          *mixed          = nullptr;
+    bool                                      contact_on     = false;
+    bool                                      convex_contact = false;
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;

@@ -15,6 +15,7 @@
 #include <suture/solver/linear_solver_parameters.h>
 #include <suture/solver/sparse_cholesky.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ namespace Suture
      * CHOLMOD's symbolic analyses
      */
     unsigned int indefinite = 0, shifted = 0, analyses = 0;
+    /** direct solves whose tangent was not positive definite until the
+     * contact's part was made convex (not counted in indefinite) */
+    unsigned int convexified = 0;
     /** the DoF whose pivot the last indefinite factorisation failed at */
     dealii::types::global_dof_index indefinite_dof = 0;
     /** whether the tangent of the last direct solve was not positive
@@ -85,7 +89,7 @@ namespace Suture
     {
       ar &solves &direct_solves &krylov_iterations &amg_setups &fallbacks;
       ar &setup_time &indefinite &shifted &analyses            &indefinite_dof;
-      ar                                                       &last_indefinite;
+      ar &last_indefinite                                      &convexified;
     }
   };
 
@@ -125,20 +129,26 @@ namespace Suture
      * a modified Hessian, Nocedal & Wright, Numerical Optimization,
      * sec. 3.4), so that the iteration goes down in energy, toward a stable
      * state; without @p descent, or if no shift helps, UMFPACK solves the
-     * system as it is.
+     * system as it is.  Before that, with @p descent, @p convexify (if
+     * given) may assemble K anew without a part known to be an artefact
+     * (the contact's curvature, ContactPair::assemble()) and return true;
+     * K is then factorised once more, and a tangent positive definite now
+     * is counted as convexified, not indefinite.
      */
     void
     solve(const dealii::SparseMatrix<double> &K,
           dealii::Vector<double>             &x,
           const dealii::Vector<double>       &b,
           const double                        relative_tolerance = 0,
-          const bool                          descent            = false);
+          const bool                          descent            = false,
+          const std::function<bool()>        &convexify          = {});
     void
     solve(const dealii::TrilinosWrappers::SparseMatrix &K,
           dealii::TrilinosWrappers::MPI::Vector        &x,
           const dealii::TrilinosWrappers::MPI::Vector  &b,
           const double                                  relative_tolerance = 0,
-          const bool                                    descent = false);
+          const bool                                    descent   = false,
+          const std::function<bool()>                  &convexify = {});
 
     /**
      * Solve K x_k = b_k for every k on one factorisation (or one AMG
@@ -242,7 +252,8 @@ namespace Suture
     solve_directly(const dealii::SparseMatrix<double> &K,
                    dealii::Vector<double>             &x,
                    const dealii::Vector<double>       &b,
-                   const bool                          descent = false);
+                   const bool                          descent   = false,
+                   const std::function<bool()>        &convexify = {});
     void
     solve_directly(const dealii::TrilinosWrappers::SparseMatrix &K,
                    dealii::TrilinosWrappers::MPI::Vector        &x,
