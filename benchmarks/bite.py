@@ -34,12 +34,10 @@ for each error of --errors, the wall time interpolated log-log between the
 two uniform levels around it.  Results: <work>/results.md.
 """
 import argparse
-import math
 import os
-import re
 import shutil
-import subprocess
-import time
+
+import scene_runs
 
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser()
@@ -60,36 +58,7 @@ base = os.path.join(top, "parameters/v_wound_bite.prm")
 
 
 def run(name, sections):
-    prm = os.path.join(a.work, name + ".prm")
-    with open(prm, "w") as f:
-        f.write(f"include {base}\n")
-        for section, entries in sections.items():
-            f.write(f"subsection {section}\n")
-            for k, v in entries.items():
-                f.write(f"  set {k} = {v}\n")
-            f.write("end\n")
-        f.write("subsection Output\n"
-                f"  set Directory = {a.work}\n  set Run name = {name}\n"
-                "  set Write VTU = false\nend\n")
-    t0 = time.time()
-    p = subprocess.run([a.exe, prm], capture_output=True, text=True)
-    wall = time.time() - t0
-    out = p.stdout + p.stderr
-    with open(os.path.join(a.work, name + ".log"), "w") as f:
-        f.write(out)
-    if p.returncode != 0:
-        why = re.search(r"(Solve failed: .{0,200}?)(\. [A-Z]|$)", out, re.M)
-        return dict(name=name, failed=f"exit {p.returncode}" +
-                    (f": {why.group(1)}" if why else ""), wall=wall)
-    tensions = [float(x) for x in
-                re.findall(r"stitch\s+\d+\s+tension\s+(\S+) N/m", out)]
-    dofs = [int(x) for x in re.findall(r"\], (\d+) DoFs,", out)]
-    m = re.search(r"Newton: (\d+) linear solves", out)
-    cg = re.search(r"; ([0-9.]+) CG iterations per solve", out)
-    total = sum(tensions)
-    return dict(name=name, dofs=dofs[-1], wall=wall, solves=int(m.group(1)),
-                cg=float(cg.group(1)) if cg else 0.0, sum=total,
-                error=abs(total - a.reference) / a.reference)
+    return scene_runs.run(a.exe, base, a.work, name, sections, a.reference)
 
 
 closed = {"Insertion mode": "simultaneous", "Increments per stitch": 8}
@@ -146,23 +115,13 @@ for r in sum(series.values(), []) + adaptive:
 # each mesh's own Richardson value from its three finest levels
 for mesh, rows in series.items():
     if len(rows) >= 3 and mesh in ("builtin", "graded"):
-        q0, q1, q2 = (r["sum"] for r in rows[-3:])
-        if (q0 - q1) * (q1 - q2) > 0:
-            order = math.log((q0 - q1) / (q1 - q2)) / math.log(2)
-            limit = q2 - (q1 - q2) / (2 ** order - 1)
+        fit = scene_runs.richardson([r["sum"] for r in rows])
+        if fit:
             lines += ["", f"{mesh} mesh, Richardson from its last three "
-                      f"levels: {limit:.1f} N/m (order {order:.2f} in h)"]
+                      f"levels: {fit[0]:.1f} N/m (order {fit[1]:.2f} in h)"]
 
 
-def time_at(rows, e):
-    """Wall time at error e, log-log between the two levels around it."""
-    for lo, hi in zip(rows, rows[1:]):
-        if lo["error"] >= e >= hi["error"] > 0:
-            w = math.log(e / lo["error"]) / math.log(hi["error"] / lo["error"])
-            return math.exp(math.log(lo["wall"]) +
-                            w * (math.log(hi["wall"]) - math.log(lo["wall"])))
-    return None
-
+time_at = scene_runs.time_at
 
 lines += ["", "Half scene, uniform levels: wall time at equal error "
           "(interpolated log-log between levels).", "",
