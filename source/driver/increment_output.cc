@@ -144,6 +144,26 @@ namespace Suture
       b.supports = scale > 0 ? net.norm() / scale : 0.0;
       return b;
     }
+
+    /** The displacement at every probe point: columns probe_k_ux, ... */
+    template <int dim, class LA>
+    void
+    add_probe_columns(RunTable                  &table,
+                      const RunView<dim, LA>    &view,
+                      const typename LA::Vector &u)
+    {
+      const char *axis   = "xyz";
+      const auto &probes = view.parameters().output.probe_points;
+      for (std::size_t k = 0; k < probes.size(); ++k)
+        {
+          const Vector<double> up = probe_displacement(view, k, u);
+          for (unsigned int d = 0; d < dim; ++d)
+            table.add("probe_" + std::to_string(k + 1) + "_u" + axis[d],
+                      up[d],
+                      10,
+                      "m");
+        }
+    }
   } // namespace
 
   template <int dim, class LA>
@@ -170,17 +190,7 @@ namespace Suture
     path.add("load", t, 10);
     if (const SceneLoads<dim> *loads = view.loads())
       path.add("load_factor", loads->factor(), 10);
-    const char *axis   = "xyz";
-    const auto &probes = view.parameters().output.probe_points;
-    for (std::size_t k = 0; k < probes.size(); ++k)
-      {
-        const Vector<double> up = probe_displacement(view, k, u);
-        for (unsigned int d = 0; d < dim; ++d)
-          path.add("probe_" + std::to_string(k + 1) + "_u" + axis[d],
-                   up[d],
-                   10,
-                   "m");
-      }
+    add_probe_columns(path, view, u);
     path.add("energy", q.energy, 10, dim == 2 ? "J/m" : "J");
     path.add("min_det_F", q.min_det_F, 6);
     if (view.contact() != nullptr)
@@ -394,16 +404,7 @@ namespace Suture
                      8,
                      force_unit);
       }
-    const auto &probes = view.parameters().output.probe_points;
-    for (std::size_t k = 0; k < probes.size(); ++k)
-      {
-        const Vector<double> up = probe_displacement(view, k, u);
-        for (unsigned int d = 0; d < dim; ++d)
-          rows.add("probe_" + std::to_string(k + 1) + "_u" + axis[d],
-                   up[d],
-                   10,
-                   "m");
-      }
+    add_probe_columns(rows, view, u);
     if (view.contact() == nullptr)
       return;
     const StateSummary &q  = view.last_step().state;
