@@ -35,7 +35,6 @@ two uniform levels around it.  Results: <work>/results.md.
 """
 import argparse
 import os
-import shutil
 
 import scene_runs
 
@@ -52,13 +51,12 @@ ap.add_argument("--exe", default=os.path.join(top, "build/release/suture"))
 ap.add_argument("--work", default=os.path.join(top, "output/benchmarks/bite"))
 a = ap.parse_args()
 
-shutil.rmtree(a.work, ignore_errors=True)
-os.makedirs(a.work)
+work = scene_runs.WorkFolder(a.work)
 base = os.path.join(top, "parameters/v_wound_bite.prm")
 
 
 def run(name, sections):
-    return scene_runs.run(a.exe, base, a.work, name, sections, a.reference)
+    return scene_runs.run(a.exe, base, work, name, sections, a.reference)
 
 
 closed = {"Insertion mode": "simultaneous", "Increments per stitch": 8}
@@ -133,6 +131,5 @@ for e in [float(x) for x in a.errors.split(",")]:
     cell = lambda t: f"{t:.1f}" if t else "outside the levels run"
     lines.append(f"| {100 * e:.2f}% | {cell(tb)} | {cell(tg)} | " +
                  (f"{tb / tg:.1f}" if tb and tg else "-") + f" | {cell(t2)} |")
-with open(os.path.join(a.work, "results.md"), "w") as f:
-    f.write("\n".join(lines) + "\n")
+work.write("results.md", "\n".join(lines) + "\n")
 print("\n".join(lines))

@@ -21,10 +21,12 @@ the difference from the published value and whether it rounds to it
 import argparse
 import os
 import re
-import shutil
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scene_runs  # noqa: E402
 
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 published = {  # mm, the gallery README's table: n -> (Q1, Q2)
@@ -38,15 +40,14 @@ ap.add_argument("--exe", default=os.path.join(top, "build/release/suture"))
 ap.add_argument("--work",
                 default=os.path.join(top, "output/benchmarks/cook_membrane"))
 a = ap.parse_args()
-shutil.rmtree(a.work, ignore_errors=True)
-os.makedirs(a.work)
+work = scene_runs.WorkFolder(a.work)
 
 
 def run(scene, n, degree):
     """Run parameters/<scene>.prm on n cells per side at @p degree."""
     name = f"{scene}_q{degree}_n{n}"
-    with open(os.path.join(a.work, name + ".geo"), "w") as f:
-        f.write(f'n = {n};\nInclude "{top}/parameters/{scene}.geo";\n')
+    work.write(name + ".geo",
+               f'n = {n};\nInclude "{top}/parameters/{scene}.geo";\n')
     text = open(os.path.join(top, "parameters", scene + ".prm")).read()
     text = text.replace(f"set Mesh file          = {scene}.geo",
                         f"set Mesh file          = {name}.geo")
@@ -55,10 +56,10 @@ def run(scene, n, degree):
     text = text.replace(f"set Run name     = {scene}",
                         f"set Run name     = {name}")
     text += "\nsubsection Output\n  set Write VTU = false\nend\n"
-    prm = os.path.join(a.work, name + ".prm")
-    open(prm, "w").write(text)
+    prm = work.file(name + ".prm")
+    work.write(name + ".prm", text)
     start = time.time()
-    out = subprocess.run([a.exe, prm], cwd=a.work, capture_output=True,
+    out = subprocess.run([a.exe, prm], cwd=work.path, capture_output=True,
                          text=True)
     wall = time.time() - start
     if out.returncode != 0:
@@ -98,6 +99,6 @@ for degree in [int(d) for d in a.degrees.split(",")]:
                 cells += ["", "", ""]
             lines.append("| " + " | ".join(cells) + " |")
             print(lines[-1], flush=True)
-open(os.path.join(a.work, "results.md"), "w").write("\n".join(lines) + "\n")
+work.write("results.md", "\n".join(lines) + "\n")
 print("\n".join(lines))
 sys.exit(1 if missed else 0)

@@ -13,13 +13,18 @@ with Geometry/Domain = left_half, all 7 stitches together):
     (ln J)^2, E = 1 MPa, nu = 0.4;
   - bottom clamped, the left side on rollers, the centre line below the
     apex on rollers (the mirror plane);
-  - stitch k (k = 1..7) at height 5 + 1.5 k mm grips the flank over 0.5 mm
-    of its length: every node of the flank within half a bite of the site
+  - stitch k (k = 1..7) at height 5 + 1.5 k mm grips the flank over
+    --bite (0.5 mm) of its length: every node of the flank within half a bite of the site
     (in flank length) is moved to the centre line, u_x = t (0.05 - X), in
     10 equal increments of t to t = 1 -- in the half scene the program's
     tie to the mirrored partner is exactly this condition;
   - the stitch tension is the x reaction on its bite nodes: the assembled
-    residual (internal force) summed over them.
+    residual (internal force) summed over them;
+  - with --contact ALPHA (the contact scene of benchmarks/contact.py, which
+    passes --bite 0.527 mm and ALPHA = 100, the program's default 'Penalty
+    factor'): the flank is kept off the centre line, where its mirror image
+    lies, by a penalty on its overlap, equivalent to the program's
+    two-face penalty (see solve()).
 The mesh: gmsh triangles (Frontal-Delaunay), a vertex at every bite end and
 stitch site, size --flank at the flank and --ends at the bite ends, growing
 by --growth per unit distance to --far: by default the issue's 0.5 mm /
@@ -28,7 +33,9 @@ by --growth per unit distance to --far: by default the issue's 0.5 mm /
   /usr/bin/python3 benchmarks/peer_fenics.py --levels 0,1,2
 prints, per level, DoFs, mesh time, solve time, Newton iterations, the
 tensions and the error of their sum against --reference (the study's
-Richardson value 1481.2 N/m).  Needs: apt-get install python3-dolfin
+Richardson value 1481.2 N/m).  The forms are compiled once before the
+levels (dolfin caches them), outside the timings; quadrature of degree
+--quadrature (4).  Needs: apt-get install python3-dolfin
 python3-gmsh (not part of the test suite).
 """
 
@@ -41,8 +48,9 @@ import dolfin as df
 import gmsh
 
 LENGTH, HEIGHT, DEPTH, HALF_OPENING = 0.10, 0.02, 0.015, 0.005
-N_SITES, TIED, BITE = 10, 7, 0.0005
+N_SITES, TIED = 10, 7
 E, NU = 1e6, 0.4
+BITE = 0.0005  # along the flank; --bite
 
 
 def flank_x(y):
@@ -116,7 +124,7 @@ def make_mesh(h_flank, h_end, h_far, growth):
     return mesh
 
 
-def solve(mesh, increments):
+def solve(mesh, increments, contact_factor=0.0, degree=4):
     sites, reach, _ = heights()
     tol = 1e-9 * LENGTH
     mu = E / (2 * (1 + NU))
@@ -129,11 +137,40 @@ def solve(mesh, increments):
     J = df.det(F)
     I1 = df.tr(C) + 1  # plane strain: C33 = 1
     W = mu / 2 * (I1 - 3 - 2 * df.ln(J)) + lam / 2 * df.ln(J) ** 2
-    Pi = W * df.dx
+    Pi = W * df.dx(metadata={"quadrature_degree": degree})
+    on_flank = lambda x: abs(x[0] - flank_x(x[1])) <= 1e-9 and x[1] >= HEIGHT - DEPTH - tol
+    if contact_factor > 0:
+        # the flank kept off the centre line (its mirror image's place) by
+        # a penalty on its overlap d = x + u_x - L/2 > 0: the energy
+        # 1/2 eps d^2 per unit length, eps = 2 alpha E' / h (h the facet's
+        # length, E' = E / (1 - nu^2)), which is the program's two-face
+        # penalty alpha E' / (2 h) on each face, with the gap 2 d between
+        # the flank and its image, halved with the domain
+        facets = df.MeshFunction("size_t", mesh, 1, 0)
+        df.AutoSubDomain(lambda x, on: on and on_flank(x)).mark(facets, 1)
+        ds = df.Measure("ds", domain=mesh, subdomain_data=facets,
+                        metadata={"quadrature_degree": degree})
+        X = df.SpatialCoordinate(mesh)
+        d = X[0] + u[0] - 0.5 * LENGTH
+        # h per cell, the length of its flank facet: dolfin's system
+        # assembler leaves FacetArea undefined
+        h = df.Function(df.FunctionSpace(mesh, "DG", 0))
+        values = h.vector().get_local()
+        values[:] = 1.0
+        mesh.init(1, 2)
+        for facet in df.facets(mesh):
+            if facets[facet] == 1:
+                for c in facet.entities(2):
+                    values[h.function_space().dofmap().cell_dofs(c)[0]] = df.Edge(mesh, facet.index()).length()
+        h.vector().set_local(values)
+        h.vector().apply("insert")
+        eps = 2 * contact_factor * E / (1 - NU ** 2) / h
+        overlap = df.conditional(df.gt(d, 0), d, 0)
+        # overlap * overlap: UFL's derivative of ** 2 takes ln(overlap)
+        Pi += 0.5 * eps * overlap * overlap * ds(1)
     R = df.derivative(Pi, u, v)
     K = df.derivative(R, u, du)
 
-    on_flank = lambda x: abs(x[0] - flank_x(x[1])) <= 1e-9 and x[1] >= HEIGHT - DEPTH - tol
     def bite(y_k):
         return lambda x, on: on_flank(x) and abs(x[1] - y_k) <= reach + tol
 
@@ -162,6 +199,8 @@ def solve(mesh, increments):
         if not converged:
             raise RuntimeError("increment %d did not converge" % i)
 
+    if increments == 0:  # the warm-up: compile the forms
+        df.assemble(K)
     residual = df.assemble(R)
     tensions = []
     for b in bite_bcs:
@@ -171,6 +210,7 @@ def solve(mesh, increments):
 
 
 def main():
+    global BITE
     a = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     a.add_argument("--levels", default="0,1,2")
     a.add_argument("--increments", type=int, default=10)
@@ -179,15 +219,27 @@ def main():
     a.add_argument("--ends", type=float, default=0.0005, help="size at the bite ends, level 0 [m]")
     a.add_argument("--far", type=float, default=0.005, help="largest size, level 0 [m]")
     a.add_argument("--reference", type=float, default=1481.2)
+    a.add_argument("--quadrature", type=int, default=4,
+                   help="quadrature degree (4: exact for P2 products)")
+    a.add_argument("--bite", type=float, default=BITE,
+                   help="length of flank each stitch grips [m]")
+    a.add_argument("--contact", type=float, default=0.0, metavar="ALPHA",
+                   help="penalty contact of the flank with the centre line, "
+                   "the program's 'Penalty factor' (0: none)")
     args = a.parse_args()
-    df.set_log_level(df.LogLevel.WARNING)
+    BITE = args.bite
+    df.set_log_level(df.LogLevel.INFO if "PEER_VERBOSE" in __import__("os").environ else df.LogLevel.WARNING)
     print("level  DoFs  mesh [s]  solve [s]  total [s]  Newton  sum [N/m]  error  tensions [N/m]")
+    # the forms compiled once, outside the timings (dolfin caches them)
+    solve(make_mesh(args.flank, args.ends, args.far, args.growth), 0,
+          args.contact, args.quadrature)
     for level in [int(x) for x in args.levels.split(",")]:
         f = 0.5 ** level
         t0 = time.time()
         mesh = make_mesh(args.flank * f, args.ends * f, args.far * f, args.growth)
         t1 = time.time()
-        dofs, newton, tensions = solve(mesh, args.increments)
+        dofs, newton, tensions = solve(mesh, args.increments, args.contact,
+                                       args.quadrature)
         t2 = time.time()
         total = sum(tensions)
         print("%d  %d  %.2f  %.2f  %.2f  %d  %.1f  %.2f%%  %s" % (

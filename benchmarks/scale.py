@@ -5,7 +5,7 @@
                       [--direct-max-3d N]
                       [--first-stitch-levels 6] [--wide-levels 5]
                       [--wide-half-length 20]
-                      [--exe build/release/suture] [--work output/benchmarks]
+                      [--exe build/release/suture] [--work output/benchmarks/scale]
 
 For every level of the 2D V-wound (Q1, neo-Hookean, node pairs, the lowest 7
 stitches one after the other, one increment each, contact off; the first
@@ -49,6 +49,9 @@ import re
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scene_runs  # noqa: E402
 
 SCENE_2D = """
 subsection Mesh
@@ -135,7 +138,7 @@ end
 def run(args, scene, name, level, triangulation, model, mode, ranks,
         stitches, half_length):
     """Run one case; return its figures (dict)."""
-    prm = os.path.join(args.work, name + ".prm")
+    prm = args.folder.file(name + ".prm")
     with open(prm, "w") as f:
         # the linear-elastic solve closes 1% of the gaps: the same matrix
         # and CG iterations as the whole closure, whose linear solution
@@ -161,8 +164,7 @@ def run(args, scene, name, level, triangulation, model, mode, ranks,
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     out = process.communicate()[0]
     wall = time.time() - start
-    with open(os.path.join(args.work, name + ".log"), "w") as f:
-        f.write(out)
+    args.folder.write(name + ".log", out)
     if process.returncode != 0:
         print(f"  {name}: exit code {process.returncode}, see {name}.log",
               flush=True)
@@ -299,11 +301,12 @@ def main():
                    "mesh (the default mesh has 12)")
     p.add_argument("--exe", default=os.path.join(root, "build/release/suture"))
     p.add_argument("--mpiexec", default="mpiexec")
-    p.add_argument("--work", default=os.path.join(root, "output/benchmarks"))
+    p.add_argument("--work",
+                   default=os.path.join(root, "output/benchmarks/scale"))
     args = p.parse_args()
     args.exe = os.path.abspath(args.exe)
-    args.work = os.path.abspath(args.work)
-    os.makedirs(args.work, exist_ok=True)
+    args.folder = scene_runs.WorkFolder(args.work)
+    args.work = args.folder.path
 
     rows = []
     partial = [int(x) for x in args.first_stitch_levels.split(",") if x]
@@ -317,7 +320,7 @@ def main():
     for level in [int(x) for x in args.levels_3d.split(",") if x]:
         rows.append(level_row(args, 3, SCENE_3D, level, 3))
 
-    with open(os.path.join(args.work, "results.md"), "w") as f:
+    with open(args.folder.file("results.md"), "w") as f:
         cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
                     if l.startswith("model name")), platform.processor())
         print(f"Machine: {os.cpu_count()} cores, {cpu}, "

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The speed and scale benchmark (not a test): install what is missing, build
 # the Release program and run benchmarks/scale.py (arguments passed on, see
-# its --help).  Results: output/benchmarks/results.md.
+# its --help).  Results: output/benchmarks/scale/results.md.
 #   bash scripts/benchmark.sh [--levels 3,4,5,6] [--levels-3d 1,2] ...
 set -eu
 top="$(cd "$(dirname "$0")/.." && pwd)"

@@ -38,6 +38,11 @@ add_test(NAME scripts/run_relative_path
 set_tests_properties(scripts/run_relative_path PROPERTIES
   PASS_REGULAR_EXPRESSION "run_sh/sub/mine.prm: parameters and mesh OK")
 
+# A benchmark's --work folder removes only the files it listed itself.
+add_test(NAME scripts/benchmark_work_folder
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_work_folder.py
+    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/benchmark_work_folder)
+
 # Every test that reads another test's run declares it as a fixture, so
 # that any `ctest -R` subset passes on a fresh build.
 add_test(NAME tests/fixtures_declared

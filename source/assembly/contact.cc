@@ -556,6 +556,21 @@ namespace Suture
                                         face.touching.end()),
                             face.touching.end());
       }
+    // 2D: each face's end nodes and the face of its own surface beyond
+    // each (a corner of the surface; none at the surface's ends)
+    if constexpr (dim == 2)
+      for (unsigned int f = 0; f < faces.size(); ++f)
+        for (unsigned int a = 0; a < faces[f].dofs.size(); ++a)
+          {
+            const double t = faces[f].grid[faces[f].index[a][0]];
+            if (t != 0. && t != 1.)
+              continue;
+            for (const unsigned int g : at_node[node_name(faces[f], a)])
+              if (g != f && faces[g].surface == faces[f].surface)
+                for (unsigned int b = 0; b < faces[g].dofs.size(); ++b)
+                  if (node_name(faces[g], b) == node_name(faces[f], a))
+                    faces[f].corners.push_back({a, g, b});
+          }
   }
 
   template <int dim>
@@ -626,6 +641,57 @@ namespace Suture
           own.sign,
           face_surface<double, dim>(own.grid, own.index, deformed(own), xi));
       }
+    // A point whose projection leaves a face may lie inside a concave
+    // corner of the other surface (2D): behind the tangents of both faces
+    // at their shared end node and beyond the node along both, where
+    // neither face has its foot and the node is the nearest point of
+    // both.  Its gap is minus its distance to the node: where the point
+    // leaves a face's range, the gap along the face's normal is that
+    // distance too, so that the gap, and the penalty force, stay
+    // continuous as a point passes the corner.  A convex corner needs no
+    // such rule (a point inside it has a foot on both faces), and at a
+    // straight one no point is beyond both faces.
+    const auto at_corner = [&](const Face &face,
+                               const std::vector<Coordinates<double, dim>> &x) {
+      for (const typename Face::Corner &corner : face.corners)
+        {
+          const Face &other = faces[corner.other_face];
+          const std::vector<Coordinates<double, dim>> y = deformed(other);
+          // behind the face's tangent line at the node, and beyond the
+          // node along it (the node is the face's nearest point)
+          const auto beyond_and_behind =
+            [&](const Face                                  &g,
+                const std::vector<Coordinates<double, dim>> &z,
+                const unsigned int                           node) {
+              Parameters<double, dim> end;
+              for (int k = 0; k < dim - 1; ++k)
+                end[k] = g.grid[g.index[node][k]];
+              const SurfaceDerivatives<double, dim> r =
+                face_surface<double, dim>(g.grid, g.index, z, end);
+              double along = 0;
+              for (unsigned int c = 0; c < dim; ++c)
+                along += (xs[c] - r.x[c]) * r.d[0][c];
+              return (end[0] > 0.5 ? along : -along) > 0 &&
+                     signed_gap<double, dim>(
+                       xs, r, unit_normal<double, dim>(g.sign, r)) < 0;
+            };
+          if (!beyond_and_behind(face, x, corner.node) ||
+              !beyond_and_behind(other, y, corner.other_node))
+            continue;
+          double r2 = 0;
+          for (unsigned int c = 0; c < dim; ++c)
+            r2 += (xs[c] - x[corner.node][c]) * (xs[c] - x[corner.node][c]);
+          const double r = std::sqrt(r2);
+          if (near.face == nullptr || r < std::abs(near.gap))
+            {
+              near.face   = &face;
+              near.gap    = -r;
+              near.corner = corner.node;
+              for (int k = 0; k < dim - 1; ++k)
+                near.xi[k] = face.grid[face.index[corner.node][k]];
+            }
+        }
+    };
     // its closest-point projection onto each face it may meet, the
     // nearest one kept
     for (unsigned int f = 0; f < faces.size(); ++f)
@@ -673,7 +739,13 @@ namespace Suture
           std::max(1e-14, 1e3 * near.round_off / std::sqrt(diagonal2));
         Parameters<double, dim> xi;
         if (!project<dim>(face.grid, face.index, x, xs, xi_tolerance, xi))
-          continue;
+          {
+            // no foot on the face: a point inside a concave corner of the
+            // other surface, where its nearest point is the corner node
+            if (!fold)
+              at_corner(face, x);
+            continue;
+          }
         const SurfaceDerivatives<double, dim> r =
           face_surface<double, dim>(face.grid, face.index, x, xi);
         // A face folded onto itself has no normal at the fold: its
@@ -707,8 +779,9 @@ namespace Suture
         const double g = signed_gap<double, dim>(xs, r, normal);
         if (near.face == nullptr || std::abs(g) < std::abs(near.gap))
           {
-            near.face = &face;
-            near.gap  = g;
+            near.face   = &face;
+            near.gap    = g;
+            near.corner = Nearest::no_corner;
             std::copy(xi.begin(), xi.end(), near.xi.begin());
           }
       }
@@ -805,34 +878,56 @@ namespace Suture
                             nearest->X[a][c] + nearest->component_sign(c) *
                                                  u[nearest->dofs[a][c]]);
             }
-        Parameters<AD1, dim> xi;
-        for (int k = 0; k < dim - 1; ++k)
-          xi[k] = near.xi[k];
-        {
-          Parameters<AD1, dim> step;
-          projection_step<AD1, dim>(
-            xs_ad,
-            face_surface<AD1, dim>(nearest->grid, nearest->index, x, xi),
-            step);
-          for (int k = 0; k < dim - 1; ++k)
-            xi[k] = xi[k] + step[k];
-        }
-        const SurfaceDerivatives<AD1, dim> r =
-          face_surface<AD1, dim>(nearest->grid, nearest->index, x, xi);
-        const Coordinates<AD1, dim> normal =
-          unit_normal<AD1, dim>(nearest->sign, r);
-        // one Newton step from a converged projection stays on a face with
-        // a normal there; a fold reached only by round-off is left out
-        if (std::any_of(normal.begin(), normal.end(), [](const AD1 &n_c) {
-              return !std::isfinite(n_c.val());
-            }))
-          continue;
-        std::vector<AD1> grad_g(n_v);
-        for (unsigned int c = 0; c < dim; ++c)
+        std::vector<AD1> grad_g(n_v, AD1(n_v, 0.));
+        if (near.corner != Nearest::no_corner)
           {
-            grad_g[c] = normal[c];
-            for (unsigned int a = 0; a < m; ++a)
-              grad_g[dim + a * dim + c] = -r.N[a] * normal[c];
+            // inside a concave corner of the other surface: g = -|x_s -
+            // x_a|, the distance to the corner node a
+            Coordinates<AD1, dim> d;
+            AD1                   r2 = 0.;
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                d[c] = xs_ad[c] - x[near.corner][c];
+                r2 += d[c] * d[c];
+              }
+            const AD1 r = std::sqrt(r2);
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                grad_g[c]                           = -d[c] / r;
+                grad_g[dim + near.corner * dim + c] = d[c] / r;
+              }
+          }
+        else
+          {
+            Parameters<AD1, dim> xi;
+            for (int k = 0; k < dim - 1; ++k)
+              xi[k] = near.xi[k];
+            {
+              Parameters<AD1, dim> step;
+              projection_step<AD1, dim>(
+                xs_ad,
+                face_surface<AD1, dim>(nearest->grid, nearest->index, x, xi),
+                step);
+              for (int k = 0; k < dim - 1; ++k)
+                xi[k] = xi[k] + step[k];
+            }
+            const SurfaceDerivatives<AD1, dim> r =
+              face_surface<AD1, dim>(nearest->grid, nearest->index, x, xi);
+            const Coordinates<AD1, dim> normal =
+              unit_normal<AD1, dim>(nearest->sign, r);
+            // one Newton step from a converged projection stays on a face
+            // with a normal there; a fold reached only by round-off is left
+            // out
+            if (std::any_of(normal.begin(), normal.end(), [](const AD1 &n_c) {
+                  return !std::isfinite(n_c.val());
+                }))
+              continue;
+            for (unsigned int c = 0; c < dim; ++c)
+              {
+                grad_g[c] = normal[c];
+                for (unsigned int a = 0; a < m; ++a)
+                  grad_g[dim + a * dim + c] = -r.N[a] * normal[c];
+              }
           }
         const double k_w = p.penalty * p.weight;
 

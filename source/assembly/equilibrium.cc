@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/base/work_stream.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
@@ -228,6 +229,13 @@ namespace Suture
   EquilibriumSystem<dim, LA>::contact_enabled() const
   {
     return contact_on;
+  }
+
+  template <int dim, class LA>
+  double
+  EquilibriumSystem<dim, LA>::contact_time() const
+  {
+    return contact_seconds;
   }
 
   namespace
@@ -740,6 +748,7 @@ namespace Suture
     // compression that sends the entries of other ranks' rows
     if (contact_on)
       {
+        Timer                     timer;
         const ContactSummary<dim> c = contact->assemble(u,
                                                         constraints,
                                                         with_tangent,
@@ -750,6 +759,7 @@ namespace Suture
                                                         lifts,
                                                         loads,
                                                         convex_contact);
+        contact_seconds += timer.wall_time();
         // summed over the ranks below with the cells' energy
         if (Utilities::MPI::this_mpi_process(get_communicator()) == 0)
           summary.energy += c.energy;

@@ -274,13 +274,22 @@ namespace Suture
       pcout << "Linear solves: " << linear_solver.verdict() << std::endl;
     // collective: every rank measures its own
     const std::string memory = memory_summary(comm, dof_handler.n_dofs());
+    // the slowest rank's contact search and penalty, on the final mesh
+    const double contact_time =
+      Utilities::MPI::max(system->contact_time(), comm);
     if (!test_mode)
-      pcout << linear_solver.cost_summary(counters.total_iterations,
-                                          counters.assemblies,
-                                          counters.assembly_time,
-                                          counters.solve_time)
-            << std::endl
-            << memory << std::endl;
+      {
+        pcout << linear_solver.cost_summary(counters.total_iterations,
+                                            counters.assemblies,
+                                            counters.assembly_time,
+                                            counters.solve_time)
+              << std::endl;
+        if (contact_time > 0)
+          pcout << "Contact: search and penalty " << std::setprecision(3)
+                << contact_time << " s of the assembly on the final mesh"
+                << std::endl;
+        pcout << memory << std::endl;
+      }
   }
 
   template <int dim, class LA>

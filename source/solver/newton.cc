@@ -591,9 +591,14 @@ namespace Suture
         // (and on the contact's convex tangent, a descent direction whose
         // full steps were measured to cycle, a point in and out of contact
         // each iteration, where the shifted ones did not)
-        if (newton &&
-            (parameters.line_search || step.convex_contact_tangent()) &&
-            !report.residuals.empty() && !system.has_follower_loads())
+        using LineSearch = Parameters::Solver::LineSearch;
+        const bool search =
+          parameters.line_search == LineSearch::on ||
+          (parameters.line_search == LineSearch::with_contact &&
+           system.contact_enabled()) ||
+          step.convex_contact_tangent();
+        if (newton && search && !report.residuals.empty() &&
+            !system.has_follower_loads())
           step.line_search();
         report.reaction_norm = reaction_force_norm(system.internal_force,
                                                    correction_constraints,

@@ -44,6 +44,9 @@
 // contact, as without the fold, and the forces and the tangent are finite
 // (a NaN normal at the tip once made the whole residual NaN, or dropped the
 // points whose nearest candidate it was).
+// A wedge pressed into a valley: a point inside a concave corner of the
+// other surface (no foot on either face) meets the corner node, so that
+// its gap is its distance to the other boundary (concave_corner()).
 // Self contact (a face that folds meets itself): the 2D cases and the 3D
 // Q2 non-matching one again with both faces in one surface, met through
 // self contact, must give the two-surface solution to 1e-10; and one
@@ -70,6 +73,7 @@
 #include <suture/solver/linear_solver.h>
 #include <suture/solver/newton.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -449,25 +453,39 @@ namespace
               << std::endl;
   }
 
+  /**
+   * The blocks [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9
+   * above: separate bodies), @p nx x @p ny cells each, the lower one's top
+   * lower_face and the upper one's bottom upper_face.
+   */
   void
-  folded_face()
+  two_blocks(Triangulation<2>  &tria,
+             const unsigned int nx,
+             const unsigned int ny)
   {
-    constexpr int      dim = 2;
-    Triangulation<dim> lower, upper, tria;
+    Triangulation<2> lower, upper;
     GridGenerator::subdivided_hyper_rectangle(lower,
-                                              {3, 2},
-                                              Point<dim>(),
-                                              Point<dim>(1, 1));
+                                              {nx, ny},
+                                              Point<2>(),
+                                              Point<2>(1, 1));
     GridGenerator::subdivided_hyper_rectangle(upper,
-                                              {3, 2},
-                                              Point<dim>(0, 1 + 1e-9),
-                                              Point<dim>(1, 2 + 1e-9));
+                                              {nx, ny},
+                                              Point<2>(0, 1 + 1e-9),
+                                              Point<2>(1, 2 + 1e-9));
     GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary() && std::abs(face->center()[1] - 1) < 1e-6)
           face->set_boundary_id(cell->center()[1] < 1 ? lower_face :
                                                         upper_face);
+  }
+
+  void
+  folded_face()
+  {
+    constexpr int      dim = 2;
+    Triangulation<dim> tria;
+    two_blocks(tria, 3, 2);
     const FESystem<dim> fe(FE_Q<dim>(2), dim);
     DoFHandler<dim>     dof_handler(tria);
     dof_handler.distribute_dofs(fe);
@@ -524,6 +542,105 @@ namespace
               << points[0] << ": " << yes(points[1] == points[0]) << std::endl
               << "  forces and tangent finite: " << yes(finite) << std::endl;
   }
+
+  /**
+   * A point inside a concave corner of the other surface has no foot on
+   * either face there; its nearest point is the corner node.  The lower
+   * block's top is bent into a valley, (0, 1) - (0.5, 0.8) - (1, 1), and
+   * the upper block's bottom into a sharper wedge, (0, 1) - (0.5, 0.5) -
+   * (1, 1), pressed into it (straight faces: both fields are bilinear on
+   * each cell, exact for Q1 and Q2).  Every sampled point of either
+   * surface is inside the other block, and the upper face's last Gauss
+   * points (x = 0.444 and 0.556) lie inside the valley's corner, behind
+   * both of its faces' lines and beyond the node along both.  Required: every
+   * point is in contact (12), the contact energy is the closed form sum of 1/2
+   * eps w d^2 with d each point's exact distance to the other block's boundary
+   * (its nearest point on the polyline: a face's foot, or the valley node) to
+   * 1e-7 (the closed form leaves out the blocks' 1e-9 offset), and the tangent
+   * matches central differences (1e-6).  Without the corner the two points
+   * carried no force, and the energy, the force and the tangent jumped as a
+   * point passed the corner.
+   */
+  void
+  concave_corner(const unsigned int degree)
+  {
+    constexpr int dim = 2;
+    // offset: two_blocks' gap between the blocks
+    const double       offset = 1e-9, valley = 0.2, wedge = 0.5;
+    Triangulation<dim> tria;
+    two_blocks(tria, 2, 1);
+    const FESystem<dim> fe(FE_Q<dim>(degree), dim);
+    DoFHandler<dim>     dof_handler(tria);
+    dof_handler.distribute_dofs(fe);
+    const MappingQ1<dim>                          mapping;
+    std::map<types::global_dof_index, Point<dim>> X;
+    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+    const ContactPair<dim> contact(
+      mapping, dof_handler, lower_face, upper_face, alpha, E, 3);
+    // the hat 1 - 2 |x - 1/2|: the valley's depth below y = 1 times it and
+    // y, the wedge's times it and 2 - y (the upper block's top held)
+    const auto hat = [](const double x) { return 1 - 2 * std::abs(x - 0.5); };
+    Vector<double>                       u(dof_handler.n_dofs());
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(dofs);
+        const bool is_upper = cell->center()[1] > 1;
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          if (fe.system_to_component_index(i).first == 1)
+            {
+              const Point<dim> &x = X.at(dofs[i]);
+              u(dofs[i]) = is_upper ? -wedge * hat(x[0]) * (2 + offset - x[1]) :
+                                      -valley * hat(x[0]) * x[1];
+            }
+      }
+    SparsityPattern      sparsity;
+    SparseMatrix<double> K;
+    Vector<double>       f;
+    const auto summary = contact_alone(contact, dof_handler, u, f, K, sparsity);
+
+    // the closed form: each block's boundary the polyline (0, 1) - (1/2,
+    // 1 - depth) - (1, 1); every Gauss point of the other's faces, at x
+    // on the other polyline, inside it by its distance to the polyline
+    const auto distance = [](const Point<dim> &p, const double depth) {
+      const Point<dim> a(0, 1), b(0.5, 1 - depth), c(1, 1);
+      const auto to_segment = [&](const Point<dim> &s, const Point<dim> &e) {
+        const Tensor<1, dim> t = e - s;
+        const double         l = std::clamp((p - s) * t / (t * t), 0., 1.);
+        return p.distance(s + l * t);
+      };
+      return std::min(to_segment(a, b), to_segment(b, c));
+    };
+    const QGauss<1> gauss(3);
+    const double    h = 0.5, eps = 0.5 * alpha * E / h;
+    double          energy = 0, corner_points = 0;
+    for (const double depth : {valley, wedge})
+      for (const double start : {0., 0.5})
+        for (unsigned int q = 0; q < gauss.size(); ++q)
+          {
+            const double     x = start + h * gauss.point(q)[0];
+            const Point<dim> p(x, 1 - depth * hat(x));
+            const double     other = depth == valley ? wedge : valley;
+            const double     d     = distance(p, other);
+            energy += 0.5 * eps * h * gauss.weight(q) * d * d;
+            // inside the valley's corner: nearest to its node
+            corner_points +=
+              std::abs(d - p.distance(Point<dim>(0.5, 1 - other))) < 1e-12;
+          }
+    std::cout << "2D Q" << degree
+              << ", a wedge pressed into a valley (points inside the "
+                 "valley's concave corner: "
+              << corner_points << "):" << std::endl
+              << "  points in contact " << summary.active_points
+              << " of 12: " << yes(summary.active_points == 12) << std::endl
+              << "  energy = the closed form with each point's distance to "
+                 "the other boundary (1e-7, the blocks' 1e-9 offset): "
+              << yes(std::abs(summary.energy - energy) < 1e-7 * energy)
+              << std::endl
+              << "  contact tangent = central differences (1e-6): "
+              << yes(tangent_error(contact, dof_handler, u) < 1e-6)
+              << std::endl;
+  }
 } // namespace
 
 int
@@ -546,4 +663,6 @@ main(int argc, char **argv)
         patch_test<3>(degree, upper_cells);
   folded_face();
   convex_block();
+  for (const unsigned int degree : {1u, 2u})
+    concave_corner(degree);
 }

@@ -253,15 +253,26 @@ namespace Suture
       /** the faces of either surface that share a node with this one,
        * itself included (sorted indices into faces) */
       std::vector<unsigned int> touching;
+      /** 2D: at each end node of the face shared with another face of its
+       * surface, that face and the node's index there */
+      struct Corner
+      {
+        unsigned int node, other_face, other_node;
+      };
+      std::vector<Corner> corners;
     };
 
     /** The face of the other surface (or, with self contact, of its own,
      * across a fold) nearest to a point: its signed gap and parameters. */
     struct Nearest
     {
-      const Face                 *face = nullptr;
-      double                      gap  = 0;
-      std::array<double, dim - 1> xi{};
+      static constexpr unsigned int no_corner = -1;
+      const Face                   *face      = nullptr;
+      double                        gap       = 0;
+      std::array<double, dim - 1>   xi{};
+      /** the face's node whose distance is the gap (a point inside a
+       * concave corner of the surface), or no_corner */
+      unsigned int corner = no_corner;
       /** the deformed point, and the round-off of its coordinates */
       std::array<double, dim> xs{};
       double                  round_off = 0;

@@ -175,6 +175,11 @@ namespace Suture
     /** whether contact forces are assembled */
     bool
     contact_enabled() const;
+    /** The wall time this rank has spent in the contact's assembly (its
+     * closest-point search and penalty terms), summed over the
+     * assemblies: a part of the assembly time Newton reports. */
+    double
+    contact_time() const;
 
     /**
      * Assemble at displacement @p u.  Always: the out-of-balance force
@@ -232,13 +237,14 @@ namespace Suture
     const std::map<dealii::types::boundary_id,
                    const dealii::TensorFunction<1, dim> *> *tractions = nullptr;
     const std::map<dealii::types::boundary_id, const dealii::Function<dim> *>
-                                             *pressures      = nullptr;
-    const std::vector<const Material<dim> *> *laws           = nullptr;
-    bool                                      small_strain   = false;
-    const ContactPair<dim>                   *contact        = nullptr;
-    const DilatationProjection<dim>          *mixed          = nullptr;
-    bool                                      contact_on     = false;
-    bool                                      convex_contact = false;
+                                             *pressures       = nullptr;
+    const std::vector<const Material<dim> *> *laws            = nullptr;
+    bool                                      small_strain    = false;
+    const ContactPair<dim>                   *contact         = nullptr;
+    const DilatationProjection<dim>          *mixed           = nullptr;
+    bool                                      contact_on      = false;
+    bool                                      convex_contact  = false;
+    double                                    contact_seconds = 0;
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;

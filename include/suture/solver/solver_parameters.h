@@ -55,8 +55,15 @@ namespace Suture
       unsigned int easy_step_iterations = 5;
       /** converged states below this principal stretch are rejected */
       double min_admissible_stretch = 0;
-      /** energy line search on Newton corrections, and its halvings */
-      bool         line_search       = false;
+      /** energy line search on Newton corrections ('auto': where contact
+       * is on), and its halvings */
+      enum class LineSearch
+      {
+        off,
+        on,
+        with_contact
+      };
+      LineSearch   line_search       = LineSearch::with_contact;
       unsigned int line_search_steps = 6;
       /**
        * Newton corrections on a tangent that is not positive definite
