@@ -56,8 +56,7 @@ def run(scene, n, degree):
     text = text.replace(f"set Run name     = {scene}",
                         f"set Run name     = {name}")
     text += "\nsubsection Output\n  set Write VTU = false\nend\n"
-    prm = work.file(name + ".prm")
-    work.write(name + ".prm", text)
+    prm = work.write(name + ".prm", text)
     start = time.time()
     out = subprocess.run([a.exe, prm], cwd=work.path, capture_output=True,
                          text=True)

@@ -48,8 +48,11 @@ class WorkFolder:
         return os.path.join(self.path, name)
 
     def write(self, name, text):
-        with open(self.file(name), "w") as f:
+        """Write the benchmark's file name; its path."""
+        path = self.file(name)
+        with open(path, "w") as f:
             f.write(text)
+        return path
 
 
 def write_prm(path, base, sections, work, name):

@@ -76,6 +76,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include "common.h"
@@ -456,44 +457,55 @@ namespace
   /**
    * The blocks [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9
    * above: separate bodies), @p nx x @p ny cells each, the lower one's top
-   * lower_face and the upper one's bottom upper_face.
+   * lower_face and the upper one's bottom upper_face; Q @p degree, the
+   * DoFs' support points, and the contact pair of the two faces.
    */
-  void
-  two_blocks(Triangulation<2>  &tria,
-             const unsigned int nx,
-             const unsigned int ny)
+  struct TwoBlocks
   {
-    Triangulation<2> lower, upper;
-    GridGenerator::subdivided_hyper_rectangle(lower,
-                                              {nx, ny},
-                                              Point<2>(),
-                                              Point<2>(1, 1));
-    GridGenerator::subdivided_hyper_rectangle(upper,
-                                              {nx, ny},
-                                              Point<2>(0, 1 + 1e-9),
-                                              Point<2>(1, 2 + 1e-9));
-    GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
-    for (const auto &cell : tria.active_cell_iterators())
-      for (const auto &face : cell->face_iterators())
-        if (face->at_boundary() && std::abs(face->center()[1] - 1) < 1e-6)
-          face->set_boundary_id(cell->center()[1] < 1 ? lower_face :
-                                                        upper_face);
-  }
+    TwoBlocks(const unsigned int degree,
+              const unsigned int nx,
+              const unsigned int ny)
+      : fe(FE_Q<2>(degree), 2)
+    {
+      Triangulation<2> lower, upper;
+      GridGenerator::subdivided_hyper_rectangle(lower,
+                                                {nx, ny},
+                                                Point<2>(),
+                                                Point<2>(1, 1));
+      GridGenerator::subdivided_hyper_rectangle(upper,
+                                                {nx, ny},
+                                                Point<2>(0, 1 + 1e-9),
+                                                Point<2>(1, 2 + 1e-9));
+      GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && std::abs(face->center()[1] - 1) < 1e-6)
+            face->set_boundary_id(cell->center()[1] < 1 ? lower_face :
+                                                          upper_face);
+      dof_handler.reinit(tria);
+      dof_handler.distribute_dofs(fe);
+      DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
+      contact.emplace(
+        mapping, dof_handler, lower_face, upper_face, alpha, E, 3);
+    }
+
+    Triangulation<2>                            tria;
+    const FESystem<2>                           fe;
+    DoFHandler<2>                               dof_handler;
+    const MappingQ1<2>                          mapping;
+    std::map<types::global_dof_index, Point<2>> X;
+    std::optional<ContactPair<2>>               contact;
+  };
 
   void
   folded_face()
   {
-    constexpr int      dim = 2;
-    Triangulation<dim> tria;
-    two_blocks(tria, 3, 2);
-    const FESystem<dim> fe(FE_Q<dim>(2), dim);
-    DoFHandler<dim>     dof_handler(tria);
-    dof_handler.distribute_dofs(fe);
-    const MappingQ1<dim>                          mapping;
-    std::map<types::global_dof_index, Point<dim>> X;
-    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
-    const ContactPair<dim> contact(
-      mapping, dof_handler, lower_face, upper_face, alpha, E, 3);
+    constexpr int   dim = 2;
+    const TwoBlocks blocks(2, 3, 2);
+    const auto     &fe          = blocks.fe;
+    const auto     &dof_handler = blocks.dof_handler;
+    const auto     &X           = blocks.X;
+    const auto     &contact     = *blocks.contact;
 
     // the lower block's top 1e-3 into the upper one; with the fold, the
     // upper face's nodes at x = 1/6, 1/3 and 1/2 moved to 1/3, 0 and 1/3:
@@ -565,18 +577,13 @@ namespace
   concave_corner(const unsigned int degree)
   {
     constexpr int dim = 2;
-    // offset: two_blocks' gap between the blocks
-    const double       offset = 1e-9, valley = 0.2, wedge = 0.5;
-    Triangulation<dim> tria;
-    two_blocks(tria, 2, 1);
-    const FESystem<dim> fe(FE_Q<dim>(degree), dim);
-    DoFHandler<dim>     dof_handler(tria);
-    dof_handler.distribute_dofs(fe);
-    const MappingQ1<dim>                          mapping;
-    std::map<types::global_dof_index, Point<dim>> X;
-    DoFTools::map_dofs_to_support_points(mapping, dof_handler, X);
-    const ContactPair<dim> contact(
-      mapping, dof_handler, lower_face, upper_face, alpha, E, 3);
+    // offset: TwoBlocks' gap between the blocks
+    const double    offset = 1e-9, valley = 0.2, wedge = 0.5;
+    const TwoBlocks blocks(degree, 2, 1);
+    const auto     &fe          = blocks.fe;
+    const auto     &dof_handler = blocks.dof_handler;
+    const auto     &X           = blocks.X;
+    const auto     &contact     = *blocks.contact;
     // the hat 1 - 2 |x - 1/2|: the valley's depth below y = 1 times it and
     // y, the wedge's times it and 2 - y (the upper block's top held)
     const auto hat = [](const double x) { return 1 - 2 * std::abs(x - 0.5); };
