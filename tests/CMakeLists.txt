@@ -14,6 +14,27 @@ set(TEST_LIBRARIES suture_core)
 set(TEST_TARGET suture)
 string(TOLOWER "${CMAKE_BUILD_TYPE}" SUTURE_BUILD_SUFFIX)
 
+# Open MPI keeps a session folder per user under one temporary base; two
+# runs starting and ending at the same moment race on it ("A call to mkdir
+# was unable to create the desired directory ... jf.0", open-mpi/ompi#8510).
+# Every test gets a base folder of its own in the build tree.  Each test
+# directory calls this after declaring its tests.
+function(suture_private_mpi_folders)
+  get_directory_property(_tests TESTS)
+  foreach(_test ${_tests})
+    get_property(_n GLOBAL PROPERTY SUTURE_MPI_FOLDER_COUNT)
+    if(NOT _n)
+      set(_n 0)
+    endif()
+    math(EXPR _n "${_n} + 1")
+    set_property(GLOBAL PROPERTY SUTURE_MPI_FOLDER_COUNT ${_n})
+    set(_folder ${CMAKE_BINARY_DIR}/mpi_tmp/${_n})
+    file(MAKE_DIRECTORY ${_folder})
+    set_property(TEST ${_test} APPEND PROPERTY
+      ENVIRONMENT OMPI_MCA_orte_tmpdir_base=${_folder})
+  endforeach()
+endfunction()
+
 add_subdirectory(unit)
 add_subdirectory(scenes)
 add_subdirectory(input)
@@ -48,3 +69,5 @@ add_test(NAME scripts/benchmark_work_folder
 add_test(NAME tests/fixtures_declared
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_fixtures.py
     ${CMAKE_BINARY_DIR})
+
+suture_private_mpi_folders()

@@ -459,3 +459,5 @@ foreach(_mode run check)
   suture_input_test(msh_script_study_${_mode} ${_flag}
     ${_dir}/msh_script_study.prm "Mesh/Mesh file" "not a gmsh mesh file")
 endforeach()
+
+suture_private_mpi_folders()

@@ -38,3 +38,5 @@ add_test(NAME output/figures_3d_two_ranks
     --front-face)
 set_tests_properties(output/figures_3d_two_ranks PROPERTIES
   FIXTURES_REQUIRED scene_v_wound_3d_sutures_two_ranks)
+
+suture_private_mpi_folders()

@@ -955,3 +955,5 @@ add_test(NAME scenes/shallow_arch_auto_path
     "abs(final('load_factor') - 0.7) <= 1e-12")
 set_tests_properties(scenes/shallow_arch_auto_path PROPERTIES
   FIXTURES_REQUIRED scene_shallow_arch_auto)
+
+suture_private_mpi_folders()
