@@ -223,7 +223,7 @@ main(int argc, char *argv[])
   // assembly runs on them; DEAL_II_NUM_THREADS=k caps them)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(
     argc, argv, dealii::numbers::invalid_unsigned_int);
-  single_threaded_blas();
+  tame_library_threads();
   // input errors and failed solves are the same on every rank: rank 0 says
   // them
   const bool first_rank =

@@ -574,26 +574,6 @@ namespace Suture
   }
 
   template <int dim>
-  void
-  ContactPair<dim>::add_couplings(
-    DynamicSparsityPattern          &dsp,
-    const AffineConstraints<double> &constraints) const
-  {
-    std::vector<types::global_dof_index> coupled = surface_dofs;
-    for (const auto d : surface_dofs)
-      if (const auto *entries = constraints.get_constraint_entries(d))
-        for (const auto &e : *entries)
-          coupled.push_back(e.first);
-    std::sort(coupled.begin(), coupled.end());
-    coupled.erase(std::unique(coupled.begin(), coupled.end()), coupled.end());
-    // distributed: the rows this rank stores (every surface DoF is one)
-    const IndexSet &rows = dsp.row_index_set();
-    for (const auto i : coupled)
-      if (rows.size() == 0 || rows.is_element(i))
-        dsp.add_entries(i, coupled.begin(), coupled.end(), true);
-  }
-
-  template <int dim>
   IndexSet
   ContactPair<dim>::surface_dof_set() const
   {
@@ -805,17 +785,21 @@ namespace Suture
   ContactSummary<dim>
   ContactPair<dim>::assemble(const VectorType                &u,
                              const AffineConstraints<double> &constraints,
-                             const bool                       with_tangent,
-                             const bool                       with_residual,
-                             MatrixType                      &tangent,
-                             VectorType                      &rhs,
-                             VectorType                      &internal_force,
-                             const std::vector<VectorType>   *lifts,
-                             std::vector<VectorType>         *loads,
-                             const bool                       convex) const
+                             const bool                     with_tangent_wanted,
+                             const bool                     with_residual,
+                             MatrixType                    &tangent,
+                             VectorType                    &rhs,
+                             VectorType                    &internal_force,
+                             const std::vector<VectorType> *lifts,
+                             std::vector<VectorType>       *loads,
+                             const bool                     convex,
+                             const FacePairs               *pattern) const
   {
-    Assert(lifts == nullptr || (with_tangent && loads != nullptr &&
+    Assert(lifts == nullptr || (with_tangent_wanted && loads != nullptr &&
                                 loads->size() == lifts->size()),
+           dealii::ExcInternalError());
+    Assert(!with_tangent_wanted ||
+             (pattern != nullptr && pattern->size() == faces.size()),
            dealii::ExcInternalError());
     using AD1 = Sacado::Fad::DFad<double>;
     ContactSummary<dim> summary;
@@ -834,6 +818,17 @@ namespace Suture
         // points in contact depend on the machine's round-off.
         if (nearest == nullptr || !(gap < -10 * round_off) || -gap > p.h)
           continue;
+        // its tangent only where the pattern couples the two faces
+        bool with_tangent = with_tangent_wanted;
+        if (with_tangent)
+          {
+            const auto        &paired = (*pattern)[p.own_face];
+            const unsigned int other  = nearest - faces.data();
+            with_tangent =
+              std::binary_search(paired.begin(), paired.end(), other);
+            if (!with_tangent)
+              ++summary.outside_pattern;
+          }
 
         // local DoFs: the point's face's, then the other face's nodes' (a
         // node may be both, at the apex).  The energy depends on the
@@ -1025,6 +1020,8 @@ namespace Suture
       Utilities::MPI::max(summary.max_relative_penetration, comm);
     summary.active_points = Utilities::MPI::sum(summary.active_points, comm);
     summary.fold_points   = Utilities::MPI::sum(summary.fold_points, comm);
+    summary.outside_pattern =
+      Utilities::MPI::sum(summary.outside_pattern, comm);
     return summary;
   }
 
@@ -1041,7 +1038,8 @@ namespace Suture
     LA::Vector &,                                          \
     const std::vector<LA::Vector> *,                       \
     std::vector<LA::Vector> *,                             \
-    const bool) const;                                     \
+    const bool,                                            \
+    const FacePairs *) const;                              \
   template double ContactPair<dim>::closest_approach(const LA::Vector &) const;
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)

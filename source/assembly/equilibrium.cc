@@ -94,15 +94,47 @@ namespace Suture
     const AffineConstraints<double> *without_ties,
     const IndexSet                  *relevant)
   {
-    tangent.clear();
     Assert(!LA::distributed || relevant != nullptr, ExcInternalError());
-    // Any subset of the lines of @p constraints may be active in a step (a
+    pattern_constraints.copy_from(constraints);
+    with_without_ties = without_ties != nullptr;
+    if (with_without_ties)
+      pattern_without_ties.copy_from(*without_ties);
+    else
+      pattern_without_ties.clear();
+    if constexpr (LA::distributed)
+      {
+        const IndexSet &owned = dof_handler.locally_owned_dofs();
+        const MPI_Comm  comm  = get_communicator();
+        this->relevant        = *relevant;
+        rhs.reinit(owned, comm);
+        internal_force.reinit(owned, comm);
+        ghosted.reinit(owned, *relevant, comm);
+      }
+    else
+      {
+        rhs.reinit(dof_handler.n_dofs());
+        internal_force.reinit(dof_handler.n_dofs());
+      }
+    // the faces near each other in the reference state (zero displacement,
+    // ghosted in the distributed case)
+    contact_pairs.clear();
+    if (contact != nullptr)
+      contact->add_nearby_faces(LA::distributed ? ghosted : rhs, contact_pairs);
+    build_tangent_pattern();
+  }
+
+  template <int dim, class LA>
+  void
+  EquilibriumSystem<dim, LA>::build_tangent_pattern()
+  {
+    tangent.clear();
+    // Any subset of the lines of the constraints may be active in a step (a
     // stitch not yet tied leaves its DoF free), so a cell couples every
     // pair of its DoFs and of the DoFs they are constrained to: the union of
     // the patterns of all subsets.  Distributed: the rows of the relevant
     // DoFs, those of other ranks then sent to their owners.
     DynamicSparsityPattern               dsp = LA::distributed ?
-                                                 DynamicSparsityPattern(*relevant) :
+                                                 DynamicSparsityPattern(relevant) :
                                                  DynamicSparsityPattern(dof_handler.n_dofs());
     std::vector<types::global_dof_index> dofs, coupled;
     for (const auto &cell : dof_handler.active_cell_iterators())
@@ -111,7 +143,9 @@ namespace Suture
           dofs.resize(cell->get_fe().n_dofs_per_cell());
           cell->get_dof_indices(dofs);
           coupled = dofs;
-          for (const auto *c : {&constraints, without_ties})
+          for (const auto *c :
+               {&pattern_constraints,
+                with_without_ties ? &pattern_without_ties : nullptr})
             if (c != nullptr)
               for (const auto d : dofs)
                 if (const auto *entries = c->get_constraint_entries(d))
@@ -123,26 +157,19 @@ namespace Suture
           for (const auto i : coupled)
             dsp.add_entries(i, coupled.begin(), coupled.end(), true);
         }
+    if (contact != nullptr)
+      contact->add_couplings(dsp, pattern_constraints, contact_pairs);
     if constexpr (LA::distributed)
       {
         const IndexSet &owned = dof_handler.locally_owned_dofs();
         const MPI_Comm  comm  = get_communicator();
-        if (contact != nullptr)
-          contact->add_couplings(dsp, constraints);
-        SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, *relevant);
+        SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, relevant);
         tangent.reinit(owned, owned, dsp, comm);
-        rhs.reinit(owned, comm);
-        internal_force.reinit(owned, comm);
-        ghosted.reinit(owned, *relevant, comm);
       }
     else
       {
-        if (contact != nullptr)
-          contact->add_couplings(dsp, constraints);
         sparsity.copy_from(dsp);
         tangent.reinit(sparsity);
-        rhs.reinit(dof_handler.n_dofs());
-        internal_force.reinit(dof_handler.n_dofs());
       }
   }
 
@@ -236,6 +263,13 @@ namespace Suture
   EquilibriumSystem<dim, LA>::contact_time() const
   {
     return contact_seconds;
+  }
+
+  template <int dim, class LA>
+  unsigned int
+  EquilibriumSystem<dim, LA>::contact_pattern_growths() const
+  {
+    return pattern_growths;
   }
 
   namespace
@@ -672,6 +706,10 @@ namespace Suture
       tangent = 0;
     rhs            = 0;
     internal_force = 0;
+    if (loads != nullptr)
+      for (VectorType &load : *loads)
+        load = 0;
+    unsigned int outside_pattern = 0;
 
     const FiniteElement<dim> &fe     = dof_handler.get_fe();
     const unsigned int        n_dofs = fe.n_dofs_per_cell();
@@ -758,7 +796,8 @@ namespace Suture
                                                         internal_force,
                                                         lifts,
                                                         loads,
-                                                        convex_contact);
+                                                        convex_contact,
+                                                        &contact_pairs);
         contact_seconds += timer.wall_time();
         // summed over the ranks below with the cells' energy
         if (Utilities::MPI::this_mpi_process(get_communicator()) == 0)
@@ -772,6 +811,7 @@ namespace Suture
         summary.max_relative_penetration = c.max_relative_penetration;
         summary.contact_points           = c.active_points;
         summary.fold_points              = c.fold_points;
+        outside_pattern                  = c.outside_pattern;
       }
     if (with_tangent)
       tangent.compress(VectorOperation::add);
@@ -780,6 +820,34 @@ namespace Suture
     if (loads != nullptr)
       for (VectorType &load : *loads)
         load.compress(VectorOperation::add);
+    // (summed over the ranks: all of them grow the pattern, or none)
+    if (outside_pattern > 0)
+      {
+        // the faces near each other now, twice the reach of the reference
+        // state's search: they are moving towards each other
+        Timer      timer;
+        const auto count = [this]() {
+          std::size_t n = 0;
+          for (const auto &paired : contact_pairs)
+            n += paired.size();
+          return n;
+        };
+        const std::size_t before = count();
+        contact->add_nearby_faces(u, contact_pairs, 2.);
+        // every pair in contact is near (add_nearby_faces()): the search
+        // cannot miss one
+        AssertThrow(count() > before,
+                    ExcMessage("A point in contact meets a face that the "
+                               "search for nearby faces does not find."));
+        build_tangent_pattern();
+        contact_seconds += timer.wall_time();
+        ++pattern_growths;
+        const StateSummary again = assemble(
+          u_owned, constraints, with_tangent, with_residual, lifts, loads);
+        Assert(again.contact_points == summary.contact_points,
+               ExcInternalError());
+        return again;
+      }
     if constexpr (LA::distributed)
       {
         const MPI_Comm comm = get_communicator();

@@ -286,8 +286,10 @@ namespace Suture
               << std::endl;
         if (contact_time > 0)
           pcout << "Contact: search and penalty " << std::setprecision(3)
-                << contact_time << " s of the assembly on the final mesh"
-                << std::endl;
+                << contact_time
+                << " s of the assembly on the final mesh; growths of the "
+                   "tangent's pattern (faces coming into contact): "
+                << system->contact_pattern_growths() << std::endl;
         pcout << memory << std::endl;
       }
   }

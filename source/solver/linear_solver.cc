@@ -104,11 +104,14 @@ namespace Suture
   }
 
   void
-  single_threaded_blas()
+  tame_library_threads()
   {
-    using SetThreads = void (*)(int);
-    if (auto *set = reinterpret_cast<SetThreads>(
+    using SetInt = void (*)(int);
+    if (auto *set = reinterpret_cast<SetInt>(
           dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+      set(1);
+    if (auto *set =
+          reinterpret_cast<SetInt>(dlsym(RTLD_DEFAULT, "omp_set_dynamic")))
       set(1);
   }
 

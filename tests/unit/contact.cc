@@ -102,15 +102,20 @@ namespace
                 const DoFHandler<dim>  &dof_handler,
                 const Vector<double>   &u)
   {
-    const AffineConstraints<double> none;
-    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
-    contact.add_couplings(dsp, none);
+    const AffineConstraints<double>      none;
+    typename ContactPair<dim>::FacePairs pairs;
+    contact.add_nearby_faces(u, pairs);
+    DynamicSparsityPattern dsp(dof_handler.n_dofs());
+    contact.add_couplings(dsp, none, pairs);
     SparsityPattern sparsity;
     sparsity.copy_from(dsp);
     SparseMatrix<double> K(sparsity);
     Vector<double>       rhs(u.size()), f(u.size()), fp(u.size()), fm(u.size()),
       d(u.size()), Kd(u.size());
-    contact.assemble(u, none, true, true, K, rhs, f);
+    const auto summary =
+      contact.template assemble<SparseMatrix<double>, Vector<double>>(
+        u, none, true, true, K, rhs, f, nullptr, nullptr, false, &pairs);
+    AssertThrow(summary.outside_pattern == 0, ExcInternalError());
     std::mt19937                           random(42);
     std::uniform_real_distribution<double> uniform(-1, 1);
     for (auto &x : d)
@@ -363,14 +368,22 @@ namespace
                 SparseMatrix<double>   &K,
                 SparsityPattern        &sparsity)
   {
-    const AffineConstraints<double> none;
-    DynamicSparsityPattern          dsp(dof_handler.n_dofs());
-    contact.add_couplings(dsp, none);
+    // the pattern of the faces near each other at u: it holds every pair
+    // in contact there
+    const AffineConstraints<double>      none;
+    typename ContactPair<dim>::FacePairs pairs;
+    contact.add_nearby_faces(u, pairs);
+    DynamicSparsityPattern dsp(dof_handler.n_dofs());
+    contact.add_couplings(dsp, none, pairs);
     sparsity.copy_from(dsp);
     K.reinit(sparsity);
     Vector<double> rhs(u.size());
     f.reinit(u.size());
-    return contact.assemble(u, none, true, true, K, rhs, f);
+    const auto summary =
+      contact.template assemble<SparseMatrix<double>, Vector<double>>(
+        u, none, true, true, K, rhs, f, nullptr, nullptr, false, &pairs);
+    AssertThrow(summary.outside_pattern == 0, ExcInternalError());
+    return summary;
   }
 
   /**
@@ -455,16 +468,17 @@ namespace
   }
 
   /**
-   * The blocks [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one 1e-9
-   * above: separate bodies), @p nx x @p ny cells each, the lower one's top
-   * lower_face and the upper one's bottom upper_face; Q @p degree, the
-   * DoFs' support points, and the contact pair of the two faces.
+   * The blocks [0, 1] x [0, 1] and [0, 1] x [1, 2] (the upper one @p gap
+   * higher, 1e-9 by default: separate bodies), @p nx x @p ny cells each, the
+   * lower one's top lower_face and the upper one's bottom upper_face; Q @p
+   * degree, the DoFs' support points, and the contact pair of the two faces.
    */
   struct TwoBlocks
   {
     TwoBlocks(const unsigned int degree,
               const unsigned int nx,
-              const unsigned int ny)
+              const unsigned int ny,
+              const double       gap = 1e-9)
       : fe(FE_Q<2>(degree), 2)
     {
       Triangulation<2> lower, upper;
@@ -474,12 +488,14 @@ namespace
                                                 Point<2>(1, 1));
       GridGenerator::subdivided_hyper_rectangle(upper,
                                                 {nx, ny},
-                                                Point<2>(0, 1 + 1e-9),
-                                                Point<2>(1, 2 + 1e-9));
+                                                Point<2>(0, 1 + gap),
+                                                Point<2>(1, 2 + gap));
       GridGenerator::merge_triangulations(lower, upper, tria, 1e-12);
       for (const auto &cell : tria.active_cell_iterators())
         for (const auto &face : cell->face_iterators())
-          if (face->at_boundary() && std::abs(face->center()[1] - 1) < 1e-6)
+          if (face->at_boundary() &&
+              (std::abs(face->center()[1] - 1) < 1e-6 ||
+               std::abs(face->center()[1] - 1 - gap) < 1e-6))
             face->set_boundary_id(cell->center()[1] < 1 ? lower_face :
                                                           upper_face);
       dof_handler.reinit(tria);
@@ -648,6 +664,76 @@ namespace
               << yes(tangent_error(contact, dof_handler, u) < 1e-6)
               << std::endl;
   }
+
+  /**
+   * The tangent's pattern couples only the faces near each other; a point
+   * that meets a face outside it grows it.  The blocks start a whole block
+   * apart (no pair of faces near: the reference pattern couples none) and
+   * the upper one is moved down by that and 1% more: every face of the
+   * two surfaces meets.  The assembly must grow the pattern once, give
+   * the full tangent there (central differences of the whole system's
+   * forces), and not grow it again at the same state.
+   */
+  void
+  pattern_growth()
+  {
+    const double                    gap = 1, overlap = 1e-2;
+    const TwoBlocks                 blocks(2, 3, 2, gap);
+    const auto                     &fe          = blocks.fe;
+    const auto                     &dof_handler = blocks.dof_handler;
+    const auto                      material    = block_law<2>();
+    const QGauss<2>                 quadrature(3);
+    EquilibriumSystem<2>            system(dof_handler, quadrature, *material);
+    const AffineConstraints<double> none;
+    system.set_contact(&*blocks.contact);
+    system.reinit(none);
+    const std::size_t cells_only = system.tangent.n_nonzero_elements();
+
+    Vector<double>                       u(dof_handler.n_dofs());
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->center()[1] > 1 + gap)
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            if (fe.system_to_component_index(i).first == 1)
+              u(dofs[i]) = -gap - overlap;
+        }
+    const StateSummary at_u  = system.assemble(u, none, true);
+    const unsigned int grown = system.contact_pattern_growths();
+    const std::size_t  nnz   = system.tangent.n_nonzero_elements();
+    const StateSummary again = system.assemble(u, none, true);
+    // (assemblies without the tangent leave it as it is)
+
+    std::mt19937                           random(7);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    Vector<double> d(u.size()), Kd(u.size()), difference(u.size());
+    for (auto &x : d)
+      x = uniform(random);
+    const double   h  = 1e-7;
+    Vector<double> up = u, um = u;
+    up.add(h, d);
+    um.add(-h, d);
+    system.assemble(up, none, false);
+    difference = system.internal_force;
+    system.assemble(um, none, false);
+    difference -= system.internal_force;
+    difference /= 2 * h;
+    system.tangent.vmult(Kd, d);
+    difference -= Kd;
+    std::cout << "2D Q2, blocks a block apart moved into contact:" << std::endl
+              << "  points in contact " << at_u.contact_points
+              << " of 18: " << yes(at_u.contact_points == 18) << std::endl
+              << "  the pattern grew once, and not again at the same state: "
+              << yes(grown == 1 && system.contact_pattern_growths() == 1 &&
+                     again.contact_points == at_u.contact_points)
+              << std::endl
+              << "  the reference pattern couples no contact pair, the grown "
+                 "one does: "
+              << yes(nnz > cells_only) << std::endl
+              << "  tangent = central differences of the forces (1e-6): "
+              << yes(difference.l2_norm() < 1e-6 * Kd.l2_norm()) << std::endl;
+  }
 } // namespace
 
 int
@@ -672,4 +758,5 @@ main(int argc, char **argv)
   convex_block();
   for (const unsigned int degree : {1u, 2u})
     concave_corner(degree);
+  pattern_growth();
 }

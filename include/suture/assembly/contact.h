@@ -102,6 +102,10 @@ namespace Suture
     /** quadrature points in contact, and those of them in contact with
      * their own surface (self contact, across a fold) */
     unsigned int active_points = 0, fold_points = 0;
+    /** points in contact with a face their own face is not paired with in
+     * the tangent's pattern (assemble()'s @p pattern): their tangent is
+     * left out, and the caller grows the pattern and assembles again */
+    unsigned int outside_pattern = 0;
   };
 
   template <int dim>
@@ -143,13 +147,40 @@ namespace Suture
                 const std::optional<double> mirror       = {});
 
     /**
-     * Couple every DoF of both surfaces (and the DoFs they are constrained
-     * to in @p constraints) with each other: any point of one surface
-     * may meet any face of the other.
+     * For each face (an index into the faces of both surfaces), the sorted
+     * faces its points may meet: the tangent's pattern couples the DoFs of
+     * each such pair, and nothing else of the two surfaces.  Coupling every
+     * DoF of both surfaces with every other (any point may meet any face)
+     * is a dense block: it made a Newton iteration of the contact scene
+     * 1.76 times as costly as without contact.
+     */
+    using FacePairs = std::vector<std::vector<unsigned int>>;
+
+    /**
+     * Add to @p pairs (sized here if empty) the faces that may meet at
+     * displacement @p u (ghosted like for assemble()): those whose deformed
+     * nodes' boxes, each widened by @p reach times its face's size, overlap
+     * (an R-tree search: O(n log n) in the faces).  A point in contact
+     * lies in its face's box and at most a face size from its foot on the
+     * other face (assemble() leaves deeper points out), so that every pair
+     * in contact at @p u is among them.  With self contact a face's own
+     * surface is searched too.
+     */
+    template <class VectorType>
+    void
+    add_nearby_faces(const VectorType &u,
+                     FacePairs        &pairs,
+                     const double      reach = 1) const;
+
+    /**
+     * Couple the DoFs of each face with those of the faces @p pairs lists
+     * for it, and the DoFs they are constrained to in @p constraints.
+     * Distributed: the rows of @p dsp's row index set.
      */
     void
     add_couplings(dealii::DynamicSparsityPattern          &dsp,
-                  const dealii::AffineConstraints<double> &constraints) const;
+                  const dealii::AffineConstraints<double> &constraints,
+                  const FacePairs                         &pairs) const;
 
     /**
      * Add the contact forces at displacement @p u (distributed: with every
@@ -175,6 +206,11 @@ namespace Suture
      * artefact, not a loss of stability, and the Newton iteration uses
      * this tangent where the exact one is not positive definite
      * (LinearSolver::solve()).
+     *
+     * With the tangent, @p pattern lists the face pairs @p tangent's
+     * sparsity pattern couples (add_couplings()): a point in contact with
+     * a face outside it adds its forces but not its tangent, and is
+     * counted in the summary's outside_pattern.
      */
     template <class MatrixType, class VectorType>
     ContactSummary<dim>
@@ -185,9 +221,10 @@ namespace Suture
              MatrixType                              &tangent,
              VectorType                              &rhs,
              VectorType                              &internal_force,
-             const std::vector<VectorType>           *lifts  = nullptr,
-             std::vector<VectorType>                 *loads  = nullptr,
-             const bool                               convex = false) const;
+             const std::vector<VectorType>           *lifts   = nullptr,
+             std::vector<VectorType>                 *loads   = nullptr,
+             const bool                               convex  = false,
+             const FacePairs                         *pattern = nullptr) const;
 
     /**
      * How close the surfaces have come at @p u (ghosted like for

@@ -180,6 +180,11 @@ namespace Suture
      * assemblies: a part of the assembly time Newton reports. */
     double
     contact_time() const;
+    /** How often an assembly found a point in contact with a face the
+     * tangent's pattern did not couple with its own, and grew the pattern
+     * (see assemble()). */
+    unsigned int
+    contact_pattern_growths() const;
 
     /**
      * Assemble at displacement @p u.  Always: the out-of-balance force
@@ -191,6 +196,13 @@ namespace Suture
      * so that K du = r with constraints.distribute(du) is one Newton (or
      * incremental) step.  Quadrature points with det F <= 0 are skipped
      * (their material is undefined); the summary reports them.
+     *
+     * With contact, the tangent's pattern couples the faces that were near
+     * each other when it was built (ContactPair::add_nearby_faces()).  A
+     * point that meets a face outside it grows the pattern by the faces
+     * near each other at @p u (the earlier pairs kept, so that the
+     * pattern only grows while the mesh stays), and the assembly runs
+     * again on it.
      */
     StateSummary
     assemble(const VectorType                        &u,
@@ -245,9 +257,23 @@ namespace Suture
     bool                                      contact_on      = false;
     bool                                      convex_contact  = false;
     double                                    contact_seconds = 0;
+    /** The tangent's sparsity pattern from the cells, the constraints
+     * reinit() was given and the contact's face pairs, and the tangent
+     * sized to it. */
+    void
+    build_tangent_pattern();
+
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;
+    /** what the pattern is built from: copies of reinit()'s arguments and
+     * the faces the contact's points may meet */
+    dealii::AffineConstraints<double>    pattern_constraints;
+    dealii::AffineConstraints<double>    pattern_without_ties;
+    bool                                 with_without_ties = false;
+    dealii::IndexSet                     relevant;
+    typename ContactPair<dim>::FacePairs contact_pairs;
+    unsigned int                         pattern_growths = 0;
     /** distributed: the displacement with the relevant DoFs as ghosts */
     VectorType ghosted;
   };

@@ -42,14 +42,24 @@ namespace Suture
                    const bool                     rotations);
 
   /**
-   * Run the BLAS behind the direct solvers on one thread, if it is
-   * OpenBLAS (found at run time; nothing happens with another BLAS).
-   * Measured on the bite scenes (Q2, 51k DoFs, 2 cores): CHOLMOD's
-   * factorisation takes 0.25 s on one OpenBLAS thread and 0.47 s on two,
-   * whose threads compete with each other and with the assembly's.
+   * Keep the threads of the libraries behind the direct solvers off the
+   * cores they do not have (found at run time; nothing happens where a
+   * library is not there):
+   * - the BLAS on one thread, if it is OpenBLAS.  Measured on the bite
+   *   scenes (Q2, 51k DoFs, 2 cores): CHOLMOD's factorisation takes
+   *   0.25 s on one OpenBLAS thread and 0.47 s on two, whose threads
+   *   compete with each other and with the assembly's.
+   * - OpenMP's dynamic thread count.  Debian's CHOLMOD opens an OpenMP
+   *   region of a fixed 4 threads on every large enough supernode (its
+   *   compile-time CHOLMOD_OMP_NUM_THREADS), whatever OMP_NUM_THREADS
+   *   says; with dynamic threads OpenMP gives it only the idle cores.
+   *   Measured on the contact scene's half at 17k DoFs (Q2, 2 cores): 60
+   *   factorisations and solves take 2.46 s instead of 3.70 s, and 1.2
+   *   million futex calls go.  The loops in those regions write disjoint
+   *   entries: the factor is the same on any number of threads.
    */
   void
-  single_threaded_blas();
+  tame_library_threads();
 
   /** What the linear solves of a run cost. */
   struct LinearSolverStatistics
