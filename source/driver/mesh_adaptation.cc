@@ -4,6 +4,7 @@
 
 #include <deal.II/distributed/solution_transfer.h>
 
+#include <suture/adaptivity/admissible_state.h>
 #include <suture/adaptivity/refinement.h>
 #include <suture/driver/run_quantities.h>
 #include <suture/driver/solid.h>
@@ -16,6 +17,7 @@
 namespace Suture
 {
   using namespace dealii;
+
 
   template <int dim, class LA>
   MeshAdaptation<dim, LA>::MeshAdaptation(Solid<dim, LA> &solid)
@@ -37,6 +39,26 @@ namespace Suture
         goal = solid.errors->cell_indicators(solid.ghosted_solution());
       }
     refine_and_transfer(goal, t);
+    const Flattening flattening =
+      flatten_inverted_cells<dim, typename LA::Vector>(
+        solid.mapping,
+        solid.dof_handler,
+        solid.quadrature,
+        solid.closed_base,
+        solid.hanging,
+        [this]() -> const typename LA::Vector & {
+          return solid.ghosted_solution();
+        },
+        solid.solution);
+    if (flattening.cells > 0)
+      solid.wout << "Note: the state carried to the refined mesh had det F "
+                    "<= 0 on "
+                 << flattening.cells
+                 << " cells (between the old quadrature points); their "
+                    "displacement was made d-linear from their vertices' ("
+                 << flattening.rounds << " rounds)"
+                 << (flattening.admissible ? "" : ", and is still inverted")
+                 << "." << std::endl;
 
     std::string failure;
     try
