@@ -113,16 +113,15 @@ main(int argc, char **argv)
       if (cell->vertex(v).distance(Point<2>(0.5, 0.5)) < 1e-12)
         around_centre.insert(cell->active_cell_index());
 
+  // the state read is u itself (one rank)
+  const auto reader  = [&]() -> const Vector<double>  &{ return u; };
+  const auto flatten = [&]() {
+    return flatten_inverted_cells<2, Vector<double>>(
+      mapping, dofs, quadrature, held, hanging, reader, u);
+  };
   const Vector<double> original = u;
-  const Flattening     result   = flatten_inverted_cells<2, Vector<double>>(
-    mapping,
-    dofs,
-    quadrature,
-    held,
-    hanging,
-    [&]() -> const Vector<double>       &{ return u; },
-    u);
-  const double after = min_det_F(mapping, dofs, quadrature, u);
+  const Flattening     result   = flatten();
+  const double         after    = min_det_F(mapping, dofs, quadrature, u);
 
   // DoFs outside the flattened cells and held DoFs unchanged; on the
   // flattened cells the field at the quadrature points is the d-linear
@@ -181,15 +180,8 @@ main(int argc, char **argv)
 
   // an admissible state is left as it is
   const Vector<double> admissible = u;
-  const Flattening     none       = flatten_inverted_cells<2, Vector<double>>(
-    mapping,
-    dofs,
-    quadrature,
-    held,
-    hanging,
-    [&]() -> const Vector<double>           &{ return u; },
-    u);
-  Vector<double> difference = u;
+  const Flattening     none       = flatten();
+  Vector<double>       difference = u;
   difference -= admissible;
   std::cout << "  an admissible state untouched: "
             << yes(none.cells == 0 && none.admissible &&
