@@ -31,7 +31,9 @@ namespace Suture
     std::vector<types::global_dof_index> local(fe.n_dofs_per_cell());
     std::vector<bool> flat(dofs.get_triangulation().n_active_cells());
     const MPI_Comm    comm = dofs.get_communicator();
-    Flattening        result;
+    // the owned cells flattened so far
+    unsigned int flat_owned = 0;
+    Flattening   result;
     for (unsigned int round = 0;; ++round)
       {
         const VectorType &g = read();
@@ -51,12 +53,14 @@ namespace Suture
                                 F[d][d] += 1;
                               return !(determinant(F) > 0);
                             });
-              if (bad)
+              if (bad && cell->is_locally_owned())
                 {
-                  flat[cell->active_cell_index()] = true;
-                  if (cell->is_locally_owned())
-                    ++inverted;
+                  ++inverted;
+                  if (!flat[cell->active_cell_index()])
+                    ++flat_owned;
                 }
+              if (bad)
+                flat[cell->active_cell_index()] = true;
             }
         inverted = Utilities::MPI::sum(inverted, comm);
         if (inverted == 0)
@@ -93,10 +97,6 @@ namespace Suture
           u[dof] = v;
         u.compress(VectorOperation::insert);
         hanging.distribute(u);
-        unsigned int flat_owned = 0;
-        for (const auto &cell : dofs.active_cell_iterators())
-          if (cell->is_locally_owned() && flat[cell->active_cell_index()])
-            ++flat_owned;
         result.cells  = Utilities::MPI::sum(flat_owned, comm);
         result.rounds = round + 1;
       }

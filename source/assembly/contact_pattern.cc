@@ -16,7 +16,7 @@ namespace Suture
 
   template <int dim>
   template <class VectorType>
-  void
+  std::size_t
   ContactPair<dim>::add_nearby_faces(const VectorType &u,
                                      FacePairs        &pairs,
                                      const double      reach) const
@@ -46,6 +46,7 @@ namespace Suture
     namespace bgi                  = boost::geometry::index;
     const auto                tree = pack_rtree_of_indices(boxes);
     std::vector<unsigned int> found;
+    std::size_t               added = 0;
     for (unsigned int f = 0; f < faces.size(); ++f)
       {
         found.clear();
@@ -60,8 +61,10 @@ namespace Suture
                        found.begin(),
                        found.end(),
                        std::back_inserter(merged));
+        added += merged.size() - paired.size();
         paired.swap(merged);
       }
+    return added;
   }
 
   template <int dim>
@@ -107,10 +110,10 @@ namespace Suture
   ContactPair<3>::add_couplings(DynamicSparsityPattern &,
                                 const AffineConstraints<double> &,
                                 const FacePairs &) const;
-#define SUTURE_INSTANTIATE(dim, LA)                                    \
-  template void ContactPair<dim>::add_nearby_faces(const LA::Vector &, \
-                                                   FacePairs &,        \
-                                                   const double) const;
+#define SUTURE_INSTANTIATE(dim, LA)                                           \
+  template std::size_t ContactPair<dim>::add_nearby_faces(const LA::Vector &, \
+                                                          FacePairs &,        \
+                                                          const double) const;
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)
   SUTURE_INSTANTIATE(2, DistributedAlgebra)

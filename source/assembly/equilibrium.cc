@@ -96,11 +96,9 @@ namespace Suture
   {
     Assert(!LA::distributed || relevant != nullptr, ExcInternalError());
     pattern_constraints.copy_from(constraints);
-    with_without_ties = without_ties != nullptr;
-    if (with_without_ties)
+    pattern_without_ties.clear();
+    if (without_ties != nullptr)
       pattern_without_ties.copy_from(*without_ties);
-    else
-      pattern_without_ties.clear();
     if constexpr (LA::distributed)
       {
         const IndexSet &owned = dof_handler.locally_owned_dofs();
@@ -143,14 +141,11 @@ namespace Suture
           dofs.resize(cell->get_fe().n_dofs_per_cell());
           cell->get_dof_indices(dofs);
           coupled = dofs;
-          for (const auto *c :
-               {&pattern_constraints,
-                with_without_ties ? &pattern_without_ties : nullptr})
-            if (c != nullptr)
-              for (const auto d : dofs)
-                if (const auto *entries = c->get_constraint_entries(d))
-                  for (const auto &e : *entries)
-                    coupled.push_back(e.first);
+          for (const auto *c : {&pattern_constraints, &pattern_without_ties})
+            for (const auto d : dofs)
+              if (const auto *entries = c->get_constraint_entries(d))
+                for (const auto &e : *entries)
+                  coupled.push_back(e.first);
           std::sort(coupled.begin(), coupled.end());
           coupled.erase(std::unique(coupled.begin(), coupled.end()),
                         coupled.end());
@@ -825,18 +820,12 @@ namespace Suture
       {
         // the faces near each other now, twice the reach of the reference
         // state's search: they are moving towards each other
-        Timer      timer;
-        const auto count = [this]() {
-          std::size_t n = 0;
-          for (const auto &paired : contact_pairs)
-            n += paired.size();
-          return n;
-        };
-        const std::size_t before = count();
-        contact->add_nearby_faces(u, contact_pairs, 2.);
+        Timer timer;
         // every pair in contact is near (add_nearby_faces()): the search
         // cannot miss one
-        AssertThrow(count() > before,
+        const std::size_t added =
+          contact->add_nearby_faces(u, contact_pairs, 2.);
+        AssertThrow(added > 0,
                     ExcMessage("A point in contact meets a face that the "
                                "search for nearby faces does not find."));
         build_tangent_pattern();

@@ -54,9 +54,11 @@ namespace Suture
       solid.wout << "Note: the state carried to the refined mesh had det F "
                     "<= 0 on "
                  << flattening.cells
-                 << " cells (between the old quadrature points); their "
-                    "displacement was made d-linear from their vertices' ("
-                 << flattening.rounds << " rounds)"
+                 << (flattening.cells == 1 ? " cell" : " cells")
+                 << " (between the old quadrature points); its displacement "
+                    "there was made d-linear from the vertices' (flattening "
+                    "rounds: "
+                 << flattening.rounds << ")"
                  << (flattening.admissible ? "" : ", and is still inverted")
                  << "." << std::endl;
 

@@ -164,10 +164,10 @@ namespace Suture
      * lies in its face's box and at most a face size from its foot on the
      * other face (assemble() leaves deeper points out), so that every pair
      * in contact at @p u is among them.  With self contact a face's own
-     * surface is searched too.
+     * surface is searched too.  Returns how many pairs it added.
      */
     template <class VectorType>
-    void
+    std::size_t
     add_nearby_faces(const VectorType &u,
                      FacePairs        &pairs,
                      const double      reach = 1) const;

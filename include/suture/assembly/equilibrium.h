@@ -266,11 +266,11 @@ namespace Suture
     /** the V-wound is polygonal: a bilinear (trilinear) map is exact */
     const dealii::MappingQ1<dim> mapping;
     dealii::SparsityPattern      sparsity;
-    /** what the pattern is built from: copies of reinit()'s arguments and
-     * the faces the contact's points may meet */
+    /** what the pattern is built from: copies of reinit()'s arguments
+     * (without_ties empty when none was given) and the faces the contact's
+     * points may meet */
     dealii::AffineConstraints<double>    pattern_constraints;
     dealii::AffineConstraints<double>    pattern_without_ties;
-    bool                                 with_without_ties = false;
     dealii::IndexSet                     relevant;
     typename ContactPair<dim>::FacePairs contact_pairs;
     unsigned int                         pattern_growths = 0;
