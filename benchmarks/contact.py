@@ -108,7 +108,12 @@ for cycles in levels(a.adaptive_cycles):
                     "Indicator": "goal_oriented", "Refine fraction": 0.6,
                     "Coarsen fraction": 0, "Max level": 20,
                     "Cycles": cycles},
-        **{"Error estimate": {"Stitch forces": "true"}}))
+        # the one-degree estimate: its influence function steers the
+        # refinement; the extrapolation in degree (a Q4 space at the final
+        # state) gives an error bar the peer does not, and is left out of
+        # the timing
+        **{"Error estimate": {"Stitch forces": "true",
+                              "Extrapolation in degree": "false"}}))
 
 # the contact search's share: the half on each graded level, the first
 # quarter of the closure in one increment (contact on: every assembly

@@ -23,14 +23,15 @@ namespace Suture
     const bool                                small_strain,
     const Parameters::LinearSolver           &solver,
     const TensorFunction<1, dim>             *body_force,
-    const std::vector<const Material<dim> *> *laws)
+    const std::vector<const Material<dim> *> *laws,
+    const unsigned int                        increase)
     : primal(primal)
     , material(material)
     , small_strain(small_strain)
     , solver_parameters(solver)
     , body_force(body_force)
     , laws(laws)
-    , fe(FE_Q<dim>(primal.get_fe().degree + 1), dim)
+    , fe(FE_Q<dim>(primal.get_fe().degree + increase), dim)
     , dof_handler(primal.get_triangulation())
     , vertex_dofs(primal.get_triangulation())
   {}
@@ -129,7 +130,8 @@ namespace Suture
     const std::vector<VectorType>      &lifts,
     const std::vector<double>          &values,
     const VectorType                   *boundary_data,
-    const std::vector<StateFunctional> &functionals)
+    const std::vector<StateFunctional> &functionals,
+    const bool                          converge)
   {
     AssertDimension(lifts.size(), values.size());
     Timer           timer;
@@ -227,37 +229,118 @@ namespace Suture
     linear_solver.solve_many(system.tangent, z, loads);
     last_cost.solve_time = timer.wall_time();
 
-    // the enriched state u_h + du: one Newton step of the Q_{p+1} problem,
-    // second-order close to its solution u_{p+1}
+    // the enriched state u_{p+1}: Newton on the Q_{p+1} problem from u_h,
+    // its first step du on the dual problems' factorisation.  One step is
+    // second-order close, but where the step is large (near the bite ends,
+    // with contact) its remainder is not small: on the contact scene's
+    // graded mesh the state after one step gave 72% of
+    // Q_{p+1}(u_{p+1}) - Q_h(u_h) (the problem solved in Q3: -1.625 N/m,
+    // the one-step estimate -1.173 N/m), and the extrapolation in degree
+    // amplifies such errors.  Each further step factorises the enriched
+    // tangent, assembled with the forces of the state it starts from; a
+    // step that inverts an element or does not lower the residual is
+    // halved (a damped Newton).
     timer.restart();
-    constraints.distribute(z[0]);
-    VectorType corrected_state = u;
-    corrected_state += z[0];
+    const VectorType force_at_u_h    = system.internal_force;
+    VectorType       corrected_state = u;
     if (boundary_data != nullptr)
       corrected_state += resolved.back();
-    // the first-order estimate's residual, at u_h, is kept for comparison
-    const VectorType   force_at_u_h = system.internal_force;
-    const StateSummary summary =
-      system.assemble(corrected_state, constraints, false);
-    if (summary.inverted())
-      system.internal_force = force_at_u_h; // first order, at u_h
-    last_cost.first_order = summary.inverted();
+    constraints.distribute(z[0]);
+    const double scale = std::max(force_at_u_h.l2_norm(), 1e-300);
+    // the influence functions w_k = l_k + z_k
+    for (unsigned int k = 0; k < lifts.size(); ++k)
+      {
+        constraints.distribute(z[k + 1]);
+        z[k + 1] += resolved[k];
+      }
+    const auto goals = [&]() {
+      std::vector<double> g(lifts.size());
+      for (unsigned int k = 0; k < lifts.size(); ++k)
+        g[k] = system.internal_force * z[k + 1];
+      return g;
+    };
+    // Newton stops where the goals change by less than 1e-3 of the
+    // largest estimate from one step to the next (quadratic convergence:
+    // the last change bounds the error left), or the residual is 1e-8 of
+    // the internal forces
+    constexpr unsigned int max_enriched_steps = 8;
+    constexpr double       tolerance = 1e-8, goal_tolerance = 1e-3;
+    double                 residual = system.rhs.l2_norm();
+    StateSummary           summary  = at_u_h;
+    VectorType             step     = z[0], trial;
+    bool                   moved    = false;
+    std::vector<double>    last_goals;
+    // u_h may be the enriched solution already (a field the primal space
+    // holds exactly)
+    const bool at_solution = residual <= tolerance * scale;
+    bool       settled     = at_solution;
+    for (unsigned int it = 0; it < max_enriched_steps && !settled; ++it)
+      {
+        // the next step's tangent with the trial's forces
+        const bool with_tangent = converge && it + 1 < max_enriched_steps;
+        double     alpha        = 1;
+        bool       taken        = false;
+        for (unsigned int halving = 0; halving < 10 && !taken;
+             ++halving, alpha *= 0.5)
+          {
+            trial = corrected_state;
+            trial.add(alpha, step);
+            const StateSummary s =
+              system.assemble(trial, constraints, with_tangent);
+            const double r = system.rhs.l2_norm();
+            if (!s.inverted() && r < residual)
+              {
+                taken    = true;
+                summary  = s;
+                residual = r;
+              }
+          }
+        if (!taken)
+          {
+            if (moved) // the state's forces again (a trial was assembled last)
+              system.assemble(corrected_state, constraints, false);
+            break;
+          }
+        corrected_state.swap(trial);
+        moved = true;
+        ++last_cost.newton_steps;
+        const std::vector<double> g      = goals();
+        double                    change = 0, size = 1e-12 * scale;
+        for (unsigned int k = 0; k < g.size(); ++k)
+          {
+            size = std::max(size, std::abs(g[k] - values[k]));
+            if (!last_goals.empty())
+              change = std::max(change, std::abs(g[k] - last_goals[k]));
+          }
+        settled = residual <= tolerance * scale ||
+                  (!last_goals.empty() && change <= goal_tolerance * size);
+        last_goals = g;
+        if (settled || !with_tangent)
+          break;
+        step = vector_of_space(false);
+        linear_solver.solve(system.tangent, step, system.rhs, 0, true);
+        constraints.distribute(step);
+      }
+    if (!moved && !at_solution)
+      {
+        // no admissible step: the first-order estimate, at u_h
+        system.assemble(u, constraints, false);
+        summary = at_u_h;
+      }
+    last_cost.first_order = !moved && !at_solution;
+    last_cost.converged   = settled;
     last_cost.assembly_time += timer.wall_time();
 
-    // corrected value R(u_h + du)(l + z): the raw internal force (reactions
-    // at the constrained DoFs) against the enriched influence function.
-    // It differs from Q_{p+1}(u_{p+1}) by third-order terms: the error of
-    // du is of second order, and R'(u_h)(., l + z) vanishes on admissible
-    // fields, so only the change of R' from u_h to u_h + du multiplies it.
+    // corrected value R(u_{p+1})(l + z): the raw internal force (reactions
+    // at the constrained DoFs) against the enriched influence function,
+    // the enriched solution's reaction (R(u_{p+1})(z) = 0 for admissible z)
     std::vector<GoalEstimate> estimates(lifts.size());
     VectorType                sum = vector_of_space(false);
     for (unsigned int k = 0; k < lifts.size(); ++k)
       {
-        VectorType &w = z[k + 1];
-        constraints.distribute(w);
-        w += resolved[k];
-        estimates[k].value = values[k];
-        estimates[k].error = (system.internal_force * w) - values[k];
+        const VectorType &w = z[k + 1];
+        estimates[k].value  = values[k];
+        estimates[k].error  = (system.internal_force * w) - values[k];
         estimates[k].first_order_error = (force_at_u_h * w) - values[k];
         Assert(goal_weights.empty() || goal_weights.size() == lifts.size(),
                ExcDimensionMismatch(goal_weights.size(), lifts.size()));
@@ -266,21 +349,21 @@ namespace Suture
     influence = vector_of_space(true);
     influence = sum;
 
-    // the energy and the functionals along the step du = u_h+du - u_h.
+    // the energy and the functionals along the change u_{p+1} - u_h.
     // The potential energy: its derivative, the residual, vanishes on the
     // enriched problem's admissible fields at its solution, so that the
-    // step's error enters at fourth order (the strain energy alone has the
-    // dead loads' derivative).  An inverted u_h + du has no energy: then
-    // the trapezoidal rule with f(u_{p+1}) . du ~ 0, the enriched residual
-    // on an admissible step.
-    VectorType step = corrected_state;
-    step -= u;
+    // state's error enters at fourth order (the strain energy alone has
+    // the dead loads' derivative).  Its first-order value: the
+    // trapezoidal rule of the forces at both ends.
+    VectorType change = corrected_state;
+    change -= u;
     energy_estimate.value             = at_u_h.energy + at_u_h.load_potential;
-    energy_estimate.first_order_error = 0.5 * (force_at_u_h * step);
-    if (!summary.inverted())
-      energy_estimate.first_order_error += 0.5 * (system.internal_force * step);
+    energy_estimate.first_order_error = 0.5 * (force_at_u_h * change);
+    if (!last_cost.first_order)
+      energy_estimate.first_order_error +=
+        0.5 * (system.internal_force * change);
     energy_estimate.error =
-      summary.inverted() ?
+      last_cost.first_order ?
         energy_estimate.first_order_error :
         summary.energy + summary.load_potential - energy_estimate.value;
     functional_estimates.assign(functionals.size(), GoalEstimate());

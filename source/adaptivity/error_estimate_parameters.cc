@@ -22,9 +22,29 @@ namespace Suture
           "dual-weighted residual with the influence function of each "
           "stitch's reaction in the space one degree higher on the same "
           "mesh, one factorisation for all stitches. Printed beside each "
-          "tension with the corrected value. It is reliable where the mesh "
-          "resolves the bite ends and underestimates the error where it "
-          "does not (doc/error_estimates.md).");
+          "tension with the corrected value. On its own it is reliable "
+          "where the mesh resolves the bite ends and underestimates the "
+          "error where it does not; 'Extrapolation in degree' corrects "
+          "that (doc/error_estimates.md).");
+        prm.declare_entry(
+          "Extrapolation in degree",
+          "auto",
+          Patterns::Selection("auto|true|false"),
+          "Extrapolate the stitch forces' estimate to the limit of the "
+          "degree: a second influence function two degrees higher on the "
+          "same mesh, and the fit Q = Q* + C q^-g in the degree q through "
+          "the run's value and the two estimated ones (extrapolation in p, "
+          "Szabo & Babuska, Finite Element Analysis, 1991). Each stitch is "
+          "fitted at the sum's order g. One degree higher captures only "
+          "part of the error of a "
+          "mesh that does not resolve the bite ends (about half on the "
+          "contact scene's graded mesh), the extrapolation nearly all of "
+          "it. 'auto': in 2D, except in the runs of a refinement study "
+          "(whose reference is the limit of its runs); in 3D the space two "
+          "degrees higher has 8 times the DoFs of Q2. Where the three "
+          "values do not converge "
+          "regularly the estimate stays the one-degree one, and the run "
+          "says so.");
         prm.declare_entry(
           "Energy",
           "false",
@@ -51,9 +71,13 @@ namespace Suture
     ErrorEstimate::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Error estimate");
-      stitch_forces       = prm.get_bool("Stitch forces");
-      energy              = prm.get_bool("Energy");
-      probe_displacements = prm.get_bool("Probe displacements");
+      stitch_forces               = prm.get_bool("Stitch forces");
+      energy                      = prm.get_bool("Energy");
+      probe_displacements         = prm.get_bool("Probe displacements");
+      const std::string in_degree = prm.get("Extrapolation in degree");
+      extrapolation               = in_degree == "auto" ? InDegree::automatic :
+                                    in_degree == "true" ? InDegree::on :
+                                                          InDegree::off;
       prm.leave_subsection();
     }
 

@@ -4,6 +4,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_tools.h>
 
+#include <suture/adaptivity/degree_extrapolation.h>
 #include <suture/assembly/loads.h>
 #include <suture/driver/force_errors.h>
 #include <suture/driver/run_quantities.h>
@@ -11,6 +12,7 @@
 #include <suture/stitches/stitch_set.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace Suture
 {
@@ -29,31 +31,91 @@ namespace Suture
                 view.loads() ? view.loads()->body_force() : nullptr,
                 view.region_laws())
   {
+    if (view.parameters().error_estimate.extrapolate(dim))
+      further = std::make_unique<ReactionErrorEstimator<dim, LA>>(
+        view.dof_handler(),
+        view.material(),
+        view.parameters().material.small_strain,
+        view.parameters().linear_solver,
+        view.loads() ? view.loads()->body_force() : nullptr,
+        view.region_laws(),
+        2);
     if (make_contact)
-      estimator.set_contact(make_contact);
+      {
+        estimator.set_contact(make_contact);
+        if (further)
+          further->set_contact(make_contact);
+      }
   }
+
+  template <int dim, class LA>
+  ForceErrors<dim, LA>::~ForceErrors() = default;
 
   template <int dim, class LA>
   const std::vector<GoalEstimate> &
   ForceErrors<dim, LA>::stitch_errors(
-    const std::vector<StitchForce<dim>> &forces)
+    const std::vector<StitchForce<dim>> &forces,
+    const bool                           values)
   {
-    const auto                                 &parameters = view.parameters();
-    const auto                                 &stitches   = view.stitches();
     const std::pair<unsigned int, unsigned int> state{
       view.counters().iterations(), view.dof_handler().n_dofs()};
-    if (state == estimated_state && estimates.size() == forces.size())
-      return estimates;
-    TimerOutput::Scope t(view.timer(), "error estimate");
+    if (state != estimated_state || estimates.size() != forces.size() ||
+        (values && !estimated_values))
+      {
+        TimerOutput::Scope t(view.timer(), "error estimate");
+        set_goal(forces);
+        // the probes' displacement components
+        std::vector<typename ReactionErrorEstimator<dim, LA>::StateFunctional>
+          functionals;
+        if (view.parameters().error_estimate.probe_displacements)
+          for (std::size_t k = 0;
+               k < view.parameters().output.probe_points.size();
+               ++k)
+            for (unsigned int d = 0; d < dim; ++d)
+              functionals.emplace_back(
+                [this, k, d](const DoFHandler<dim> &dofs, const VectorType &u) {
+                  return probe_displacement(view, k, u, &dofs)[d];
+                });
+        estimates        = estimate_on(estimator, forces, functionals, values);
+        estimated_state  = state;
+        estimated_values = values;
+        if (values && further)
+          {
+            const std::vector<GoalEstimate> two =
+              estimate_on(*further, forces, {}, true);
+            extrapolate_in_degree(estimates,
+                                  two,
+                                  view.dof_handler().get_fe().degree);
+          }
+      }
+    return estimates;
+  }
 
-    estimator.reinit();
-    estimator.enable_contact(view.contact_active());
-    const DoFHandler<dim> &enriched = estimator.enriched();
+  template <int dim, class LA>
+  GoalEstimate
+  ForceErrors<dim, LA>::sum_error() const
+  {
+    return sum_of(estimates);
+  }
+
+  template <int dim, class LA>
+  std::vector<GoalEstimate>
+  ForceErrors<dim, LA>::estimate_on(
+    ReactionErrorEstimator<dim, LA>     &on,
+    const std::vector<StitchForce<dim>> &forces,
+    const std::vector<typename ReactionErrorEstimator<dim, LA>::StateFunctional>
+              &functionals,
+    const bool converge)
+  {
+    on.reinit();
+    on.enable_contact(view.contact_active());
+    const DoFHandler<dim> &enriched = on.enriched();
     // the ties on the enriched space; a rank reads both ends of each
-    std::vector<TieLine> lines = stitches.ties_on(view.mapping(), enriched);
-    IndexSet             relevant;
+    std::vector<TieLine> lines =
+      view.stitches().ties_on(view.mapping(), enriched);
+    IndexSet                        relevant;
     const AffineConstraints<double> constraints =
-      enriched_constraints(lines, relevant);
+      enriched_constraints(on, lines, relevant);
 
     // the lift of a stitch's tension: its direction's components at its
     // ties' DoFs (as stitch_forces() sums them)
@@ -75,34 +137,24 @@ namespace Suture
         lifts.push_back(lift);
         values.push_back(s.tension);
       }
-    set_goal(forces);
-    // the probes' displacement components
-    std::vector<typename ReactionErrorEstimator<dim, LA>::StateFunctional>
-      functionals;
-    if (parameters.error_estimate.probe_displacements)
-      for (std::size_t k = 0; k < parameters.output.probe_points.size(); ++k)
-        for (unsigned int d = 0; d < dim; ++d)
-          functionals.emplace_back(
-            [this, k, d](const DoFHandler<dim> &dofs, const VectorType &u) {
-              return probe_displacement(view, k, u, &dofs)[d];
-            });
-    estimates       = estimator.estimate(view.ghosted_solution(),
-                                   constraints,
-                                   relevant,
-                                   lifts,
-                                   values,
-                                   nullptr,
-                                   functionals);
-    estimated_state = state;
-    return estimates;
+    return on.estimate(view.ghosted_solution(),
+                       constraints,
+                       relevant,
+                       lifts,
+                       values,
+                       nullptr,
+                       functionals,
+                       converge);
   }
 
   template <int dim, class LA>
   AffineConstraints<double>
-  ForceErrors<dim, LA>::enriched_constraints(std::vector<TieLine> &lines,
-                                             IndexSet &relevant) const
+  ForceErrors<dim, LA>::enriched_constraints(
+    const ReactionErrorEstimator<dim, LA> &on,
+    std::vector<TieLine>                  &lines,
+    IndexSet                              &relevant) const
   {
-    const DoFHandler<dim> &enriched = estimator.enriched();
+    const DoFHandler<dim> &enriched = on.enriched();
     const auto            &load     = view.stitches().load();
     const double           t_end    = load.time(load.n_increments());
     relevant = DoFTools::extract_locally_relevant_dofs(enriched);
@@ -113,7 +165,7 @@ namespace Suture
           relevant.add_index(j);
       }
     // and every DoF of the contact surfaces
-    relevant.add_indices(estimator.contact_dofs());
+    relevant.add_indices(on.contact_dofs());
     relevant.compress();
 
     // homogeneous: hanging nodes, supports, the inserted stitches' ties
@@ -210,6 +262,13 @@ namespace Suture
   ForceErrors<dim, LA>::cost() const
   {
     return estimator.cost();
+  }
+
+  template <int dim, class LA>
+  const EstimateCost *
+  ForceErrors<dim, LA>::further_cost() const
+  {
+    return further && estimated_values ? &further->cost() : nullptr;
   }
 
   template class ForceErrors<2, SerialAlgebra>;

@@ -35,7 +35,7 @@ namespace Suture
     if (solid.parameters.adaptivity.indicator ==
         Parameters::RefinementIndicator::goal_oriented)
       {
-        solid.errors->stitch_errors(tied_stitch_forces(solid.view));
+        solid.errors->stitch_errors(tied_stitch_forces(solid.view), false);
         goal = solid.errors->cell_indicators(solid.ghosted_solution());
       }
     refine_and_transfer(goal, t);

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace Suture
@@ -259,17 +260,17 @@ namespace Suture
     auto                     &pcout = console.pcout;
     auto                     &wout  = console.wout;
     const char               *unit  = dim == 2 ? " N/m" : " N";
-    GoalEstimate              sum;
+    const GoalEstimate        sum   = view.errors()->sum_error();
     std::vector<unsigned int> outside;
     for (unsigned int j = 0; j < forces.size(); ++j)
-      {
-        if (!errors[j].asymptotic())
-          outside.push_back(forces[j].site);
-        sum.value += errors[j].value;
-        sum.error += errors[j].error;
-        sum.first_order_error += errors[j].first_order_error;
-      }
-    const EstimateCost &c = view.errors()->cost();
+      if (!errors[j].asymptotic())
+        outside.push_back(forces[j].site);
+    const EstimateCost &c          = view.errors()->cost();
+    const unsigned int  degree     = view.dof_handler().get_fe().degree;
+    const auto          further_of = [&](const GoalEstimate &e) {
+      return e.in_degree ? e.in_degree->further_error :
+                                    std::numeric_limits<double>::quiet_NaN();
+    };
     pcout << "  sum of the tensions " << std::setprecision(6) << sum.value
           << unit << ", estimated error " << std::showpos
           << std::setprecision(3) << sum.error << std::noshowpos << unit
@@ -278,26 +279,49 @@ namespace Suture
           << std::endl
           << "  error estimate: dual-weighted residual, influence "
              "functions in Q"
-          << view.dof_handler().get_fe().degree + 1 << " (" << c.dofs
-          << " DoFs)"
-          << (c.first_order ? "; first order (the enriched Newton step "
-                              "inverted an element)" :
-                              "")
-          << "; about half the error where the mesh does not resolve "
-             "the bite ends (measured), reliable where it does"
-          << std::endl;
+          << degree + 1 << " (" << c.dofs << " DoFs)";
+    if (const EstimateCost *f = view.errors()->further_cost();
+        f && sum.in_degree)
+      {
+        pcout << " and Q" << degree + 2 << " (" << f->dofs << " DoFs)";
+        if (sum.in_degree->fitted)
+          pcout << ", extrapolated in the degree (the sum's error falls as "
+                   "p^-"
+                << std::setprecision(3) << sum.in_degree->exponent
+                << "; one degree higher alone " << std::showpos
+                << sum.in_degree->enriched_error << std::noshowpos << unit
+                << ")";
+        else
+          pcout << ", not extrapolated for the sum (" << sum.in_degree->note
+                << "): the one-degree estimate, which underestimates the "
+                   "error where the mesh does not resolve the bite ends";
+      }
+    else
+      pcout << (c.first_order ? "; first order (the enriched Newton step "
+                                "inverted an element)" :
+                                "")
+            << "; about half the error where the mesh does not resolve "
+               "the bite ends (measured), reliable where it does";
+    pcout << std::setprecision(6) << std::endl;
     if (writing_rank())
       {
         std::ostringstream out;
-        out << "site,tension,estimated_error,corrected,first_order_error"
+        out << "site,tension,estimated_error,corrected,first_order_error,"
+               "one_degree_error,two_degree_error"
             << std::endl
             << std::setprecision(12);
+        const auto row = [&](const GoalEstimate &e) {
+          out << ',' << e.value << ',' << e.error << ',' << e.corrected() << ','
+              << e.first_order_error << ',' << e.one_degree_error() << ','
+              << further_of(e) << std::endl;
+        };
         for (unsigned int j = 0; j < forces.size(); ++j)
-          out << forces[j].site << ',' << errors[j].value << ','
-              << errors[j].error << ',' << errors[j].corrected() << ','
-              << errors[j].first_order_error << std::endl;
-        out << "sum," << sum.value << ',' << sum.error << ',' << sum.corrected()
-            << ',' << sum.first_order_error << std::endl;
+          {
+            out << forces[j].site;
+            row(errors[j]);
+          }
+        out << "sum";
+        row(sum);
         write_run_file(
           (std::filesystem::path(directory) / "stitch_errors.csv").string(),
           out.str());
@@ -314,14 +338,23 @@ namespace Suture
                 "estimate is then reliable."
              << std::endl;
       }
+    if (view.parameters().output.test_mode)
+      return;
     const RunCounters &counts = view.counters();
-    if (!view.parameters().output.test_mode)
-      pcout << "  error estimate cost: set-up " << std::setprecision(3)
-            << c.setup_time << " s, assembly " << c.assembly_time << " s, "
-            << forces.size() + 1 << " solves on one factorisation "
-            << c.solve_time << " s (the run: assembly " << counts.assembly_time
-            << " s, linear solves " << counts.solve_time << " s)"
-            << std::setprecision(6) << std::endl;
+    pcout << "  error estimate cost: set-up " << std::setprecision(3)
+          << c.setup_time << " s, assembly " << c.assembly_time << " s, "
+          << forces.size() + 1 << " solves on one factorisation "
+          << c.solve_time << " s, " << c.newton_steps
+          << (c.converged ? " Newton steps" : " Newton steps (not converged)");
+    if (const EstimateCost *f = view.errors()->further_cost())
+      pcout << "; two degrees higher: set-up " << f->setup_time
+            << " s, assembly " << f->assembly_time << " s, solves "
+            << f->solve_time << " s, " << f->newton_steps
+            << (f->converged ? " Newton steps" :
+                               " Newton steps (not converged)");
+    pcout << " (the run: assembly " << counts.assembly_time
+          << " s, linear solves " << counts.solve_time << " s)"
+          << std::setprecision(6) << std::endl;
   }
 
   namespace

@@ -84,15 +84,12 @@ namespace Suture
       {
         const std::vector<GoalEstimate> &errors =
           estimate->stitch_errors(forces);
-        double sum = 0;
         for (unsigned int j = 0; j < forces.size(); ++j)
-          {
-            s.estimated_errors.emplace_back("tension_" +
-                                              std::to_string(forces[j].site),
-                                            errors[j].error);
-            sum += errors[j].error;
-          }
-        s.estimated_errors.emplace_back("tension_sum", sum);
+          s.estimated_errors.emplace_back("tension_" +
+                                            std::to_string(forces[j].site),
+                                          errors[j].error);
+        s.estimated_errors.emplace_back("tension_sum",
+                                        estimate->sum_error().error);
         // of the sample's quantities, the energy
         for (const auto &[name, e] : estimate->functional_errors())
           if (name == "energy")

@@ -113,4 +113,15 @@ namespace Suture
       e.note = "order at the end of the fitted range";
     return e;
   }
+
+  double
+  limit_at_order(const std::vector<double> &h,
+                 const std::vector<double> &q,
+                 const double               p)
+  {
+    if (h.size() != q.size() || h.size() < 2)
+      throw std::invalid_argument(
+        "limit_at_order needs at least two (h, Q) pairs");
+    return fit_at_order(h, q, p).first(0);
+  }
 } // namespace Suture

@@ -79,6 +79,13 @@ namespace Suture
       set("Adaptivity",
           "Goal",
           adaptive && goal != 0 ? "stitch " + std::to_string(goal) : "sum");
+      // the study's reference is the limit of its runs: their estimates
+      // stay one degree up unless extrapolation is asked for ('auto'
+      // would add a space two degrees up to every run, 9 times the DoFs
+      // of a Q1 run)
+      if (study.error_estimate.extrapolation ==
+          Parameters::ErrorEstimate::InDegree::automatic)
+        set("Error estimate", "Extrapolation in degree", "false");
       set("Output", "Directory", directory);
       set("Output", "Run name", name);
       set("Refinement study", "Discretisations", "");

@@ -177,16 +177,37 @@ add_test(NAME scenes/error_estimate_bite_mpi_checks
     --same-as ${_estimate}/half_domain --reference 78.693 --effectivity 0.4 0.6)
 # Goal-oriented refinement of the same scene's half from the coarse mesh,
 # 6 final-state cycles: the sum within 0.15 N/m (0.19%) of the limit (the
-# uniform level 2, 51,410 DoFs, is 0.49 N/m off), the effectivity risen
-# from the coarse mesh's 0.43 into [0.5, 0.8] as the bite ends are resolved
-# (measured 0.116 N/m at 10,166 DoFs, effectivity 0.61).
+# uniform level 2, 51,410 DoFs, is 0.49 N/m off), and the estimate, here
+# extrapolated in the degree (the 2D default), has an effectivity in
+# [0.8, 1.25] (measured: error 0.116 N/m at 10,166 DoFs, extrapolated
+# estimate 0.109 N/m, effectivity 0.94; the one-degree estimate alone 0.07
+# N/m, 0.60).
 set_property(TEST scenes/error_estimate_goal_oriented.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_goal_oriented)
 suture_scene_run_dir(_goal error_estimate_goal_oriented)
 add_test(NAME scenes/error_estimate_goal_oriented_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py ${_goal}
-    --reference 78.693 --effectivity 0.5 0.8 --max-error 0.15)
+    --reference 78.693 --effectivity 0.8 1.25 --max-error 0.15)
 set_tests_properties(scenes/error_estimate_goal_oriented_checks PROPERTIES
   FIXTURES_REQUIRED scene_error_estimate_goal_oriented)
+# The estimate extrapolated in the degree on the contact scene's coarse
+# graded mesh (the derivation of its limit 1555.2 N/m is in the .prm): the
+# effectivity in [0.8, 1.25] (measured 1.04; one degree alone 0.52) and
+# the corrected sum at least 5 times closer to the limit (measured 25).
+set_property(TEST scenes/error_estimate_extrapolated.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_extrapolated)
+suture_scene_run_dir(_extrapolated error_estimate_extrapolated)
+add_test(NAME scenes/error_estimate_extrapolated_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py ${_extrapolated}
+    --reference 1555.2 --effectivity 0.8 1.25 --closer 5)
+set_tests_properties(scenes/error_estimate_extrapolated_checks PROPERTIES
+  FIXTURES_REQUIRED scene_error_estimate_extrapolated)
+# on 2 ranks (both enriched spaces distributed): the same estimates to 1e-6
+set_property(TEST scenes/error_estimate_extrapolated.mpirun=2.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_extrapolated_mpi)
+add_test(NAME scenes/error_estimate_extrapolated_mpi_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
+    ${_scene_dir}/error_estimate_extrapolated.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/error_estimate_extrapolated
+    --same-as ${_extrapolated} --reference 1555.2 --effectivity 0.8 1.25)
+set_tests_properties(scenes/error_estimate_extrapolated_mpi_checks PROPERTIES
+  FIXTURES_REQUIRED "scene_error_estimate_extrapolated;scene_error_estimate_extrapolated_mpi")
 # Goal-oriented refinement for stitch 7 alone ('Adaptivity/Goal'), 9
 # cycles: its tension within 0.005 N/m of its limit 37.2532 +- 0.002
 # (measured 0.0025 off at 17,466 DoFs; uniform level 2, 51,410 DoFs, is 0.62
@@ -202,11 +223,12 @@ set_tests_properties(scenes/error_estimate_bite_mpi_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_bite;scene_error_estimate_bite_mpi")
 # With contact between the flanks (full closure, Q2 on the coarse mesh):
 # the corrected values against the penalised problem solved in Q3 on the
-# same mesh, which the second-order estimate approximates -- the sum at
-# least 5 times closer than Q_h (measured 9.8), every stitch in its
-# asymptotic range at least 2 times (measured 2.8 .. 410), and the
-# corrected energy and probe displacements at least 5 times (measured
-# 86 for the energy, 12 .. 49 for the probes); the enriched run
+# same mesh, which the one-degree estimate reaches (its enriched Newton
+# converged) -- the sum at least 10^4 times closer than Q_h (measured
+# 9.3e5; 9.8 from one enriched step), every stitch in its asymptotic range
+# at least 10^4 times (measured 1.8e5 .. 3.6e6), and the corrected energy
+# and probe displacements at least 10^4 times (measured 2.5e9 for the
+# energy, 2.9e5 .. 4.4e5 for the probes); the enriched run
 # is in equilibrium and its flanks do press (contact force above 100 N/m,
 # measured 129).  On 2 ranks the estimate is the same.
 foreach(_scene error_estimate_contact error_estimate_contact_enriched)
@@ -217,7 +239,7 @@ suture_scene_run_dir(_contact_enriched error_estimate_contact_enriched)
 add_test(NAME scenes/error_estimate_contact_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
     ${_contact_estimate} --enriched ${_contact_enriched}
-    --closer 5 --closer-each 2 --functionals-closer 5)
+    --closer 10000 --closer-each 10000 --functionals-closer 10000)
 add_test(NAME scenes/error_estimate_contact_enriched_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_contact_enriched}
     ${_equilibrium} "final('contact_force') > 100")
@@ -239,15 +261,16 @@ set_property(TEST scenes/error_estimate_contact.mpirun=2.${SUTURE_BUILD_SUFFIX} 
 add_test(NAME scenes/error_estimate_contact_mpi_checks
   COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_estimates.py
     ${_scene_dir}/error_estimate_contact.${SUTURE_BUILD_SUFFIX}/mpirun=2/runs/error_estimate_contact
-    --same-as ${_contact_estimate} --enriched ${_contact_enriched} --closer 5
-    --functionals-closer 5)
+    --same-as ${_contact_estimate} --enriched ${_contact_enriched}
+    --closer 10000 --functionals-closer 10000)
 set_tests_properties(scenes/error_estimate_contact_mpi_checks PROPERTIES
   FIXTURES_REQUIRED "scene_error_estimate_contact;scene_error_estimate_contact_mpi;scene_error_estimate_contact_enriched")
 # A refinement study with the estimate and contact at full closure (the
 # coarse study mesh): the table's estimates are the runs', the flanks
 # press in every Q2 run, goal-oriented refinement with the contact share in
-# its indicator shrinks the estimate every cycle and beats Q2 uniform level
-# 1 with at most 0.6 of its DoFs (measured 0.53), and the study's plot
+# its indicator makes the estimate fall (to at most half, no cycle 25%
+# above the one before) and beat Q2 uniform level 1 with at most 0.6 of its
+# DoFs (measured 0.53), and the study's plot
 # draws the estimated error (the derivation is in the .prm).
 set_property(TEST scenes/error_estimate_study_contact.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_error_estimate_study_contact)
 suture_scene_run_dir(_study_contact error_estimate_study_contact)

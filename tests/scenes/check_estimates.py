@@ -14,8 +14,10 @@ with --pairs site a's tension and estimated error must equal site b's to
 1e-6 of the largest (two identical wounds); with --closer the corrected sum
 must lie F times closer to Q than the sum.  With --enriched, Q is the
 final sum of the other run, the same scene solved one degree higher on the
-same mesh (its increments.csv): the problem whose solution the second-order
-estimate approximates; with --closer-each, every stitch whose estimate is
+same mesh (its increments.csv): the problem whose solution the one-degree
+estimate (the column one_degree_error; estimated_error is extrapolated in
+the degree where the run did that) approximates, and the corrected values
+are the one-degree ones; with --closer-each, every stitch whose estimate is
 in its asymptotic range (second- and first-order values within half of
 each other) must lie G times closer to that run's tension than Q_h; with
 --functionals-closer, the corrected energy and probe displacements of
@@ -60,6 +62,16 @@ def read_functionals(run):
 
 run = read(a.run)
 ok = True
+
+
+def corrected(row):
+    """The corrected tension; against --enriched (the same mesh one degree
+    higher) the one-degree estimate's, which approximates that run."""
+    if a.enriched:
+        return float(row["tension"]) + float(row["one_degree_error"])
+    return float(row["corrected"])
+
+
 if (a.reference is None) == (a.enriched is None):
     sys.exit("give one of --reference and --enriched")
 if a.closer_each is not None and a.enriched is None:
@@ -78,16 +90,16 @@ if a.closer_each is not None:
     for site, row in sorted(run.items()):
         if site == "sum":
             continue
-        error, first = float(row["estimated_error"]), float(row["first_order_error"])
+        error, first = float(row["one_degree_error"]), float(row["first_order_error"])
         if abs(error - first) > 0.5 * abs(error):
             print("stitch %s: not in its asymptotic range, not compared" % site)
             continue
         before = abs(enriched[site] - float(row["tension"]))
-        left = abs(enriched[site] - float(row["corrected"]))
+        left = abs(enriched[site] - corrected(row))
         good = left * a.closer_each <= before
-        print("stitch %s: corrected %s is %.3g from %.6g, the tension %.3g: "
+        print("stitch %s: corrected %.9g is %.3g from %.6g, the tension %.3g: "
               "%.1f times closer, at least %g: %s"
-              % (site, row["corrected"], left, enriched[site], before,
+              % (site, corrected(row), left, enriched[site], before,
                  before / left if left > 0 else float("inf"), a.closer_each,
                  "yes" if good else "NO"))
         ok = ok and good
@@ -151,11 +163,11 @@ if a.effectivity:
                             effectivity, lo, hi, "yes" if good else "NO"))
     ok = ok and good
 if a.closer is not None:
-    left = abs(a.reference - float(total["corrected"]))
+    left = abs(a.reference - corrected(total))
     good = left * a.closer <= abs(error)
-    print("corrected sum %s is %.3g from %g, the sum %.3g: %.1f times "
+    print("corrected sum %.9g is %.3g from %g, the sum %.3g: %.1f times "
           "closer, at least %g: %s"
-          % (total["corrected"], left, a.reference, abs(error),
+          % (corrected(total), left, a.reference, abs(error),
              abs(error) / left if left > 0 else float("inf"), a.closer,
              "yes" if good else "NO"))
     ok = ok and good

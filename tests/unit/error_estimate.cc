@@ -30,7 +30,10 @@
 //    side.  On uniform meshes it stays near 0.49, in [0.4, 0.6]: the Q3
 //    dual on the same mesh captures half of an unresolved singular error.
 //    That is a property of the estimate the documentation states, checked
-//    here so that a change to it is seen.
+//    here so that a change to it is seen.  Extrapolated in the degree
+//    (degree_extrapolation.h: the estimates in Q3 and Q4 and the fit
+//    Q = Q* + C q^-g through Q2, Q3, Q4) the effectivity lies in
+//    [0.8, 1.25] on the uniform meshes and stays there on the graded ones.
 // The numbers go to error_estimate.txt in the test's folder (the harness
 // compares stdout and stderr with the .output).
 
@@ -47,6 +50,7 @@
 #include <deal.II/numerics/vector_tools.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
+#include <suture/adaptivity/degree_extrapolation.h>
 #include <suture/adaptivity/error_estimate.h>
 #include <suture/assembly/equilibrium.h>
 #include <suture/material/material.h>
@@ -132,6 +136,9 @@ namespace
      * trapezoidal estimate */
     double                energy_h = 0, energy_eta = 0, energy_trapezoid = 0;
     std::array<double, 2> u_h{}, u_eta{};
+    /** the bite's estimate extrapolated in the degree
+     * (degree_extrapolation.h) */
+    double eta_in_degree = 0;
   };
 
   /** Q_h and eta of the manufactured reaction at 2^r cells per side. */
@@ -297,18 +304,29 @@ namespace
     if (!estimate)
       return {Q_h, 0};
 
-    ReactionErrorEstimator<2> estimator(dof_handler,
-                                        material,
-                                        true,
-                                        Parameters::LinearSolver());
-    estimator.reinit();
-    const DoFHandler<2> &enriched = estimator.enriched();
-    Vector<double>       lift(enriched.n_dofs());
-    for (const auto i : bite_dofs(enriched))
-      lift(i) = 1;
-    const auto e = estimator.estimate(
-      u, constraints(enriched, 0), IndexSet(), {lift}, {Q_h});
-    return {Q_h, e[0].error};
+    // one and two degrees higher
+    std::array<std::vector<GoalEstimate>, 2> e;
+    for (const unsigned int increase : {1u, 2u})
+      {
+        ReactionErrorEstimator<2> estimator(dof_handler,
+                                            material,
+                                            true,
+                                            Parameters::LinearSolver(),
+                                            nullptr,
+                                            nullptr,
+                                            increase);
+        estimator.reinit();
+        const DoFHandler<2> &enriched = estimator.enriched();
+        Vector<double>       lift(enriched.n_dofs());
+        for (const auto i : bite_dofs(enriched))
+          lift(i) = 1;
+        e[increase - 1] = estimator.estimate(
+          u, constraints(enriched, 0), IndexSet(), {lift}, {Q_h});
+      }
+    Sample sample{Q_h, e[0][0].error};
+    extrapolate_in_degree(e[0], e[1], 2);
+    sample.eta_in_degree = e[0][0].error;
+    return sample;
   }
 } // namespace
 
@@ -404,25 +422,35 @@ main()
   const double reference = Q7 + (Q7 - Q6) / (std::pow(2.0, rate) - 1);
   log << "bite: Q_h graded 32, 64, 128 cells " << Q5 << ", " << Q6 << ", " << Q7
       << ", rate " << rate << ", reference " << reference << std::endl;
-  bool uniform_ok = true, graded_ok = true;
+  bool uniform_ok = true, graded_ok = true, uniform_in_degree_ok = true,
+       graded_in_degree_ok = true;
   for (unsigned int r = 3; r <= 5; ++r)
     {
-      const Sample s   = bite(*material, r, true);
-      const double eff = s.eta / (reference - s.Q_h);
+      const Sample s         = bite(*material, r, true);
+      const double eff       = s.eta / (reference - s.Q_h);
+      const double in_degree = s.eta_in_degree / (reference - s.Q_h);
       log << "  uniform " << (1u << r) << " cells per side: Q_h " << s.Q_h
           << ", error " << reference - s.Q_h << ", eta " << s.eta
-          << ", effectivity " << eff << std::endl;
+          << ", effectivity " << eff << "; extrapolated in the degree "
+          << s.eta_in_degree << ", effectivity " << in_degree << std::endl;
       uniform_ok = uniform_ok && eff >= 0.4 && eff <= 0.6;
+      uniform_in_degree_ok =
+        uniform_in_degree_ok && in_degree >= 0.8 && in_degree <= 1.25;
     }
   for (unsigned int r = 3; r <= 5; ++r)
     {
-      const Sample s   = bite(*material, r, true, 2 * r);
-      const double eff = s.eta / (reference - s.Q_h);
+      const Sample s         = bite(*material, r, true, 2 * r);
+      const double eff       = s.eta / (reference - s.Q_h);
+      const double in_degree = s.eta_in_degree / (reference - s.Q_h);
       log << "  graded " << (1u << r) << " cells per side, " << 2 * r
           << " more at the ends: Q_h " << s.Q_h << ", error "
           << reference - s.Q_h << ", eta " << s.eta << ", effectivity " << eff
-          << ", corrected error " << reference - s.Q_h - s.eta << std::endl;
+          << ", corrected error " << reference - s.Q_h - s.eta
+          << "; extrapolated in the degree " << s.eta_in_degree
+          << ", effectivity " << in_degree << std::endl;
       graded_ok = graded_ok && eff >= 0.8 && eff <= 1.25;
+      graded_in_degree_ok =
+        graded_in_degree_ok && in_degree >= 0.8 && in_degree <= 1.25;
     }
   std::cout << "bite: reference rate between 0.3 and 2: "
             << yes(rate > 0.3 && rate < 2) << std::endl
@@ -431,5 +459,11 @@ main()
             << yes(graded_ok) << std::endl
             << "bite, uniform: effectivity in [0.4, 0.6] on 8 .. 32 cells "
                "(the singular ends unresolved): "
-            << yes(uniform_ok) << std::endl;
+            << yes(uniform_ok) << std::endl
+            << "bite, uniform, extrapolated in the degree: effectivity in "
+               "[0.8, 1.25] on 8 .. 32 cells: "
+            << yes(uniform_in_degree_ok) << std::endl
+            << "bite, graded, extrapolated in the degree: effectivity in "
+               "[0.8, 1.25] on 8 .. 32 cells: "
+            << yes(graded_in_degree_ok) << std::endl;
 }

@@ -18,6 +18,8 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 /**
@@ -41,10 +43,17 @@
  * error itself (both O(h^2p)), because w is of order one where the
  * reaction acts (measured: effectivity 0.45 on the manufactured solution
  * of the tests).  So the residual is taken at the enriched state
- * u_h + du instead, du one Newton step of the Q_{p+1} problem from u_h on
- * the same tangent: the corrected value Q_h + eta = R(u_h + du)(w) then
- * differs from the enriched solution's reaction only by third-order
- * terms.  In a linear problem it is the enriched solution's reaction.
+ * u_{p+1} instead: Newton on the Q_{p+1} problem from u_h, its first step
+ * du on the dual problems' tangent.  One step leaves a remainder of third
+ * order, but it is not small where the step is large (near the bite ends,
+ * with contact: 72% of Q_{p+1} - Q_h after one step on the contact
+ * scene's graded mesh), so the steps go on, damped where a step inverts
+ * an element or does not lower the residual, until the goals change by
+ * less than 1e-3 of the largest estimate from one step to the next, or the
+ * residual is 1e-8 of the internal forces (at most 8 steps, each with its
+ * own tangent).
+ * The corrected value Q_h + eta = R(u_{p+1})(w) is then the enriched
+ * solution's reaction; in a linear problem one step reaches it.
  *
  * All goals share the enriched tangent at u_h: one assembly, one
  * factorisation (or one AMG hierarchy), a back substitution for du and
@@ -72,19 +81,42 @@ namespace Suture
     /** the first-order estimate R(u_h)(w) - Q_h of a reaction, for
      * comparison: where it differs much from eta, the state is not in the
      * estimate's asymptotic range.  Of the potential energy: the
-     * trapezoidal rule (r(u_h) + r(u_h + du)) . du / 2 of its change along
-     * the enriched step, r its derivative (internal minus dead loads),
-     * which differs from eta by the step's cubic terms.  Of a
+     * trapezoidal rule (r(u_h) + r(u_{p+1})) . du / 2, du = u_{p+1} - u_h, of
+     * its change along the enriched step, r its derivative (internal minus dead
+     * loads), which differs from eta by the step's cubic terms.  Of a
      * functional linear in the state (a point displacement): eta itself */
     double first_order_error = 0;
 
-    /** whether eta and the first-order estimate agree to half of eta: if
-     * not, the non-linear terms of the enriched step are not small and
-     * the state is outside the estimate's asymptotic range */
+    /** The estimate extrapolated in the degree ('Error estimate/
+     * Extrapolation in degree'): eta_{p+1} (the estimate above, with the
+     * influence function one degree higher) and eta_{p+2} (two degrees
+     * higher), and the fit Q = Q* + C q^-g in the degree q through Q_p,
+     * Q_p + eta_{p+1}, Q_p + eta_{p+2}.  Where it fits, error is Q* - Q_p;
+     * where not, error stays eta_{p+1} and note says why. */
+    struct InDegree
+    {
+      double      enriched_error = 0, further_error = 0;
+      bool        fitted   = false;
+      double      exponent = 0;
+      std::string note;
+    };
+    std::optional<InDegree> in_degree;
+
+    /** eta_{p+1}: the second-order estimate of one degree higher */
+    double
+    one_degree_error() const
+    {
+      return in_degree ? in_degree->enriched_error : error;
+    }
+
+    /** whether eta_{p+1} and the first-order estimate agree to half of
+     * eta_{p+1}: if not, the non-linear terms of the enriched step are not
+     * small and the state is outside the estimate's asymptotic range */
     bool
     asymptotic() const
     {
-      return std::abs(error - first_order_error) <= 0.5 * std::abs(error);
+      const double e = one_degree_error();
+      return std::abs(e - first_order_error) <= 0.5 * std::abs(e);
     }
 
     /** Q_h + eta */
@@ -103,14 +135,20 @@ namespace Suture
     /** wall times [s]: space and constraints set up, assembly (tangent and
      * lift loads), the dual solves */
     double setup_time = 0, assembly_time = 0, solve_time = 0;
-    /** the enriched Newton step inverted an element: the estimate fell
-     * back to first order (the residual at u_h) */
+    /** Newton steps on the enriched problem from u_h, and whether they
+     * settled (the goals changed by less than 1e-3 of the largest estimate
+     * in the last step, or the residual fell to 1e-8 of the internal
+     * forces at u_h) */
+    unsigned int newton_steps = 0;
+    bool         converged    = false;
+    /** no admissible Newton step (each inverted an element): the estimate
+     * fell back to first order (the residual at u_h) */
     bool first_order = false;
   };
 
   /**
-   * The enriched space Q_{p+1} on the primal mesh, its equilibrium system
-   * and linear solver; estimate() evaluates the goals.  With
+   * The enriched space Q_{p+1} (or Q_{p+2}) on the primal mesh, its equilibrium
+   * system and linear solver; estimate() evaluates the goals.  With
    * DistributedAlgebra every rank holds its cells' part.
    */
   template <int dim, class LA = SerialAlgebra>
@@ -124,7 +162,8 @@ namespace Suture
      * @p material (small-strain with @p small_strain), the body force
      * @p body_force (nullptr: none), the solver settings of the run and
      * a law per material id @p laws ('Scene/Regions'; nullptr: @p material
-     * everywhere).
+     * everywhere).  The enriched space is Q_{p + increase}: 1 for the
+     * estimate, 2 for the second space of its extrapolation in degree.
      */
     ReactionErrorEstimator(
       const dealii::DoFHandler<dim>            &primal,
@@ -132,7 +171,8 @@ namespace Suture
       const bool                                small_strain,
       const Parameters::LinearSolver           &solver,
       const dealii::TensorFunction<1, dim>     *body_force = nullptr,
-      const std::vector<const Material<dim> *> *laws       = nullptr);
+      const std::vector<const Material<dim> *> *laws       = nullptr,
+      const unsigned int                        increase   = 1);
     ~ReactionErrorEstimator();
 
     /** A functional J of the state (a point displacement): its value at
@@ -188,11 +228,10 @@ namespace Suture
      * exactly in both spaces).
      *
      * Besides the reactions, the estimate of the energy (energy()) and of
-     * every functional of @p functionals (functionals()): J(u_h + du) -
-     * J(u_h), the change along the enriched Newton step du, which is
-     * second-order close to J(u_{p+1}) - J(u_h) (for the energy, whose
-     * derivative vanishes on admissible fields at equilibrium, of fourth
-     * order); no dual solve is needed.
+     * every functional of @p functionals (functionals()): J(u_{p+1}) -
+     * J(u_h), the change to the enriched state; no dual solve is needed.
+     * Without @p converge, one Newton step stands for u_{p+1} (the
+     * refinement indicators need the influence functions alone).
      */
     std::vector<GoalEstimate>
     estimate(const VectorType                        &u_h,
@@ -201,7 +240,8 @@ namespace Suture
              const std::vector<VectorType>           &lifts,
              const std::vector<double>               &values,
              const VectorType                        *boundary_data = nullptr,
-             const std::vector<StateFunctional>      &functionals   = {});
+             const std::vector<StateFunctional>      &functionals   = {},
+             const bool                               converge      = true);
 
     /** After estimate(): the estimate of the potential energy, the strain
      * energy (with contact: and the penalty's, StateSummary::energy) and

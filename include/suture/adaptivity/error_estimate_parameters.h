@@ -27,6 +27,22 @@ namespace Suture
       bool energy = false;
       /** ... of every 'Output/Probe points' displacement component */
       bool probe_displacements = false;
+      /** 'Extrapolation in degree': auto (in 2D), true or false */
+      enum class InDegree
+      {
+        automatic,
+        on,
+        off
+      } extrapolation = InDegree::automatic;
+
+      /** whether the stitch forces' estimate is extrapolated in degree in
+       * a scene of dimension @p dim */
+      bool
+      extrapolate(const unsigned int dim) const
+      {
+        return extrapolation == InDegree::on ||
+               (extrapolation == InDegree::automatic && dim == 2);
+      }
 
       /** whether the run needs the estimator: the estimate asked for, or
        * the goal-oriented refinement indicator */

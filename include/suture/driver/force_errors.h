@@ -9,6 +9,7 @@
 #include <suture/adaptivity/error_estimate.h>
 #include <suture/driver/run_view.h>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,12 +37,25 @@ namespace Suture
                 const typename ReactionErrorEstimator<dim, LA>::ContactFactory
                   &make_contact);
 
+    ~ForceErrors();
+
     /**
      * The estimated discretisation error of the tension of each stitch of
-     * @p forces at the current state.
+     * @p forces at the current state; with 'Error estimate/Extrapolation
+     * in degree', extrapolated in the degree (GoalEstimate::in_degree): a
+     * second estimate two degrees higher.  The refinement indicators need
+     * only the influence functions (@p values false: one enriched Newton
+     * step, no extrapolation; the values are then rough).
      */
     const std::vector<GoalEstimate> &
-    stitch_errors(const std::vector<StitchForce<dim>> &forces);
+    stitch_errors(const std::vector<StitchForce<dim>> &forces,
+                  const bool                           values = true);
+
+    /** After stitch_errors(): the estimate of the tensions' sum (the
+     * stitches' summed; extrapolated at the sum's own order, the sum of
+     * their limits is the sum's). */
+    GoalEstimate
+    sum_error() const;
 
     /** After stitch_errors(): the estimates of the other goals, each with
      * its table column's name: 'energy' (of the whole section) with
@@ -53,9 +67,12 @@ namespace Suture
     dealii::Vector<float>
     cell_indicators(const VectorType &u) const;
 
-    /** What the last estimate cost. */
+    /** What the last estimate cost; of the space two degrees higher when
+     * the last estimate was extrapolated (nullptr otherwise). */
     const EstimateCost &
     cost() const;
+    const EstimateCost *
+    further_cost() const;
 
   private:
     /** The homogeneous constraints of the enriched space: hanging nodes,
@@ -64,8 +81,18 @@ namespace Suture
      * @p relevant: the DoFs this rank reads (both ends of every tie, the
      * contact surfaces). */
     dealii::AffineConstraints<double>
-    enriched_constraints(std::vector<TieLine> &lines,
-                         dealii::IndexSet     &relevant) const;
+    enriched_constraints(const ReactionErrorEstimator<dim, LA> &on,
+                         std::vector<TieLine>                  &lines,
+                         dealii::IndexSet                      &relevant) const;
+    /** The estimates of @p forces (and of @p functionals) by @p on, with
+     * the enriched Newton converged (@p converge) or one step. */
+    std::vector<GoalEstimate>
+    estimate_on(
+      ReactionErrorEstimator<dim, LA>     &on,
+      const std::vector<StitchForce<dim>> &forces,
+      const std::vector<
+        typename ReactionErrorEstimator<dim, LA>::StateFunctional> &functionals,
+      const bool                                                    converge);
     /** The indicators' goal: the sum of the tensions of @p forces, or the
      * stitch 'Adaptivity/Goal' names. */
     void
@@ -73,9 +100,14 @@ namespace Suture
 
     const RunView<dim, LA>         &view;
     ReactionErrorEstimator<dim, LA> estimator;
-    std::vector<GoalEstimate>       estimates;
-    /** the state estimated: linear solves so far and DoFs */
+    /** two degrees higher, for the extrapolation (nullptr: none) */
+    std::unique_ptr<ReactionErrorEstimator<dim, LA>> further;
+    std::vector<GoalEstimate>                        estimates;
+    /** the state estimated (linear solves so far and DoFs) */
     std::pair<unsigned int, unsigned int> estimated_state{0, 0};
+    /** whether the estimates are values (converged, extrapolated) or only
+     * the indicators' */
+    bool estimated_values = false;
   };
 } // namespace Suture
 

@@ -45,6 +45,16 @@ namespace Suture
   Extrapolation
   richardson_extrapolation(const std::vector<double> &h,
                            const std::vector<double> &q);
+
+  /**
+   * The limit Q* of the least-squares fit Q(h) = Q* + C h^p to @p q on
+   * @p h at the given order @p p (of another quantity's fit, whose error
+   * has the same cause): no check that @p q converges.
+   */
+  double
+  limit_at_order(const std::vector<double> &h,
+                 const std::vector<double> &q,
+                 const double               p);
 } // namespace Suture
 
 #endif
