@@ -7,6 +7,7 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/physics/elasticity/standard_tensors.h>
 
+#include <suture/adaptivity/admissible_state.h>
 #include <suture/adaptivity/error_estimate.h>
 #include <suture/assembly/equilibrium.h>
 
@@ -176,6 +177,29 @@ namespace Suture
         }
     u.compress(VectorOperation::insert);
     hanging.distribute(u);
+    // u_h is admissible at its own quadrature points, not always at the
+    // enriched space's between them (near a bite end, after refinement:
+    // det F = -0.012 at Q3's points, -0.60 at Q4's, on the contact scene's
+    // eighth goal-oriented cycle from the graded mesh, where every Newton
+    // step stayed inverted and the estimate fell back to first order).
+    // Such cells are made d-linear from their vertices, as a state carried
+    // to a refined mesh is (admissible_state.h), and Newton starts there.
+    const QGauss<dim> quadrature(fe.degree + 1);
+    {
+      VectorType ghost          = vector_of_space(true);
+      last_cost.flattened_cells = flatten_inverted_cells<dim, VectorType>(
+                                    mapping,
+                                    dof_handler,
+                                    quadrature,
+                                    constraints,
+                                    hanging,
+                                    [&]() -> const VectorType & {
+                                      ghost = u;
+                                      return ghost;
+                                    },
+                                    u)
+                                    .cells;
+    }
 
     // the lifts (and the boundary data) with their hanging nodes resolved,
     // and ghosted
@@ -193,7 +217,6 @@ namespace Suture
 
     // the tangent at u_h and the loads -K l_k of the dual problems
     timer.restart();
-    const QGauss<dim>          quadrature(fe.degree + 1);
     EquilibriumSystem<dim, LA> system(dof_handler, quadrature, material);
     system.set_small_strain(small_strain);
     system.set_body_force(body_force);

@@ -86,6 +86,16 @@ namespace Suture
             extrapolate_in_degree(estimates,
                                   two,
                                   view.dof_handler().get_fe().degree);
+            // a fit through a value whose Newton did not settle amplifies
+            // its error (measured: order 0.3 and 5 times the error)
+            if (!estimator.cost().converged || !further->cost().converged)
+              for (GoalEstimate &e : estimates)
+                {
+                  e.error             = e.in_degree->enriched_error;
+                  e.in_degree->fitted = false;
+                  e.in_degree->note   = "the enriched Newton one or two "
+                                        "degrees higher did not converge";
+                }
           }
       }
     return estimates;

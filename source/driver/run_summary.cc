@@ -303,6 +303,28 @@ namespace Suture
             << "; about half the error where the mesh does not resolve "
                "the bite ends (measured), reliable where it does";
     pcout << std::setprecision(6) << std::endl;
+    // a slow order: the values of the three degrees are not in the
+    // algebraic range the fit assumes (the orders where it was measured
+    // right are 1.5 .. 2.6 in p; at 0.74, on the contact scene's eighth
+    // goal-oriented cycle from the graded mesh, it gave 2.3 times the error)
+    if (sum.in_degree && sum.in_degree->fitted && sum.in_degree->exponent > 0 &&
+        sum.in_degree->exponent < 1)
+      wout << "Warning: the extrapolation in the degree fits a slow order "
+              "(the sum's error falls as p^-"
+           << std::setprecision(3) << sum.in_degree->exponent
+           << "): the three degrees' values are not in the range the fit "
+              "assumes, and it may overestimate the error. The error of "
+              "the sum likely lies between the estimate two degrees higher, "
+           << std::showpos << sum.in_degree->further_error << unit
+           << ", and the extrapolated one, " << sum.error << std::noshowpos
+           << unit << std::setprecision(6) << "." << std::endl;
+    if (!c.converged && !c.first_order)
+      wout << "Warning: the Newton iteration on the enriched problem did "
+              "not converge ("
+           << c.newton_steps
+           << " steps): the estimate is that of its last admissible state, "
+              "short of the enriched solution"
+           << std::endl;
     if (writing_rank())
       {
         std::ostringstream out;
@@ -345,13 +367,21 @@ namespace Suture
           << c.setup_time << " s, assembly " << c.assembly_time << " s, "
           << forces.size() + 1 << " solves on one factorisation "
           << c.solve_time << " s, " << c.newton_steps
-          << (c.converged ? " Newton steps" : " Newton steps (not converged)");
+          << (c.converged ? " Newton steps" : " Newton steps (not converged)")
+          << (c.flattened_cells > 0 ?
+                " from a start with " + std::to_string(c.flattened_cells) +
+                  " cells made d-linear" :
+                std::string());
     if (const EstimateCost *f = view.errors()->further_cost())
       pcout << "; two degrees higher: set-up " << f->setup_time
             << " s, assembly " << f->assembly_time << " s, solves "
             << f->solve_time << " s, " << f->newton_steps
             << (f->converged ? " Newton steps" :
-                               " Newton steps (not converged)");
+                               " Newton steps (not converged)")
+            << (f->flattened_cells > 0 ?
+                  " from a start with " + std::to_string(f->flattened_cells) +
+                    " cells made d-linear" :
+                  std::string());
     pcout << " (the run: assembly " << counts.assembly_time
           << " s, linear solves " << counts.solve_time << " s)"
           << std::setprecision(6) << std::endl;

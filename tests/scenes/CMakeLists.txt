@@ -454,6 +454,25 @@ foreach(_auto v_wound_contact_auto v_wound_contact_auto_at_once)
   set_tests_properties(scenes/${_auto}_agrees PROPERTIES
     FIXTURES_REQUIRED "scene_v_wound_contact;scene_${_auto}")
 endforeach()
+# 'auto' where an increment fails without contact (the St. Venant-Kirchhoff
+# wide wound closed in one increment; its .output holds "no equilibrium
+# without contact; ... solving the increment again"): the increment solved
+# again with contact is in equilibrium, the flanks press (above 100 N/m,
+# measured 276), and the final state is that of the same scene with
+# contact on from the start, to 1e-6.
+foreach(_scene contact_auto_after_failure contact_auto_after_failure_on)
+  set_property(TEST scenes/${_scene}.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY FIXTURES_SETUP scene_${_scene})
+endforeach()
+suture_hard_checks(contact_auto_after_failure "rows == 2" ${_equilibrium}
+  "max(contact_balance) <= 1e-10" "final('contact_on') == 1"
+  "final('contact_force') > 100")
+suture_scene_run_dir(_after_failure contact_auto_after_failure)
+suture_scene_run_dir(_after_failure_on contact_auto_after_failure_on)
+add_test(NAME scenes/contact_auto_after_failure_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_after_failure_on}
+    ${_after_failure} 1e-6 ${_stitch_columns} contact_force)
+set_tests_properties(scenes/contact_auto_after_failure_agrees PROPERTIES
+  FIXTURES_REQUIRED "scene_contact_auto_after_failure;scene_contact_auto_after_failure_on")
 # The energy line search where it helps: on the St. Venant-Kirchhoff wide
 # wound it carries increment 7 from a load of 6.466 to 6.70 before the
 # same material failure.

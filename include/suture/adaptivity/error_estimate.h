@@ -141,6 +141,9 @@ namespace Suture
      * forces at u_h) */
     unsigned int newton_steps = 0;
     bool         converged    = false;
+    /** cells of u_h inverted at the enriched quadrature points, made
+     * d-linear before Newton (flatten_inverted_cells()) */
+    unsigned int flattened_cells = 0;
     /** no admissible Newton step (each inverted an element): the estimate
      * fell back to first order (the residual at u_h) */
     bool first_order = false;
