@@ -12,7 +12,8 @@ namespace Suture
   void
   extrapolate_in_degree(std::vector<GoalEstimate>       &one,
                         const std::vector<GoalEstimate> &two,
-                        const unsigned int               p)
+                        const unsigned int               p,
+                        const std::string               &refused)
   {
     if (one.size() != two.size() || p == 0)
       throw std::invalid_argument(
@@ -27,8 +28,10 @@ namespace Suture
     const double              q = p;
     const std::vector<double> h = {1.0, q / (q + 1), q / (q + 2)};
     Extrapolation             fit;
-    if (std::max(std::abs(sum_one), std::abs(sum_two)) <=
-        1e-12 * std::max(1.0, std::abs(value)))
+    if (!refused.empty())
+      fit.note = refused;
+    else if (std::max(std::abs(sum_one), std::abs(sum_two)) <=
+             1e-12 * std::max(1.0, std::abs(value)))
       {
         fit.converged = true; // the same in every degree: nothing to fit
         fit.note      = "the same in all three degrees";

@@ -320,8 +320,10 @@ namespace Suture
           }
         if (!taken)
           {
-            if (moved) // the state's forces again (a trial was assembled last)
-              system.assemble(corrected_state, constraints, false);
+            // the forces of the last state taken again (a trial was
+            // assembled last); with none taken, the first-order estimate
+            // at u_h
+            system.assemble(moved ? corrected_state : u, constraints, false);
             break;
           }
         corrected_state.swap(trial);
@@ -343,12 +345,6 @@ namespace Suture
         step = vector_of_space(false);
         linear_solver.solve(system.tangent, step, system.rhs, 0, true);
         constraints.distribute(step);
-      }
-    if (!moved && !at_solution)
-      {
-        // no admissible step: the first-order estimate, at u_h
-        system.assemble(u, constraints, false);
-        summary = at_u_h;
       }
     last_cost.first_order = !moved && !at_solution;
     last_cost.converged   = settled;

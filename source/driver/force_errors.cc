@@ -12,7 +12,6 @@
 #include <suture/stitches/stitch_set.h>
 
 #include <algorithm>
-#include <cmath>
 
 namespace Suture
 {
@@ -83,19 +82,16 @@ namespace Suture
           {
             const std::vector<GoalEstimate> two =
               estimate_on(*further, forces, {}, true);
-            extrapolate_in_degree(estimates,
-                                  two,
-                                  view.dof_handler().get_fe().degree);
             // a fit through a value whose Newton did not settle amplifies
             // its error (measured: order 0.3 and 5 times the error)
-            if (!estimator.cost().converged || !further->cost().converged)
-              for (GoalEstimate &e : estimates)
-                {
-                  e.error             = e.in_degree->enriched_error;
-                  e.in_degree->fitted = false;
-                  e.in_degree->note   = "the enriched Newton one or two "
-                                        "degrees higher did not converge";
-                }
+            extrapolate_in_degree(
+              estimates,
+              two,
+              view.dof_handler().get_fe().degree,
+              estimator.cost().converged && further->cost().converged ?
+                "" :
+                "the enriched Newton one or two degrees higher did not "
+                "converge");
           }
       }
     return estimates;

@@ -3,6 +3,7 @@
 
 #include <suture/adaptivity/error_estimate.h>
 
+#include <string>
 #include <vector>
 
 /**
@@ -30,12 +31,16 @@ namespace Suture
    * their errors have one cause, the bite ends' singular fields, all of
    * one kind, and a small stitch's three values need not be monotone (its
    * error is the difference of larger contributions of either sign).
-   * Where the sum does not fit, every error stays the one-degree one.
+   * Where the sum does not fit, or @p refused gives a reason not to fit
+   * (the enriched Newton of either degree did not converge: a fit through
+   * such a value amplifies its error), every error stays the one-degree
+   * one.
    */
   void
   extrapolate_in_degree(std::vector<GoalEstimate>       &one,
                         const std::vector<GoalEstimate> &two,
-                        const unsigned int               p);
+                        const unsigned int               p,
+                        const std::string               &refused = "");
 
   /** The sum of the goals @p estimates: value, errors and, where they
    * were extrapolated, their one- and two-degree errors (the sum of
