@@ -366,6 +366,14 @@ namespace Suture
     rows.add("max_closed_gap", balance.max_closed_gap, 4, "m");
     rows.add("support_balance", balance.supports, 4);
     rows.add("tie_balance", balance.ties, 4);
+    // the viscous stabilisation's dissipation in the increment: at a
+    // stitch's end the damping is released (balanced to the tolerance),
+    // between them the balance holds with the damping forces
+    if (view.parameters().solver.stabilization_fraction > 0)
+      rows.add("dissipated",
+               view.counters().increment_dissipated,
+               4,
+               dim == 2 ? "J/m" : "J");
     // imposed exactly on the half domain
     if (const auto plane = view.scene().mirror_plane())
       rows.add("symmetry_defect",

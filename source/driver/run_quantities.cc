@@ -238,11 +238,18 @@ namespace Suture
             << report.unstable_mode_curvature << " of the diagonal) is "
             << "largest " << indefinite_location(run, report.unstable_mode_dof)
             << "." << std::setprecision(6);
+        const auto &solver = run.parameters().solver;
         m << " To pass it: "
           << (run.contact_active() ?
                 "" :
                 "contact between the wound faces ('Contact/Mode = on') if "
                 "they fold onto each other there, ")
+          << (solver.stabilization_fraction > 0 ||
+                  solver.path_following !=
+                    Parameters::PathFollowing::load_control ?
+                "" :
+                "viscous stabilisation through the instability ('Solver/"
+                "Stabilization fraction = 2e-4'), ")
           << "a finer mesh there, or another stitch site or insertion order.";
       }
     if (run.material().name() != "st_venant_kirchhoff" ||

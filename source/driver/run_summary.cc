@@ -184,6 +184,9 @@ namespace Suture
         if (counts.increment_cuts > 0)
           pcout << " (" << counts.increment_cuts << " cuts)";
         pcout << "  min det F " << std::setprecision(4) << last.state.min_det_F;
+        if (counts.damping_factor > 0 && last.state.energy > 0)
+          pcout << "  damped " << std::setprecision(2)
+                << counts.increment_dissipated / last.state.energy << " of W";
         if (!newton)
           pcout << "  out-of-balance " << std::setprecision(3)
                 << last.residual() / last.reaction_norm << " of the reactions";

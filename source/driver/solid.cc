@@ -170,10 +170,13 @@ namespace Suture
     const unsigned int n          = load.n_increments();
     counters.increment_iterations = 0;
     counters.increment_cuts       = 0;
+    counters.increment_dissipated = 0;
+    const VectorType start        = solution;
     if (contact == nullptr || contact_active)
       advance(i, load.time(i - 1), load.time(i));
     else
       advance_until_contact(i);
+    stabilize_after(i, start);
     if (adaptivity.mode == Parameters::AdaptiveRefinement::between_increments &&
         i < n)
       adaptation.refine(i);
@@ -236,9 +239,53 @@ namespace Suture
     if (!again)
       return;
     // the model changed: its cuts start anew
-    solution      = start;
-    counters.work = work;
+    solution                      = start;
+    counters.work                 = work;
+    counters.increment_dissipated = 0;
     advance(i, load.time(i - 1), load.time(i));
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::print_stabilization() const
+  {
+    const double f = parameters.solver.stabilization_fraction;
+    if (!(f > 0))
+      return;
+    const RunCounters &c      = counters;
+    const double       energy = last_step.state.energy;
+    pcout << "Stabilization: ";
+    if (!(c.damping_factor > 0))
+      {
+        pcout << "no damping factor (no increment stored strain energy)"
+              << std::endl;
+        return;
+      }
+    const double share = energy > 0 ? c.dissipated / energy : 0;
+    pcout << "viscous, factor c = " << std::setprecision(4) << c.damping_factor
+          << " from the first increment ('Stabilization fraction' = " << f
+          << "), raised up to " << c.max_damping_boost
+          << " times on failed sub-steps; dissipated " << c.dissipated
+          << (dim == 2 ? " J/m" : " J") << " in all, " << std::setprecision(3)
+          << share << " of the final strain energy, at most "
+          << c.worst_dissipation_share << " of an increment's (increment "
+          << c.worst_dissipation_increment << "); released " << c.releases
+          << " time" << (c.releases == 1 ? "" : "s")
+          << " (at the end of each stitch, or of the run, after "
+          << c.relaxations
+          << " relaxation steps in all): every stitch's end state is an "
+             "equilibrium of the undamped problem, reached in "
+          << c.release_iterations << " linear solves in all, moving "
+          << c.release_change * 1e3 << " mm at most" << std::setprecision(6)
+          << std::endl;
+    if (share > f)
+      pcout << "Warning: the stabilization dissipated " << std::setprecision(3)
+            << share << " of the final strain energy, more than its fraction "
+            << f
+            << ": the damped path between the stitches' ends is not the "
+               "quasi-static one (the written intermediate increments carry "
+               "viscous forces); the stitch ends are undamped equilibria"
+            << std::setprecision(6) << std::endl;
   }
 
   template <int dim, class LA>
@@ -267,6 +314,7 @@ namespace Suture
           }
         pcout << std::endl;
       }
+    print_stabilization();
     if (parameters.adaptivity.compare_fresh_solve &&
         parameters.adaptivity.mode != Parameters::AdaptiveRefinement::none)
       adaptation.compare_with_fresh_solve();

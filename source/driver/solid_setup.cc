@@ -466,6 +466,11 @@ namespace Suture
       }
     else
       solution.reinit(dof_handler.n_dofs());
+    if (parameters.solver.stabilization_fraction > 0)
+      {
+        damping_mass.reinit(solution);
+        diagonal_mass(mapping, dof_handler, quadrature, damping_mass);
+      }
     std::vector<Tensor<1, 2>> directions;
     for (const WoundFaces &wound : stitches.all_wounds())
       directions.push_back(wound.across());

@@ -44,9 +44,10 @@ namespace Suture
 
   template <int dim, class LA>
   StepReport
-  Solid<dim, LA>::solve_step(const AffineConstraints<double> &step,
-                             const AffineConstraints<double> &correction,
-                             const VectorType                *held_residual)
+  Solid<dim, LA>::solve_step(const AffineConstraints<double>  &step,
+                             const AffineConstraints<double>  &correction,
+                             const VectorType                 *held_residual,
+                             const ViscousDamping<VectorType> *damping)
   {
     std::ostream *log =
       (vout.is_active() && !test_mode) ? &vout.get_stream() : nullptr;
@@ -61,7 +62,8 @@ namespace Suture
                                solution,
                                log,
                                &reaction_dofs,
-                               held_residual);
+                               held_residual,
+                               damping);
     }
     count_step(report);
     return report;
@@ -153,7 +155,36 @@ namespace Suture
         "increment " + std::to_string(increment),
         [&](const double a, const double b) {
           make_step_constraints(a, b, step, correction);
-          return solve_step(step, correction);
+          if (!(counters.damping_factor > 0))
+            return solve_step(step, correction);
+          // stabilised: damping c M (u - u_a) / (b - a), and adaptive: from
+          // the second sub-step in a row that fails, each retry (halved)
+          // has 10 times the factor, and each one that converges halves
+          // that multiple again (a single cut, which doubles the damping,
+          // often suffices: less is dissipated)
+          const VectorType                 start = solution;
+          const ViscousDamping<VectorType> damping{&damping_mass,
+                                                   &start,
+                                                   counters.damping_factor *
+                                                     counters.damping_boost /
+                                                     (b - a)};
+          const StepReport                 report =
+            solve_step(step, correction, nullptr, &damping);
+          if (report.converged)
+            {
+              counters.increment_dissipated += report.dissipated;
+              counters.damping_boost =
+                std::max(1.0, counters.damping_boost / 2);
+              counters.damping_failures = 0;
+            }
+          else if (++counters.damping_failures > 1)
+            {
+              counters.damping_boost =
+                std::min(1e8, 10 * counters.damping_boost);
+              counters.max_damping_boost =
+                std::max(counters.max_damping_boost, counters.damping_boost);
+            }
+          return report;
         },
         stop);
     };
@@ -192,6 +223,113 @@ namespace Suture
     solution      = start;
     counters.work = work;
     follow_path(increment, t_a, t_b, step, correction, give_up);
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::release_damping(const unsigned int i)
+  {
+    // the same load without damping, from the damped state; where Newton
+    // finds no equilibrium from there (the damped state lags behind the
+    // path's jump past a limit point), the viscous flow goes on at the
+    // fixed load (proximal steps of the potential energy, each lowering
+    // it), its damping halved each step, and Newton tries again
+    const auto               &load   = stitches.load();
+    const double              t      = load.time(i);
+    const VectorType          damped = solution;
+    AffineConstraints<double> step, correction;
+    constexpr unsigned int    max_relaxations = 20;
+    double                    dt              = t - load.time(i - 1);
+    unsigned int              relaxations = 0, relaxed_ok = 0, iterations = 0;
+    StepReport                report;
+    make_step_constraints(t, t, step, correction);
+    for (;;)
+      {
+        const VectorType before = solution;
+        report                  = solve_step(step, correction);
+        iterations += report.iterations;
+        if (report.converged)
+          break;
+        solution = before;
+        if (relaxations == max_relaxations)
+          {
+            std::ostringstream m;
+            m << "increment " << i << ": the stabilised state at load " << t
+              << " is not near an equilibrium of the undamped problem (the "
+              << "damping released after " << relaxations
+              << " relaxation steps at that load, " << relaxed_ok
+              << " of them converged, the last with " << std::setprecision(3)
+              << counters.damping_factor / dt << " for damping coefficient"
+              << std::setprecision(6) << "; Newton: " << report.failure
+              << "). Increments 0.." << i - 1 << " are written"
+              << (run_directory.empty() ? "" : " in ") << run_directory
+              << ". To pass it: contact, a finer mesh there, or another "
+                 "stitch site or insertion order.";
+            throw SolveFailure(m.str());
+          }
+        const ViscousDamping<VectorType> damping{&damping_mass,
+                                                 &before,
+                                                 counters.damping_factor / dt};
+        const StepReport                 relaxed =
+          solve_step(step, correction, nullptr, &damping);
+        iterations += relaxed.iterations;
+        ++relaxations;
+        if (relaxed.converged)
+          {
+            ++relaxed_ok;
+            counters.increment_dissipated += relaxed.dissipated;
+            dt *= 2;
+          }
+        else
+          {
+            solution = before;
+            dt *= 0.25; // more damping
+          }
+      }
+    VectorType change = solution;
+    change -= damped;
+    ++counters.releases;
+    counters.relaxations += relaxations;
+    counters.release_iterations += iterations;
+    counters.release_change =
+      std::max(counters.release_change, change.linfty_norm());
+    if (relaxations > 0)
+      pcout << "  increment " << i << ": the damping released after "
+            << relaxations << " relaxation steps at load " << t << std::endl;
+  }
+
+  template <int dim, class LA>
+  void
+  Solid<dim, LA>::stabilize_after(const unsigned int i, const VectorType &start)
+  {
+    const double f = parameters.solver.stabilization_fraction;
+    if (!(f > 0))
+      return;
+    const auto  &load   = stitches.load();
+    const double t      = load.time(i);
+    const double energy = last_step.state.energy;
+    if (counters.damping_factor > 0)
+      {
+        if (load.piece_start(t) == t || i == load.n_increments())
+          release_damping(i);
+        counters.dissipated += counters.increment_dissipated;
+        if (energy > 0 && counters.increment_dissipated / energy >
+                            counters.worst_dissipation_share)
+          {
+            counters.worst_dissipation_share =
+              counters.increment_dissipated / energy;
+            counters.worst_dissipation_increment = i;
+          }
+        return;
+      }
+    // the factor from the first increment that stored energy, undamped:
+    // it would have dissipated f of that energy
+    VectorType du = solution;
+    du -= start;
+    const double du_M2 = mass_norm_squared(damping_mass, du);
+    const double dt    = t - load.time(i - 1);
+    if (energy > 0 && du_M2 > 0 && dt > 0)
+      counters.damping_factor = f * energy * dt / du_M2;
   }
 
   template <int dim, class LA>
@@ -349,7 +487,12 @@ namespace Suture
     solution = 0;
     stitches.clear_states();
     for (unsigned int i = 1; i <= last; ++i)
-      advance(i, stitches.load().time(i - 1), stitches.load().time(i));
+      {
+        const VectorType start        = solution;
+        counters.increment_dissipated = 0;
+        advance(i, stitches.load().time(i - 1), stitches.load().time(i));
+        stabilize_after(i, start);
+      }
   }
 
   template <int dim, class LA>
@@ -483,7 +626,11 @@ namespace Suture
   template StepReport Solid<dim, LA>::solve_step(                            \
     const AffineConstraints<double> &,                                       \
     const AffineConstraints<double> &,                                       \
-    const LA::Vector *);                                                     \
+    const LA::Vector *,                                                      \
+    const ViscousDamping<LA::Vector> *);                                     \
+  template void Solid<dim, LA>::release_damping(const unsigned int);         \
+  template void Solid<dim, LA>::stabilize_after(const unsigned int,          \
+                                                const LA::Vector &);         \
   template void Solid<dim, LA>::march(                                       \
     const double,                                                            \
     const double,                                                            \

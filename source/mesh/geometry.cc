@@ -1,4 +1,6 @@
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
@@ -497,10 +499,15 @@ namespace Suture
     // measures its own and the extremes are reduced)
     MeshStatistics s;
     s.n_active_cells = tria.n_global_active_cells();
-    const std::vector<bool> owned_vertices =
-      GridTools::get_locally_owned_vertices(tria);
-    s.n_vertices =
-      std::count(owned_vertices.begin(), owned_vertices.end(), true);
+    // the vertices of the active cells, each once over the ranks: the
+    // DoFs of a scalar Q1 space (a vertex on the boundary between two
+    // ranks' cells is counted by one of them; GridTools's locally owned
+    // vertices counted some twice on a file mesh on 2 ranks)
+    {
+      DoFHandler<dim> vertices(tria);
+      vertices.distribute_dofs(FE_Q<dim>(1));
+      s.n_vertices = vertices.n_dofs();
+    }
 
     const Vector<double> ar =
       GridTools::compute_aspect_ratio_of_cells(MappingQ1<dim>(),
@@ -535,7 +542,6 @@ namespace Suture
                 }
         }
     const MPI_Comm comm = tria.get_communicator();
-    s.n_vertices        = Utilities::MPI::sum(s.n_vertices, comm);
     s.min_aspect_ratio  = Utilities::MPI::min(s.min_aspect_ratio, comm);
     s.max_aspect_ratio  = Utilities::MPI::max(s.max_aspect_ratio, comm);
     s.min_angle         = Utilities::MPI::min(s.min_angle, comm);

@@ -123,13 +123,14 @@ namespace Suture
     public:
       using VectorType = typename EquilibriumSystem<dim, LA>::VectorType;
 
-      NewtonStep(EquilibriumSystem<dim, LA>      &system,
-                 LinearSolver                    &linear_solver,
-                 const AffineConstraints<double> &correction_constraints,
-                 const Parameters::Solver        &parameters,
-                 VectorType                      &u,
-                 std::ostream                    *log,
-                 const VectorType                *held_residual)
+      NewtonStep(EquilibriumSystem<dim, LA>       &system,
+                 LinearSolver                     &linear_solver,
+                 const AffineConstraints<double>  &correction_constraints,
+                 const Parameters::Solver         &parameters,
+                 VectorType                       &u,
+                 std::ostream                     *log,
+                 const VectorType                 *held_residual,
+                 const ViscousDamping<VectorType> *damping)
         : system(system)
         , linear_solver(linear_solver)
         , correction_constraints(correction_constraints)
@@ -137,6 +138,7 @@ namespace Suture
         , u(u)
         , log(log)
         , held_residual(held_residual)
+        , damping(damping != nullptr && damping->active() ? damping : nullptr)
       {
         du.reinit(u);
         u_before.reinit(u);
@@ -161,6 +163,10 @@ namespace Suture
             system.rhs -= *held_residual;
             merit_offset = (*held_residual) * u;
           }
+        // the viscous stabilisation's forces, tangent and potential
+        if (damping != nullptr)
+          damping_potential = damping->add_to(
+            u, c, system.rhs, with_tangent ? &system.tangent : nullptr);
         report.assembly_time += t.wall_time();
         ++report.assemblies;
       }
@@ -392,7 +398,8 @@ namespace Suture
       double
       merit() const
       {
-        return report.state.energy + report.state.load_potential + merit_offset;
+        return report.state.energy + report.state.load_potential +
+               merit_offset + damping_potential;
       }
 
       /** Newton converges quadratically near a solution; a residual that
@@ -542,6 +549,9 @@ namespace Suture
       /** the pseudo load the step holds (nullptr: none) and r0 . u */
       const VectorType *held_residual = nullptr;
       double            merit_offset  = 0;
+      /** the viscous stabilisation (nullptr: none) and its potential */
+      const ViscousDamping<VectorType> *damping           = nullptr;
+      double                            damping_potential = 0;
     };
   } // namespace
 
@@ -556,7 +566,9 @@ namespace Suture
     typename EquilibriumSystem<dim, LA>::VectorType &u,
     std::ostream                                    *log,
     const std::vector<bool>                         *reaction_dofs,
-    const typename EquilibriumSystem<dim, LA>::VectorType *held_residual)
+    const typename EquilibriumSystem<dim, LA>::VectorType *held_residual,
+    const ViscousDamping<typename EquilibriumSystem<dim, LA>::VectorType>
+      *damping)
   {
     const bool newton = parameters.mode == Parameters::SolutionMode::newton;
     NewtonStep<dim, LA> step(system,
@@ -565,7 +577,8 @@ namespace Suture
                              parameters,
                              u,
                              log,
-                             held_residual);
+                             held_residual,
+                             damping);
     StepReport         &report = step.report;
 
     // The step's prescribed increments, on the tangent at the converged
@@ -610,7 +623,11 @@ namespace Suture
           print_iteration(log, report, floor);
         report.rate = observed_rate(report.residuals, floor);
         if (step.finished(newton, floor))
-          return report;
+          {
+            if (report.converged && damping != nullptr && damping->active())
+              report.dissipated = damping->dissipation(u);
+            return report;
+          }
         step.correct(correction_constraints,
                      forcing_term(linear_solver,
                                   report.residuals,
@@ -749,20 +766,21 @@ namespace Suture
     return cuts;
   }
 
-#define SUTURE_INSTANTIATE(dim, LA)                                      \
-  template StepReport solve_load_step(                                   \
-    EquilibriumSystem<dim, LA> &,                                        \
-    LinearSolver &,                                                      \
-    const AffineConstraints<double> &,                                   \
-    const AffineConstraints<double> &,                                   \
-    const Parameters::Solver &,                                          \
-    typename EquilibriumSystem<dim, LA>::VectorType &,                   \
-    std::ostream *,                                                      \
-    const std::vector<bool> *,                                           \
-    const typename EquilibriumSystem<dim, LA>::VectorType *);            \
-  template void locate_unstable_mode(const EquilibriumSystem<dim, LA> &, \
-                                     const LinearSolver &,               \
-                                     const AffineConstraints<double> &,  \
+#define SUTURE_INSTANTIATE(dim, LA)                                           \
+  template StepReport solve_load_step(                                        \
+    EquilibriumSystem<dim, LA> &,                                             \
+    LinearSolver &,                                                           \
+    const AffineConstraints<double> &,                                        \
+    const AffineConstraints<double> &,                                        \
+    const Parameters::Solver &,                                               \
+    typename EquilibriumSystem<dim, LA>::VectorType &,                        \
+    std::ostream *,                                                           \
+    const std::vector<bool> *,                                                \
+    const typename EquilibriumSystem<dim, LA>::VectorType *,                  \
+    const ViscousDamping<typename EquilibriumSystem<dim, LA>::VectorType> *); \
+  template void locate_unstable_mode(const EquilibriumSystem<dim, LA> &,      \
+                                     const LinearSolver &,                    \
+                                     const AffineConstraints<double> &,       \
                                      StepReport &);
   SUTURE_INSTANTIATE(2, SerialAlgebra)
   SUTURE_INSTANTIATE(3, SerialAlgebra)

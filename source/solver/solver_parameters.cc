@@ -137,6 +137,24 @@ namespace Suture
                           "its linear predictor's length; a step that "
                           "fails is halved, one that converges easily "
                           "doubles the next, up to that length.");
+        prm.declare_entry(
+          "Stabilization fraction",
+          "0",
+          Patterns::Double(0, 1),
+          "Viscous stabilisation of the load steps, as Abaqus's *STATIC, "
+          "STABILIZE: damping forces c M v (M the mass matrix of unit "
+          "density, lumped; v the displacement's rate over the load as "
+          "pseudo time) carry the path through limit points and unstable "
+          "states (a fold, a crease) as a slow viscous flow. The factor c "
+          "is chosen from the first increment, solved without damping, "
+          "so that it would have dissipated this fraction of its strain "
+          "energy (Abaqus's default 2e-4). At the end of each stitch, the "
+          "damping is released and the state solved again without it, so "
+          "that every written stitch is an equilibrium of the undamped "
+          "problem. Each increment reports the energy dissipated; the "
+          "summary warns where the total exceeds this fraction of the "
+          "strain energy. Needs 'Solution mode = newton' and 'Path "
+          "following = load control'. 0: none.");
         prm.declare_entry("Min admissible stretch",
                           "0",
                           Patterns::Double(0, 1),
@@ -197,6 +215,16 @@ namespace Suture
                            path == "auto"       ? PathFollowing::automatic :
                                                   PathFollowing::load_control;
         arc_length_steps = prm.get_integer("Arc-length steps");
+        stabilization_fraction = prm.get_double("Stabilization fraction");
+        if (stabilization_fraction > 0 &&
+            (mode != SolutionMode::newton ||
+             path_following != PathFollowing::load_control))
+          reject("Solver",
+                 "Stabilization fraction",
+                 to_string(stabilization_fraction),
+                 "needs 'Solution mode' = newton and 'Path following' = "
+                 "load control (the damping acts on load-controlled "
+                 "sub-steps that iterate to equilibrium); 0 turns it off");
         if (path_following != PathFollowing::load_control &&
             mode != SolutionMode::newton)
           reject("Solver",

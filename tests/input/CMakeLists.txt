@@ -94,6 +94,8 @@ suture_input_test(contact_incremental ${_dir}/contact_incremental.prm
   "Contact/Mode" "= on" "Solution mode = newton")
 suture_input_test(arc_length_incremental ${_dir}/arc_length_incremental.prm
   "Solver/Path following" "arc-length" "Solution mode' = newton")
+suture_input_test(stabilization_arc_length ${_dir}/stabilization_arc_length.prm
+  "Solver/Stabilization fraction" "= 0.0002" "Path following' = load control")
 suture_input_test(contact_half_domain ${_dir}/contact_half_domain.prm
   "Contact/Surfaces" "left_flank, bottom" "must be left_flank, right_flank")
 suture_input_test(mixed_svk ${_dir}/mixed_svk.prm

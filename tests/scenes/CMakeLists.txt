@@ -998,4 +998,51 @@ add_test(NAME scenes/shallow_arch_auto_path
 set_tests_properties(scenes/shallow_arch_auto_path PROPERTIES
   FIXTURES_REQUIRED scene_shallow_arch_auto)
 
+# The viscous stabilisation ('Solver/Stabilization fraction'): on the
+# shallow arch, load control with damping snaps through to the state the
+# arc-length run reaches (scenes/shallow_arch_stabilized.prm).
+set_property(TEST scenes/shallow_arch_stabilized.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY
+  FIXTURES_SETUP scene_shallow_arch_stabilized)
+suture_scene_run_dir(_stabilized shallow_arch_stabilized)
+add_test(NAME scenes/shallow_arch_stabilized_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py
+    ${_scene_dir}/shallow_arch.${SUTURE_BUILD_SUFFIX}/runs/shallow_arch ${_stabilized}
+    1e-6 energy probe_1_uy "reaction_*" min_det_F)
+set_tests_properties(scenes/shallow_arch_stabilized_agrees PROPERTIES
+  FIXTURES_REQUIRED "scene_shallow_arch_one_rank;scene_shallow_arch_stabilized")
+# On a path that needs no damping, the stabilised run's stitch ends are the
+# undamped run's (scenes/u_wound_stabilized.prm).
+set_property(TEST scenes/u_wound_stabilized.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY
+  FIXTURES_SETUP scene_u_wound_stabilized)
+suture_scene_run_dir(_u_stabilized u_wound_stabilized)
+add_test(NAME scenes/u_wound_stabilized_agrees
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/compare_runs.py ${_u} ${_u_stabilized}
+    1e-8 "tension_*" energy corner_ux corner_uy)
+set_tests_properties(scenes/u_wound_stabilized_agrees PROPERTIES
+  FIXTURES_REQUIRED "scene_u_wound;scene_u_wound_stabilized")
+# On the U-wound's floor (scenes/u_floor.inc) load control stops at a limit
+# point of the third stitch; with the stabilisation the three close, each
+# stitch's end an equilibrium of the undamped problem.
+add_test(NAME scenes/u_floor_unstabilized
+  COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
+    ${_scene_dir}/u_floor_unstabilized ${_src}/failure/u_floor_unstabilized.prm
+    runs/u_floor_unstabilized 10
+    "increment 11 of 12 failed at load 2.56"
+    "below 'Min step fraction' = 0.0001"
+    "the state has lost stability there"
+    "viscous stabilisation through the instability" "Increments 0..10 converged")
+set_property(TEST scenes/u_floor_stabilized.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY
+  FIXTURES_SETUP scene_u_floor_stabilized)
+suture_scene_run_dir(_u_floor u_floor_stabilized)
+add_test(NAME scenes/u_floor_stabilized_checks
+  COMMAND ${SUTURE_SYSTEM_PYTHON} ${_src}/check_run.py ${_u_floor}
+    "rows == 13" "all(min_det_F > 0)"
+    "(ends := (load == np.round(load))) is not None"
+    "max(support_balance[ends]) <= 1e-10" "max(tie_balance[ends]) <= 1e-10"
+    "max(support_balance[~ends]) > 1e-6"
+    "max(max_closed_gap) <= 1e-11 * 0.1"
+    "sum(dissipated) <= 1e-3 * final('energy')")
+set_tests_properties(scenes/u_floor_stabilized_checks PROPERTIES
+  FIXTURES_REQUIRED scene_u_floor_stabilized)
+
 suture_private_mpi_folders()

@@ -49,6 +49,23 @@ namespace Suture
     /** over the run: the cost of the load steps that converged and of
      * those that failed (the fail-fast guard's measure) */
     StepWork work;
+    /** the viscous stabilisation ('Solver/Stabilization fraction'): its
+     * factor c (0: none yet), the energy dissipated in the current
+     * increment and over the run [J/m in 2D, J in 3D], the largest share
+     * of an increment's strain energy and where, and the releases of the
+     * damping with their Newton iterations and largest change [m] */
+    double damping_factor = 0;
+    /** the factor's present multiple (10 times more after each failed
+     * sub-step from the second in a row, halved after each one that
+     * converged, at least 1) and its largest */
+    double damping_boost = 1, max_damping_boost = 1;
+    /** damped sub-steps failed in a row */
+    unsigned int damping_failures     = 0;
+    double       increment_dissipated = 0, dissipated = 0;
+    double       worst_dissipation_share     = 0;
+    unsigned int worst_dissipation_increment = 0;
+    unsigned int releases = 0, relaxations = 0, release_iterations = 0;
+    double       release_change = 0;
 
     /** the linear solves so far, those of the current increment too */
     unsigned int

@@ -189,7 +189,24 @@ namespace Suture
     StepReport
     solve_step(const dealii::AffineConstraints<double> &step,
                const dealii::AffineConstraints<double> &correction,
-               const VectorType *held_residual = nullptr);
+               const VectorType                        *held_residual = nullptr,
+               const ViscousDamping<VectorType>        *damping = nullptr);
+    /**
+     * 'Solver/Stabilization fraction': after increment @p i from the
+     * state @p start, the damping factor from the first increment that
+     * stored strain energy (while none is set); and where @p i ends a
+     * piece of the load path (a stitch finished) or the run, the damping
+     * released: the state solved again at the same load without it.
+     * Throws SolveFailure if that finds no equilibrium.
+     */
+    void
+    stabilize_after(const unsigned int i, const VectorType &start);
+    /** the damping released after increment @p i: see stabilize_after() */
+    void
+    release_damping(const unsigned int i);
+    /** the stabilisation's line of the summary, and its warning */
+    void
+    print_stabilization() const;
     /**
      * march_load_steps() from @p a to @p b, the solution restored after
      * every failed @p attempt; the cuts are counted in the increment's and
@@ -319,6 +336,9 @@ namespace Suture
      * and closed */
     dealii::AffineConstraints<double> base, closed_base;
     std::vector<bool>                 reaction_dofs;
+    /** the diagonal of the mass matrix of unit density (the viscous
+     * stabilisation's) */
+    VectorType damping_mass;
     /** @} */
 
     /** @name The equilibrium and its state */

@@ -11,6 +11,7 @@
 #include <suture/solver/linear_solver.h>
 #include <suture/solver/linear_solver_parameters.h>
 #include <suture/solver/solver_parameters.h>
+#include <suture/solver/stabilization.h>
 
 #include <cmath>
 #include <functional>
@@ -63,6 +64,9 @@ namespace Suture
     unsigned int assemblies = 0;
     /** Newton updates shortened because the full one inverted elements */
     unsigned int backtracks = 0;
+    /** the energy the viscous stabilisation dissipated over the step
+     * (ViscousDamping::dissipation()) [J/m in 2D, J in 3D]; 0 without */
+    double dissipated = 0;
     /** Newton corrections shortened by the energy line search */
     unsigned int line_searches = 0;
     /** solves whose tangent the Cholesky factorisation found not positive
@@ -141,6 +145,10 @@ namespace Suture
    * (1 - b) r(u_0) of the transferred state u_0 at its pseudo load b, so
    * that a shorter step is a smaller problem.  The energy line search then
    * measures W(u) + r0 . u.
+   *
+   * With @p damping active, the step is stabilised (stabilization.h): its
+   * residual, tangent and merit gain the damping's, and a converged
+   * report's 'dissipated' is the energy the damping took.
    */
   template <int dim, class LA>
   StepReport
@@ -154,7 +162,9 @@ namespace Suture
     std::ostream                                    *log,
     const std::vector<bool>                         *reaction_dofs = nullptr,
     const typename EquilibriumSystem<dim, LA>::VectorType *held_residual =
-      nullptr);
+      nullptr,
+    const ViscousDamping<typename EquilibriumSystem<dim, LA>::VectorType>
+      *damping = nullptr);
 
   /**
    * For the message of a run that gives up after the failed step

@@ -76,6 +76,10 @@ namespace Suture
        * predictor is divided into */
       PathFollowing path_following   = PathFollowing::load_control;
       unsigned int  arc_length_steps = 10;
+      /** 'Stabilization fraction': the viscous stabilisation's dissipation
+       * over the strain energy in the first increment (stabilization.h);
+       * 0: none */
+      double stabilization_fraction = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
