@@ -25,6 +25,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace Suture
 {
@@ -226,9 +227,19 @@ namespace Suture
                   gmsh::option::setNumber("General.Terminal", 1);
                   gmsh::option::setNumber("General.Verbosity", 4);
                 }
+              // gmsh throws its errors inside its OpenMP regions, where
+              // no exception can leave (std::terminate: a recombination
+              // that fails, 'Perfect Match failed in quadrangulation'):
+              // logged instead, and the last one refused after
+              gmsh::option::setNumber("General.AbortOnError", 0);
               gmsh::model::mesh::generate(dim);
+              gmsh::option::setNumber("General.AbortOnError", 2);
               gmsh::option::setNumber("General.Terminal", 0);
               gmsh::option::setNumber("General.Verbosity", 1);
+              std::string error;
+              gmsh::logger::getLastError(error);
+              if (!error.empty())
+                throw std::runtime_error(error);
             }
           std::vector<int> types;
           gmsh::model::mesh::getElementTypes(types, dim);

@@ -217,6 +217,9 @@ suture_input_test(file_support_unknown ${_dir}/file_support_unknown.prm
   "Scene/Supports" "'base'" "has no physical curve of that name")
 suture_input_test(file_triangles ${_dir}/file_triangles.prm
   "Mesh/Mesh file" "geo_triangles.geo" "triangles" "needs quadrilaterals")
+suture_input_test(geo_mesh_error ${_dir}/geo_mesh_error.prm
+  "Mesh/Mesh file" "geo_mesh_error.geo" "gmsh cannot mesh it"
+  "Perfect Match failed in quadrangulation")
 suture_input_test(file_stitch_off_face ${_dir}/file_stitch_off_face.prm
   "Scene/Stitch points" "point 2 (0.044, 0.018)" "is not on the wound face 'left face'"
   "0.001 m from it")

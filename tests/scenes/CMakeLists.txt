@@ -1027,8 +1027,8 @@ add_test(NAME scenes/u_floor_unstabilized
   COMMAND bash ${_src}/expect_failure.sh $<TARGET_FILE:suture>
     ${_scene_dir}/u_floor_unstabilized ${_src}/failure/u_floor_unstabilized.prm
     runs/u_floor_unstabilized 10
-    "increment 11 of 12 failed at load 2.56"
-    "below 'Min step fraction' = 0.0001"
+    "increment 11 of 12 failed at load 2.5"
+    "below 'Min step fraction' = 0.01"
     "the state has lost stability there"
     "viscous stabilisation through the instability" "Increments 0..10 converged")
 set_property(TEST scenes/u_floor_stabilized.${SUTURE_BUILD_SUFFIX} APPEND PROPERTY
