@@ -171,7 +171,7 @@ namespace Suture
     counters.increment_iterations = 0;
     counters.increment_cuts       = 0;
     counters.increment_dissipated = 0;
-    const VectorType start        = solution;
+    const VectorType start        = stabilization_start();
     if (contact == nullptr || contact_active)
       advance(i, load.time(i - 1), load.time(i));
     else
@@ -243,6 +243,17 @@ namespace Suture
     counters.work                 = work;
     counters.increment_dissipated = 0;
     advance(i, load.time(i - 1), load.time(i));
+  }
+
+  template <int dim, class LA>
+  typename Solid<dim, LA>::VectorType
+  Solid<dim, LA>::stabilization_start() const
+  {
+    // only the increment that sets the factor reads it
+    if (parameters.solver.stabilization_fraction > 0 &&
+        !(counters.damping_factor > 0))
+      return solution;
+    return VectorType();
   }
 
   template <int dim, class LA>

@@ -488,7 +488,7 @@ namespace Suture
     stitches.clear_states();
     for (unsigned int i = 1; i <= last; ++i)
       {
-        const VectorType start        = solution;
+        const VectorType start        = stabilization_start();
         counters.increment_dissipated = 0;
         advance(i, stitches.load().time(i - 1), stitches.load().time(i));
         stabilize_after(i, start);

@@ -53,7 +53,8 @@ namespace Suture
      * factor c (0: none yet), the energy dissipated in the current
      * increment and over the run [J/m in 2D, J in 3D], the largest share
      * of an increment's strain energy and where, and the releases of the
-     * damping with their Newton iterations and largest change [m] */
+     * damping with their relaxation steps, linear solves and largest
+     * change of the state [m] */
     double damping_factor = 0;
     /** the factor's present multiple (10 times more after each failed
      * sub-step from the second in a row, halved after each one that

@@ -191,6 +191,10 @@ namespace Suture
                const dealii::AffineConstraints<double> &correction,
                const VectorType                        *held_residual = nullptr,
                const ViscousDamping<VectorType>        *damping = nullptr);
+    /** the state an increment starts from, where stabilize_after() will
+     * read it (the increment that sets the damping factor), else empty */
+    VectorType
+    stabilization_start() const;
     /**
      * 'Solver/Stabilization fraction': after increment @p i from the
      * state @p start, the damping factor from the first increment that
